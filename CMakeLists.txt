@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(glstream VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(GLS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLS_BUILD_TESTS "Build the test suite" ON)
+option(GLS_BUILD_BENCH "Build the benchmark programs" ON)
+
+if(GLS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Layout of the build tree mirrors the install tree, so everything finds everything
+# relative to itself: bin/glstream, lib/glstream/<libs>, lib/glstream/spu/<SPUs>.
+set(GLS_LIB_SUBDIR lib/glstream)
+set(GLS_SPU_SUBDIR lib/glstream/spu)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${GLS_LIB_SUBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/archive)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib/glstream")
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(X11 REQUIRED)
+pkg_check_modules(FFI REQUIRED IMPORTED_TARGET libffi)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+include(cmake/GlstreamSpu.cmake)
+
+add_subdirectory(glapi)
+add_subdirectory(common)
+add_subdirectory(config)
+add_subdirectory(spu)
+# Developers may build a subset (e.g. -DGLS_PROGRAMS=launcher) while others are broken.
+set(GLS_PROGRAMS opengl launcher CACHE STRING "Program components to build")
+foreach(part ${GLS_PROGRAMS})
+  add_subdirectory(${part})
+endforeach()
+
+install(DIRECTORY configs/ DESTINATION share/glstream/configs)
+
+if(GLS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

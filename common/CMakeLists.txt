@@ -1,0 +1,2 @@
+add_library(glstream_common INTERFACE)
+target_include_directories(glstream_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,118 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- glstream's own commands, in gl.xml's format so the generator treats them like any
+     GL command: each gets a dispatch slot, a passthrough entry, an info record and a
+     GetProcAddress name.
+
+     - The parallel API (glBarrier*CR, glSemaphore*CR) keeps Chromium's names, so parallel
+       apps written for Chromium run unchanged; apps reach it through glXGetProcAddress.
+     - The window/context commands (gls*) are how the interposer's GLX tells the chain
+       about contexts, drawables and frames. Their ids are allocated by the caller, so
+       none of them needs a reply. Attribute lists are GLS_* name/value pairs ending in 0.
+       They are not exported to applications. -->
+<registry>
+  <enums namespace="GLS" group="GlsAttribute">
+    <enum value="0x0000" name="GLS_NONE"/>
+    <enum value="0x7001" name="GLS_RED_SIZE"/>
+    <enum value="0x7002" name="GLS_GREEN_SIZE"/>
+    <enum value="0x7003" name="GLS_BLUE_SIZE"/>
+    <enum value="0x7004" name="GLS_ALPHA_SIZE"/>
+    <enum value="0x7005" name="GLS_DEPTH_SIZE"/>
+    <enum value="0x7006" name="GLS_STENCIL_SIZE"/>
+    <enum value="0x7007" name="GLS_DOUBLEBUFFER"/>
+    <enum value="0x7008" name="GLS_ACCUM_SIZE"/>
+    <enum value="0x7009" name="GLS_SAMPLES"/>
+    <enum value="0x700A" name="GLS_STEREO"/>
+    <enum value="0x7010" name="GLS_CONTEXT_MAJOR_VERSION"/>
+    <enum value="0x7011" name="GLS_CONTEXT_MINOR_VERSION"/>
+    <enum value="0x7012" name="GLS_CONTEXT_PROFILE_CORE"/>
+    <enum value="0x7013" name="GLS_CONTEXT_FLAGS"/>
+    <enum value="0x7020" name="GLS_WINDOW_WIDTH"/>
+    <enum value="0x7021" name="GLS_WINDOW_HEIGHT"/>
+    <enum value="0x7022" name="GLS_WINDOW_IS_PBUFFER"/>
+  </enums>
+  <commands namespace="GL">
+    <command>
+      <proto>void <name>glBarrierCreateCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+      <param><ptype>GLuint</ptype> <name>count</name></param>
+    </command>
+    <command>
+      <proto>void <name>glBarrierDestroyCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+    </command>
+    <command>
+      <proto>void <name>glBarrierExecCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+    </command>
+    <command>
+      <proto>void <name>glSemaphoreCreateCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+      <param><ptype>GLuint</ptype> <name>count</name></param>
+    </command>
+    <command>
+      <proto>void <name>glSemaphoreDestroyCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+    </command>
+    <command>
+      <proto>void <name>glSemaphorePCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+    </command>
+    <command>
+      <proto>void <name>glSemaphoreVCR</name></proto>
+      <param><ptype>GLuint</ptype> <name>name</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsContextCreate</name></proto>
+      <param><ptype>GLuint</ptype> <name>context</name></param>
+      <param><ptype>GLuint</ptype> <name>shareContext</name></param>
+      <param len="attribList" group="GlsAttribute">const <ptype>GLint</ptype> *<name>attribList</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsContextDestroy</name></proto>
+      <param><ptype>GLuint</ptype> <name>context</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsWindowCreate</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+      <param><ptype>GLuint64</ptype> <name>nativeWindow</name></param>
+      <param len="COMPSIZE(displayName)">const <ptype>GLchar</ptype> *<name>displayName</name></param>
+      <param len="attribList" group="GlsAttribute">const <ptype>GLint</ptype> *<name>attribList</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsWindowDestroy</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsWindowSize</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+      <param><ptype>GLint</ptype> <name>width</name></param>
+      <param><ptype>GLint</ptype> <name>height</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsWindowPosition</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+      <param><ptype>GLint</ptype> <name>x</name></param>
+      <param><ptype>GLint</ptype> <name>y</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsWindowShow</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+      <param><ptype>GLboolean</ptype> <name>visible</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsMakeCurrent</name></proto>
+      <param><ptype>GLuint</ptype> <name>drawWindow</name></param>
+      <param><ptype>GLuint</ptype> <name>readWindow</name></param>
+      <param><ptype>GLuint</ptype> <name>context</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsSwapBuffers</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsSwapInterval</name></proto>
+      <param><ptype>GLuint</ptype> <name>window</name></param>
+      <param><ptype>GLint</ptype> <name>interval</name></param>
+    </command>
+  </commands>
+</registry>

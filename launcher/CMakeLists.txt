@@ -1,0 +1,16 @@
+# The `glstream` command (see README.md). Built into <build>/bin, next to lib/glstream,
+# which it finds relative to itself.
+add_executable(glstream
+  main.cpp
+  run_command.cpp
+  spu_command.cpp
+  config_command.cpp
+  checked_config.cpp
+  child_process.cpp
+  xvfb.cpp
+  layout.cpp
+  messages.cpp)
+target_link_libraries(glstream PRIVATE glstream_config glstream_spu_loader CLI11::CLI11 fmt::fmt)
+target_compile_definitions(glstream PRIVATE GLSTREAM_VERSION="${PROJECT_VERSION}")
+install(TARGETS glstream RUNTIME DESTINATION bin)
+

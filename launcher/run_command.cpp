@@ -1,0 +1,132 @@
+// glstream run CONFIG [--set ...] [--node NAME] -- PROGRAM ARGS...
+//
+// Checks the config and every SPU option first (so mistakes show with file:line before
+// the app starts), then runs the program with the interposer preloaded and the chain
+// described in the environment; the app's process builds the chain itself.
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "child_process.h"
+#include "commands.h"
+#include "xvfb.h"
+
+namespace gls::launcher {
+
+namespace {
+
+struct RunArgs {
+  std::string config;
+  std::vector<std::string> sets;
+  std::string node;
+  std::vector<std::string> program;
+  bool verbose = false;
+};
+
+std::string joined(const std::vector<std::string>& parts, const char* sep) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : sep) + p;
+  return out;
+}
+
+// The node the app process runs; the whole graph must be runnable today (apps only).
+Result<const config::NodeSpec*> choose_node(const config::Config& cfg, const std::string& wanted) {
+  for (const auto& n : cfg.nodes) {
+    if (n.kind == config::NodeKind::Server)
+      return Error{fmt::format("servers are not supported yet (node {} at {})", n.name, n.where.describe())};
+    if (n.count > 1)
+      return Error{fmt::format("count > 1 (parallel app ranks) is not supported yet (node {} at {})", n.name,
+                               n.where.describe())};
+  }
+  if (!wanted.empty()) {
+    if (const config::NodeSpec* n = cfg.find_node(wanted)) return n;
+    std::vector<std::string> names;
+    for (const auto& n : cfg.nodes) names.push_back(n.name);
+    return Error{fmt::format("--node {}: {} has no node of that name (its nodes: {})", wanted, cfg.file.string(),
+                             joined(names, ", "))};
+  }
+  return &cfg.nodes.front();  // every node is an app node here; the first one runs
+}
+
+int run(const RunArgs& args) {
+  if (args.program.empty()) {
+    print_error("glstream run: no program given (glstream run CONFIG -- PROGRAM ARGS...)");
+    return kExitUsage;
+  }
+  SpuRegistry registry;
+  auto checked = load_checked_config(args.config, args.sets, registry);
+  if (!checked) {
+    print_error(checked.error().message);
+    return kExitUsage;
+  }
+  auto node = choose_node(checked->config, args.node);
+  if (!node) {
+    print_error(node.error().message);
+    return kExitUsage;
+  }
+
+  const Layout where = layout();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(where.interposer, ec)) {
+    print_error(fmt::format("the interposer {} is missing (build the glstream_opengl target, or reinstall)",
+                            where.interposer.string()));
+    return kExitUsage;
+  }
+
+  std::map<std::string, std::string> env;
+  const char* preload = std::getenv("LD_PRELOAD");
+  env["LD_PRELOAD"] = where.interposer.string() + (preload && *preload ? std::string(":") + preload : "");
+  env["GLSTREAM_CONFIG"] = std::filesystem::absolute(args.config).lexically_normal().string();
+  env["GLSTREAM_NODE"] = node.value()->name;
+  env["GLSTREAM_SET"] = joined(args.sets, "\n");
+  std::vector<std::string> dirs;
+  for (const auto& d : registry.dirs()) dirs.push_back(d.string());
+  env["GLSTREAM_SPU_PATH"] = joined(dirs, ":");  // what we validated against, in order
+
+  // Signals are blocked before the X server starts, so a Ctrl-C can never leave it behind;
+  // the server is declared after them and so stops before they are unblocked.
+  ForwardedSignals signals;
+  std::unique_ptr<PrivateXServer> xserver;
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    auto started = PrivateXServer::start();
+    if (!started) {
+      print_error(started.error().message);
+      return kExitCannotRun;
+    }
+    xserver = std::move(started.value());
+    print_note(fmt::format("no $DISPLAY; started Xvfb on {}", xserver->display()));
+    env["DISPLAY"] = xserver->display();
+  }
+
+  if (args.verbose)
+    for (const auto& [k, v] : env) print_note(fmt::format("{}={}", k, k == "GLSTREAM_SET" ? joined(args.sets, "\\n") : v));
+
+  auto end = run_program(args.program, env, signals);
+  if (!end) {
+    print_error(end.error().message);
+    return kExitCannotRun;
+  }
+  if (!end->message.empty()) print_note(end->message);
+  return end->exit_code;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Run PROGRAM with its GL stream going through CONFIG's SPU chain");
+  cmd->add_option("config", args->config, "The config file (TOML)")->required();
+  cmd->add_option("--set", args->sets, "Override an SPU option: SPU.OPTION=VALUE or NODE.SPU.OPTION=VALUE (VALUE in TOML syntax; a bare word is a string)")
+      ->type_name("ASSIGNMENT");
+  cmd->add_option("--node", args->node, "The app node to run (default: the first)");
+  cmd->add_flag("-v,--verbose", args->verbose, "Print the environment set for the program");
+  cmd->add_option("program", args->program, "The program and its arguments, after --")->expected(-1);
+  cmd->footer("Example: glstream run configs/local.toml -- glxgears");
+  cmd->callback([args, &action] { action = [args] { return run(*args); }; });
+}
+
+}  // namespace gls::launcher

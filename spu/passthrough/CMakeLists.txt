@@ -1,0 +1,1 @@
+glstream_add_spu(passthrough SOURCES passthrough.cpp)

@@ -1,0 +1,1 @@
+glstream_add_spu(wireframe SOURCES wireframe.cpp)

@@ -1,0 +1,8 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(GLS_TEST_PARTS unit apps tools integration fuzz CACHE STRING "Test folders to build")
+foreach(part ${GLS_TEST_PARTS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
