@@ -1,1 +1,17 @@
-# bench: see the component README
+# Benchmark programs (not tests): see docs/performance.md for how to run them.
+find_package(benchmark REQUIRED)
+
+set(bench_spu_dir ${PROJECT_BINARY_DIR}/bench/spu)
+glstream_add_spu(bench_noop NO_INSTALL SOURCES spus/noop.cpp)
+set_target_properties(glstream_spu_bench_noop PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${bench_spu_dir})
+
+if(TARGET glstream_opengl)
+  add_executable(glstream_bench_dispatch dispatch_bench.cpp)
+  target_link_libraries(glstream_bench_dispatch PRIVATE benchmark::benchmark ${CMAKE_DL_LIBS})
+  add_dependencies(glstream_bench_dispatch glstream_spu_bench_noop glstream_spu_passthrough glstream_opengl)
+  target_compile_definitions(glstream_bench_dispatch PRIVATE
+    GLS_BENCH_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/configs/dispatch.toml"
+    GLS_BENCH_SPU_PATH="${bench_spu_dir}:${PROJECT_BINARY_DIR}/${GLS_SPU_SUBDIR}"
+    GLS_BENCH_NOOP_SPU="${bench_spu_dir}/libglstream_spu_bench_noop.so"
+    GLS_INTERPOSER="$<TARGET_FILE:glstream_opengl>")
+endif()

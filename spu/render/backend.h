@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "glstream/gl_api.h"
+#include "glstream/spu.h"
 
 namespace gls::render {
 

@@ -3,11 +3,6 @@
 # everything else in the project.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 
-# The image tools (pngdiff, pngstat) are added from here so that every test
-# folder that needs them finds them defined; tests/CMakeLists.txt does not list
-# `tools` itself.
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../tools ${CMAKE_CURRENT_BINARY_DIR}/../tools)
-
 set(GLS_TEST_BIN_DIR ${PROJECT_BINARY_DIR}/tests/bin)
 set(GLS_TEST_HARNESS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../harness)
 

@@ -1,4 +1,4 @@
-# Image tools for the test harness (added from tests/apps/CMakeLists.txt).
+# Image tools for the test harness (pngdiff: the image oracle; pngstat: blank-frame check).
 add_library(gls_test_png_io STATIC png_io.cpp)
 target_include_directories(gls_test_png_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gls_test_png_io PUBLIC PNG::PNG)

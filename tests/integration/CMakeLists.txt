@@ -1,0 +1,57 @@
+# Integration tests: programs run through `glstream run CONFIG -- PROGRAM` must
+# render exactly like native Mesa. All run under a private Xvfb (with-xvfb).
+# They need the launcher (target `glstream`), the interposer and the SPUs; when
+# the launcher target does not exist the tests are not added.
+if(NOT TARGET glstream)
+  message(STATUS "tests/integration: no `glstream` target, integration tests not added")
+  return()
+endif()
+if(NOT TARGET pngdiff OR NOT GLS_TEST_APPS)
+  message(STATUS "tests/integration: tests/apps or tests/tools missing, integration tests not added")
+  return()
+endif()
+
+set(harness ${CMAKE_CURRENT_SOURCE_DIR}/../harness)
+set(configs ${PROJECT_SOURCE_DIR}/configs)
+
+foreach(app ${GLS_TEST_APPS})
+  # Chain [render]: the picture must equal the native one bit for bit.
+  add_test(NAME integration.local.${app}
+    COMMAND ${harness}/with-xvfb ${harness}/compare-native
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/local.toml
+            --pngdiff $<TARGET_FILE:pngdiff>
+            -- $<TARGET_FILE:${app}> --frames 5 --size 256x256)
+  # Chain [wireframe, render]: must equal the native run forced to GL_LINE.
+  add_test(NAME integration.wireframe.${app}
+    COMMAND ${harness}/with-xvfb ${harness}/compare-native
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/wireframe.toml
+            --native-args "--polygon-mode line"
+            --pngdiff $<TARGET_FILE:pngdiff>
+            -- $<TARGET_FILE:${app}> --frames 5 --size 256x256)
+  set_tests_properties(integration.local.${app} integration.wireframe.${app}
+    PROPERTIES LABELS "integration" TIMEOUT 180)
+endforeach()
+
+# Real applications through the local chain, saving frames in the render SPU.
+find_program(GLXGEARS glxgears)
+find_program(GLMARK2 glmark2)
+if(GLXGEARS)
+  add_test(NAME integration.glxgears_save_frames
+    COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/local.toml
+            --set render.exit_after_frames=30 --pngstat $<TARGET_FILE:pngstat>
+            --min-frames 30 --nonblack all
+            -- ${GLXGEARS})
+  set_tests_properties(integration.glxgears_save_frames PROPERTIES
+    LABELS "integration" TIMEOUT 180)
+endif()
+if(GLMARK2)
+  add_test(NAME integration.glmark2_save_frames
+    COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/local.toml
+            --pngstat $<TARGET_FILE:pngstat> --min-frames 1 --nonblack any
+            --expect-stdout "Score: [0-9]+"
+            -- ${GLMARK2} -s 300x300 -b build:duration=0.5)
+  set_tests_properties(integration.glmark2_save_frames PROPERTIES
+    LABELS "integration" TIMEOUT 180)
+endif()
