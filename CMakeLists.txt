@@ -42,6 +42,13 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 
 include(cmake/GlstreamSpu.cmake)
 
+# Before the components: some keep their tests next to their code (spu/render/tests).
+if(GLS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
 add_subdirectory(glapi)
 add_subdirectory(common)
 add_subdirectory(config)

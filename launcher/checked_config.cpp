@@ -7,7 +7,7 @@ namespace gls::launcher {
 
 Result<CheckedConfig> load_checked_config(const std::filesystem::path& file, const std::vector<std::string>& sets,
                                           SpuRegistry& registry) {
-  auto loaded = config::load(file);
+  auto loaded = file == kEmbeddedDefaultConfig ? Result<config::Config>(embedded_default_config()) : config::load(file);
   if (!loaded) return loaded.error();
   CheckedConfig checked{std::move(loaded.value()), 0};
 

@@ -50,4 +50,8 @@ struct CheckedConfig {
 Result<CheckedConfig> load_checked_config(const std::filesystem::path& file, const std::vector<std::string>& sets,
                                           SpuRegistry& registry);
 
+// The name `run` uses for the embedded default graph (gls::embedded_default_config())
+// when the command line names no config.
+inline constexpr const char* kEmbeddedDefaultConfig = "(embedded default)";
+
 }  // namespace gls::launcher

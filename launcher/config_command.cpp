@@ -35,7 +35,8 @@ void add_config_command(CLI::App& app, Action& action) {
   CLI::App* check_cmd = config->add_subcommand("check", "Check a config's schema and every SPU option (file:line errors)");
   check_cmd->add_option("file", args->file, "The config file (TOML)")->required();
   check_cmd->add_option("--set", args->sets, "Override an SPU option: SPU.OPTION=VALUE or NODE.SPU.OPTION=VALUE")
-      ->type_name("ASSIGNMENT");
+      ->type_name("ASSIGNMENT")
+      ->allow_extra_args(false);  // one assignment per --set, so CONFIG is never taken for one
   check_cmd->callback([args, &action] { action = [args] { return check(*args); }; });
 }
 

@@ -79,7 +79,9 @@ int run(const RunArgs& args) {
   std::map<std::string, std::string> env;
   const char* preload = std::getenv("LD_PRELOAD");
   env["LD_PRELOAD"] = where.interposer.string() + (preload && *preload ? std::string(":") + preload : "");
-  env["GLSTREAM_CONFIG"] = std::filesystem::absolute(args.config).lexically_normal().string();
+  // No GLSTREAM_CONFIG: the interposer's chain is then the embedded default too.
+  if (args.config != kEmbeddedDefaultConfig)
+    env["GLSTREAM_CONFIG"] = std::filesystem::absolute(args.config).lexically_normal().string();
   env["GLSTREAM_NODE"] = node.value()->name;
   env["GLSTREAM_SET"] = joined(args.sets, "\n");
   std::vector<std::string> dirs;
@@ -119,13 +121,16 @@ int run(const RunArgs& args) {
 void add_run_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run PROGRAM with its GL stream going through CONFIG's SPU chain");
-  cmd->add_option("config", args->config, "The config file (TOML)")->required();
+  cmd->add_option("config", args->config,
+                  "The config file (TOML); omitted, the embedded default: everything local, [render]")
+      ->required();
   cmd->add_option("--set", args->sets, "Override an SPU option: SPU.OPTION=VALUE or NODE.SPU.OPTION=VALUE (VALUE in TOML syntax; a bare word is a string)")
-      ->type_name("ASSIGNMENT");
+      ->type_name("ASSIGNMENT")
+      ->allow_extra_args(false);  // one assignment per --set, so CONFIG is never taken for one
   cmd->add_option("--node", args->node, "The app node to run (default: the first)");
   cmd->add_flag("-v,--verbose", args->verbose, "Print the environment set for the program");
   cmd->add_option("program", args->program, "The program and its arguments, after --")->expected(-1);
-  cmd->footer("Example: glstream run configs/local.toml -- glxgears");
+  cmd->footer("Examples:\n  glstream run configs/wireframe.toml -- glxgears\n  glstream run -- glxgears        (the embedded default graph)");
   cmd->callback([args, &action] { action = [args] { return run(*args); }; });
 }
 

@@ -95,8 +95,7 @@ int info(const std::string& name) {
                 GLS_FUNCTION_COUNT, GLS_GL_FUNCTION_COUNT, GLS_GL_CORE_FUNCTION_COUNT,
                 GLS_GL_FUNCTION_COUNT - GLS_GL_CORE_FUNCTION_COUNT, GLS_FUNCTION_COUNT - GLS_GL_FUNCTION_COUNT);
   } else {
-    std::printf("slots:   implemented vs. inherited from %s is not reported yet (it needs a chain)\n",
-                d.super_name ? d.super_name : "its child");
+    std::printf("slots:   not counted (implemented vs. inherited is only known once a chain is built)\n");
   }
   return kExitOk;
 }

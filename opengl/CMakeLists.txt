@@ -14,6 +14,7 @@ add_library(glstream_opengl SHARED
   glx_contexts.cpp
   glx_drawables.cpp
   glx_queries.cpp
+  glx_visuals.cpp
   x_connection.cpp)
 target_include_directories(glstream_opengl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glstream_opengl PRIVATE
@@ -26,7 +27,8 @@ set_target_properties(glstream_opengl PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 # -Bsymbolic-functions: our own references (&glClear in the GetProcAddress table, the
 # loader's calls to dlsym) bind to our definitions, never to another library's.
-target_link_options(glstream_opengl PRIVATE -Wl,-Bsymbolic-functions -Wl,--no-undefined)
+# --exclude-libs: the loader and config archives linked in export nothing.
+target_link_options(glstream_opengl PRIVATE -Wl,-Bsymbolic-functions -Wl,--no-undefined -Wl,--exclude-libs,ALL)
 install(TARGETS glstream_opengl LIBRARY DESTINATION ${GLS_LIB_SUBDIR})
 
 # Alternative delivery for apps that bypass LD_PRELOAD: put shim/ on LD_LIBRARY_PATH and

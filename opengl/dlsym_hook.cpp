@@ -3,7 +3,7 @@
 // them (platform-facts §1, pitfall 1).
 //
 // A lookup is rewritten to our export only when
-//   - the handle is libGL.so.1, libGLX.so.0 or libOpenGL.so.0, and
+//   - the handle is libGL.so*, libGLX.so* or libOpenGL.so* (any version suffix), and
 //   - the caller is neither a system GL library (glvnd and Mesa resolve their own
 //     internals this way) nor one of glstream's (the render SPU opens the real GL).
 // Everything else goes to the real dlsym by a tail jump, so glibc still sees the
@@ -52,9 +52,10 @@ bool is_gl_handle(void* handle) {
   if (handle == RTLD_DEFAULT || handle == RTLD_NEXT) return false;
   struct link_map* map = nullptr;
   if (dlinfo(handle, RTLD_DI_LINKMAP, &map) != 0 || !map || !map->l_name) return false;
+  // Any version suffix: glmark2 tries the development name libGL.so first.
   const char* name = base_name(map->l_name);
-  return strcmp(name, "libGL.so.1") == 0 || strcmp(name, "libGLX.so.0") == 0 ||
-         strcmp(name, "libOpenGL.so.0") == 0;
+  return fnmatch("libGL.so*", name, 0) == 0 || fnmatch("libGLX.so*", name, 0) == 0 ||
+         fnmatch("libOpenGL.so*", name, 0) == 0;
 }
 
 bool is_system_gl_library(const char* path) {
@@ -81,6 +82,8 @@ bool caller_wants_ours(void* return_address) {
 
 }  // namespace
 
+// glibc declares dlsym's name nonnull; apps still pass NULL now and then.
+#pragma GCC diagnostic ignored "-Wnonnull-compare"
 GLS_EXPORT void* dlsym(void* handle, const char* name) {
   pthread_once(&init_once, init);
   if (name && is_gl_handle(handle) && caller_wants_ours(__builtin_return_address(0)))

@@ -1,8 +1,7 @@
 // The fake config table (see glx_configs.h). Each suitable real visual family (8-bit
 // TrueColor channels, depth 24 or 32) gets these variants:
-//   double-buffered, depth 24 / stencil 8        double-buffered, no depth/stencil
-//   single-buffered, depth 24 / stencil 8        single-buffered, no depth/stencil
-//   double-buffered, depth 24 / stencil 8, 4x multisample
+//   double- and single-buffered, each with depth 24 / stencil 8, depth 24 only, and
+//   neither; and double-buffered, depth 24 / stencil 8, 4x multisample
 // all RGBA8: the render SPU renders into its own RGBA8 buffers whatever the window's
 // depth. Where the server has enough identical visuals (a GLX-capable server adds
 // hundreds), every config gets its own, so a visual names exactly one config; otherwise
@@ -27,6 +26,9 @@ struct ScreenKey {
   }
 };
 
+// GLX_DONT_CARE is 0xFFFFFFFF; attribute lists are ints.
+constexpr int kDontCare = static_cast<int>(GLX_DONT_CARE);
+
 std::mutex mutex;
 std::map<ScreenKey, std::vector<const FakeConfig*>> tables;
 std::map<std::pair<std::string, VisualID>, const FakeConfig*> visual_configs;
@@ -42,7 +44,10 @@ bool eight_bits(unsigned long mask) { return __builtin_popcountl(mask) == 8; }
 struct Variant {
   int doublebuffer, depth, stencil, samples;
 };
-constexpr Variant kVariants[] = {{1, 24, 8, 0}, {1, 0, 0, 0}, {0, 24, 8, 0}, {0, 0, 0, 0}, {1, 24, 8, 4}};
+// Depth 24 without stencil too: apps like glmark2 reject configs carrying a stencil
+// buffer they did not ask for.
+constexpr Variant kVariants[] = {{1, 24, 8, 0}, {1, 24, 0, 0}, {1, 0, 0, 0}, {0, 24, 8, 0},
+                                 {0, 24, 0, 0}, {0, 0, 0, 0},  {1, 24, 8, 4}};
 
 std::vector<const FakeConfig*> build_table(Display* dpy, int screen) {
   XVisualInfo wanted{};
@@ -90,10 +95,10 @@ struct Criterion {
   Rule rule;
 };
 constexpr Criterion kCriteria[] = {
-    {GLX_FBCONFIG_ID, GLX_DONT_CARE, Rule::Exact},  // handled specially
+    {GLX_FBCONFIG_ID, kDontCare, Rule::Exact},  // handled specially
     {GLX_BUFFER_SIZE, 0, Rule::Minimum},
     {GLX_LEVEL, 0, Rule::Exact},
-    {GLX_DOUBLEBUFFER, GLX_DONT_CARE, Rule::Exact},
+    {GLX_DOUBLEBUFFER, kDontCare, Rule::Exact},
     {GLX_STEREO, False, Rule::Exact},
     {GLX_AUX_BUFFERS, 0, Rule::Minimum},
     {GLX_RED_SIZE, 0, Rule::Minimum},
@@ -110,22 +115,22 @@ constexpr Criterion kCriteria[] = {
     {GLX_SAMPLES, 0, Rule::Minimum},
     {GLX_RENDER_TYPE, GLX_RGBA_BIT, Rule::Mask},
     {GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT, Rule::Mask},
-    {GLX_X_RENDERABLE, GLX_DONT_CARE, Rule::Exact},
-    {GLX_X_VISUAL_TYPE, GLX_DONT_CARE, Rule::Exact},
-    {GLX_CONFIG_CAVEAT, GLX_DONT_CARE, Rule::Exact},
+    {GLX_X_RENDERABLE, kDontCare, Rule::Exact},
+    {GLX_X_VISUAL_TYPE, kDontCare, Rule::Exact},
+    {GLX_CONFIG_CAVEAT, kDontCare, Rule::Exact},
     {GLX_TRANSPARENT_TYPE, GLX_NONE, Rule::Exact},
-    {GLX_TRANSPARENT_INDEX_VALUE, GLX_DONT_CARE, Rule::Ignore},
-    {GLX_TRANSPARENT_RED_VALUE, GLX_DONT_CARE, Rule::Ignore},
-    {GLX_TRANSPARENT_GREEN_VALUE, GLX_DONT_CARE, Rule::Ignore},
-    {GLX_TRANSPARENT_BLUE_VALUE, GLX_DONT_CARE, Rule::Ignore},
-    {GLX_TRANSPARENT_ALPHA_VALUE, GLX_DONT_CARE, Rule::Ignore},
+    {GLX_TRANSPARENT_INDEX_VALUE, kDontCare, Rule::Ignore},
+    {GLX_TRANSPARENT_RED_VALUE, kDontCare, Rule::Ignore},
+    {GLX_TRANSPARENT_GREEN_VALUE, kDontCare, Rule::Ignore},
+    {GLX_TRANSPARENT_BLUE_VALUE, kDontCare, Rule::Ignore},
+    {GLX_TRANSPARENT_ALPHA_VALUE, kDontCare, Rule::Ignore},
     {GLX_MAX_PBUFFER_WIDTH, 0, Rule::Ignore},
     {GLX_MAX_PBUFFER_HEIGHT, 0, Rule::Ignore},
     {GLX_MAX_PBUFFER_PIXELS, 0, Rule::Ignore},
-    {GLX_VISUAL_ID, GLX_DONT_CARE, Rule::Exact},
-    {GLX_FRAMEBUFFER_SRGB_CAPABLE_ARB, GLX_DONT_CARE, Rule::Exact},
-    {GLX_BIND_TO_TEXTURE_RGB_EXT, GLX_DONT_CARE, Rule::Exact},
-    {GLX_BIND_TO_TEXTURE_RGBA_EXT, GLX_DONT_CARE, Rule::Exact},
+    {GLX_VISUAL_ID, kDontCare, Rule::Exact},
+    {GLX_FRAMEBUFFER_SRGB_CAPABLE_ARB, kDontCare, Rule::Exact},
+    {GLX_BIND_TO_TEXTURE_RGB_EXT, kDontCare, Rule::Exact},
+    {GLX_BIND_TO_TEXTURE_RGBA_EXT, kDontCare, Rule::Exact},
 };
 
 const Criterion* criterion(int attribute) {
@@ -155,7 +160,7 @@ bool matches(const FakeConfig& c, const std::vector<int>& requested) {
   for (size_t i = 0; i < std::size(kCriteria); ++i) {
     const Criterion& crit = kCriteria[i];
     int want = requested[i];
-    if (crit.rule == Rule::Ignore || want == GLX_DONT_CARE) continue;
+    if (crit.rule == Rule::Ignore || want == kDontCare) continue;
     int have = 0;
     config_attrib(c, crit.attribute, &have);
     switch (crit.rule) {
@@ -189,7 +194,7 @@ void sort_configs(std::vector<const FakeConfig*>& configs, const std::vector<int
                                             {GLX_BLUE_SIZE, c.blue}, {GLX_ALPHA_SIZE, c.alpha}};
     for (auto [attribute, bits] : channels) {
       int want = requested_of(requested, attribute);
-      if (want != 0 && want != GLX_DONT_CARE) total += bits;
+      if (want != 0 && want != kDontCare) total += bits;
     }
     return total;
   };
@@ -226,7 +231,7 @@ std::vector<const FakeConfig*> choose_configs(Display* dpy, int screen, const in
   if (!parse_requests(attribs, requested)) return {};
   const auto& all = screen_configs(dpy, screen);
   // GLX_FBCONFIG_ID, when given, overrides every other attribute.
-  if (int id = requested_of(requested, GLX_FBCONFIG_ID); id != GLX_DONT_CARE) {
+  if (int id = requested_of(requested, GLX_FBCONFIG_ID); id != kDontCare) {
     for (const FakeConfig* c : all)
       if (c->id == id) return {c};
     return {};

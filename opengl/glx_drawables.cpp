@@ -111,6 +111,12 @@ GLuint prepare_drawable(Display* dpy, GLXDrawable drawable, const FakeConfig* co
   if (drawable == None) return 0;
   std::lock_guard lock(mutex);
   DrawableInfo& d = entry_for_window(dpy, drawable);
+  if (!d.id && !d.pbuffer) {
+    // The app's XCreateWindow may still sit in its output buffer, and the server orders
+    // requests only per client: a round trip on the app's connection (its own thread,
+    // inside its own call, as real GLX does) makes the window visible to ours.
+    XSync(dpy, False);
+  }
   apply_window_events(d.watcher);
   if (d.id && d.gone) {
     // The X window was destroyed and its XID now names a new window: start over.
@@ -141,6 +147,9 @@ GLuint drawable_window_id(GLXDrawable drawable) {
 using namespace gls::interposer;
 
 GLS_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
+  // Real GLX sends a request here, flushing the app's queued X requests (a resize, say);
+  // so do we, so our connection sees their effects soon.
+  XFlush(dpy);
   GLuint id = 0;
   {
     std::lock_guard lock(mutex);

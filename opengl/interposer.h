@@ -9,10 +9,10 @@
 
 // The table every exported gl* entry point jumps through: the no-context stubs until the
 // chain exists, then the chain's head. Written once (runtime.cpp), read on every GL call.
-extern "C" const GlsDispatch* gls_head;
+extern "C" __attribute__((visibility("hidden"))) const GlsDispatch* gls_head;
 // The exported gl* entry points by GlsFunctionId (export_table.c); nullptr for the gls*
 // protocol slots, which apps never see.
-extern "C" void* const gls_interposer_export_by_id[GLS_FUNCTION_COUNT];
+extern "C" __attribute__((visibility("hidden"))) void* const gls_interposer_export_by_id[GLS_FUNCTION_COUNT];
 
 namespace gls::interposer {
 

@@ -48,4 +48,6 @@ void silence_no_context_reports() { silenced.store(true); }
 
 // Constant-initialised: valid before any constructor runs, so a GL call from another
 // library's constructor is safe.
-extern "C" const GlsDispatch* gls_head = gls::interposer::no_context_table();
+extern "C" {
+const GlsDispatch* gls_head = gls::interposer::no_context_table();
+}

@@ -8,6 +8,16 @@
 
 namespace gls {
 
+config::Config embedded_default_config() {
+  config::Config cfg;
+  cfg.file = "(embedded default)";
+  config::NodeSpec node;
+  node.name = "app";
+  node.chain.push_back(config::SpuSpec{"render", {}, {}});
+  cfg.nodes.push_back(std::move(node));
+  return cfg;
+}
+
 Result<std::unique_ptr<Chain>> build_chain_from_environment(SpuRegistry& registry) {
   const char* config_file = std::getenv("GLSTREAM_CONFIG");
   config::Config cfg;
@@ -16,11 +26,7 @@ Result<std::unique_ptr<Chain>> build_chain_from_environment(SpuRegistry& registr
     if (!loaded) return loaded.error();
     cfg = std::move(loaded.value());
   } else {
-    // No config: the embedded default, everything local.
-    config::NodeSpec node;
-    node.name = "app";
-    node.chain.push_back(config::SpuSpec{"render", {}, {}});
-    cfg.nodes.push_back(std::move(node));
+    cfg = embedded_default_config();
   }
   if (const char* sets = std::getenv("GLSTREAM_SET")) {
     std::istringstream lines(sets);

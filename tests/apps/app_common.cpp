@@ -48,6 +48,13 @@ bool wait_for_map(Display* display, ::Window window, std::string& error) {
   }
 }
 
+bool display_error(std::string& error) {
+  const char* name = std::getenv("DISPLAY");
+  error = name ? "cannot open X display '" + std::string(name) + "'"
+               : std::string("cannot open an X display: DISPLAY is not set");
+  return false;
+}
+
 bool create_x_window(Display* display, XVisualInfo* visual, const Options& options,
                      const char* title, Window& out, std::string& error) {
   ::Window root = RootWindow(display, visual->screen);
@@ -115,8 +122,7 @@ bool create_legacy_window(const Options& options, const char* title, Window& out
                           std::string& error) {
   out.display = XOpenDisplay(nullptr);
   if (!out.display) {
-    error = "cannot open X display '" + std::string(XDisplayName(nullptr)) + "'";
-    return false;
+    return display_error(error);
   }
   int attributes[] = {GLX_RGBA, GLX_DOUBLEBUFFER, GLX_RED_SIZE, 8, GLX_GREEN_SIZE, 8,
                       GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 24, GLX_STENCIL_SIZE, 8, None};
@@ -145,8 +151,7 @@ bool create_core_window(const Options& options, const char* title, int major,
                         int minor, Window& out, std::string& error) {
   out.display = XOpenDisplay(nullptr);
   if (!out.display) {
-    error = "cannot open X display '" + std::string(XDisplayName(nullptr)) + "'";
-    return false;
+    return display_error(error);
   }
   int fb_attributes[] = {GLX_X_RENDERABLE, True, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT,
                          GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DOUBLEBUFFER, True,

@@ -20,14 +20,14 @@ foreach(app ${GLS_TEST_APPS})
     COMMAND ${harness}/with-xvfb ${harness}/compare-native
             --glstream $<TARGET_FILE:glstream> --config ${configs}/local.toml
             --pngdiff $<TARGET_FILE:pngdiff>
-            -- $<TARGET_FILE:${app}> --frames 5 --size 256x256)
+            -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
   # Chain [wireframe, render]: must equal the native run forced to GL_LINE.
   add_test(NAME integration.wireframe.${app}
     COMMAND ${harness}/with-xvfb ${harness}/compare-native
             --glstream $<TARGET_FILE:glstream> --config ${configs}/wireframe.toml
             --native-args "--polygon-mode line"
             --pngdiff $<TARGET_FILE:pngdiff>
-            -- $<TARGET_FILE:${app}> --frames 5 --size 256x256)
+            -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
   set_tests_properties(integration.local.${app} integration.wireframe.${app}
     PROPERTIES LABELS "integration" TIMEOUT 180)
 endforeach()

@@ -140,6 +140,12 @@ TEST(Cli, UsageErrorsExit2) {
   }
 }
 
+TEST(Cli, ProgramOptionsWithoutDashDashGetAHint) {
+  Outcome o = run_glstream({"run", kLocal, "ls", "-l"}, kFakeDisplay);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("the program and its arguments go after --"), std::string::npos) << o.err;
+}
+
 TEST(Cli, ConfigCheckGoodFile) {
   Outcome o = run_glstream({"config", "check", kLocal});
   EXPECT_EQ(o.exit_code, 0) << o.err;
@@ -337,6 +343,14 @@ TEST(CliRun, StartsPrivateXvfbWithoutDisplay) {
   EXPECT_EQ(o.out, m[1].str());
   // Stopped afterwards: its socket is gone (Xvfb removes it when it exits on SIGTERM).
   EXPECT_FALSE(fs::exists("/tmp/.X11-unix/X" + m[1].str().substr(1)));
+}
+
+TEST(CliRun, XvfbThatCannotStartIsReported) {
+  Outcome o = run_glstream({"run", kLocal, "--", "/bin/true"}, {{"DISPLAY", std::nullopt}, {"PATH", "/nonexistent"}});
+  EXPECT_EQ(o.exit_code, 127);
+  EXPECT_EQ(o.err,
+            "glstream: error: cannot start a private X server: Xvfb exited before reporting a display; its output:\n"
+            "glstream: error: cannot execute Xvfb: No such file or directory\n");
 }
 
 }  // namespace

@@ -85,6 +85,10 @@ class Chain {
   std::vector<OptionsPtr> options_;
 };
 
+// The graph used when none is named: one app node whose chain is just `render`
+// (everything local). `glstream run -- PROGRAM` and an app without GLSTREAM_CONFIG use it.
+config::Config embedded_default_config();
+
 // The chain an application process runs, from the environment the launcher sets:
 //   GLSTREAM_CONFIG  the config file (unset: a chain of just `render`)
 //   GLSTREAM_NODE    the node to run (unset: the first app node)
