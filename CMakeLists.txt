@@ -18,7 +18,8 @@ if(GLS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Designated initializers leave optional descriptor fields out on purpose.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 # Layout of the build tree mirrors the install tree, so everything finds everything
 # relative to itself: bin/glstream, lib/glstream/<libs>, lib/glstream/spu/<SPUs>.

@@ -30,8 +30,16 @@ struct ScreenKey {
 constexpr int kDontCare = static_cast<int>(GLX_DONT_CARE);
 
 std::mutex mutex;
-std::map<ScreenKey, std::vector<const FakeConfig*>> tables;
-std::map<std::pair<std::string, VisualID>, const FakeConfig*> visual_configs;
+// Never destroyed: app threads may still call GLX while the process exits.
+// Built on first use (nothing runs at load time) and never destroyed.
+std::map<ScreenKey, std::vector<const FakeConfig*>>& tables() {
+  static auto* t = new std::map<ScreenKey, std::vector<const FakeConfig*>>;
+  return *t;
+}
+std::map<std::pair<std::string, VisualID>, const FakeConfig*>& visual_configs() {
+  static auto* t = new std::map<std::pair<std::string, VisualID>, const FakeConfig*>;
+  return *t;
+}
 std::atomic<int> next_config_id{1};
 
 std::string display_key(Display* dpy) {
@@ -76,7 +84,7 @@ std::vector<const FakeConfig*> build_table(Display* dpy, int screen) {
                                8, 8, 8, 8, variant.depth, variant.stencil, variant.doublebuffer,
                                variant.samples ? 1 : 0, variant.samples};
       table.push_back(c);
-      visual_configs.emplace(std::make_pair(key, v->visualid), c);  // first one wins
+      visual_configs().emplace(std::make_pair(key, v->visualid), c);  // first one wins
     }
   }
   if (visuals) XFree(visuals);
@@ -216,8 +224,8 @@ void sort_configs(std::vector<const FakeConfig*>& configs, const std::vector<int
 const std::vector<const FakeConfig*>& screen_configs(Display* dpy, int screen) {
   std::lock_guard lock(mutex);
   ScreenKey key{display_key(dpy), screen};
-  auto it = tables.find(key);
-  if (it == tables.end()) it = tables.emplace(key, build_table(dpy, screen)).first;
+  auto it = tables().find(key);
+  if (it == tables().end()) it = tables().emplace(key, build_table(dpy, screen)).first;
   return it->second;
 }
 
@@ -263,8 +271,16 @@ const FakeConfig* choose_visual_config(Display* dpy, int screen, const int* attr
         ++a;
         break;
       default:
-        std::fprintf(stderr, "glstream: glXChooseVisual: unknown attribute 0x%x; no visual matches\n", *a);
-        return nullptr;
+        // GLX_EXT_visual_info / visual_rating tokens (X_VISUAL_TYPE, TRANSPARENT_*,
+        // VISUAL_CAVEAT) and the other FBConfig attributes take a value, as above.
+        if (!criterion(*a)) {
+          std::fprintf(stderr, "glstream: glXChooseVisual: unknown attribute 0x%x; no visual matches\n", *a);
+          return nullptr;
+        }
+        fb.push_back(a[0]);
+        fb.push_back(a[1]);
+        ++a;
+        break;
     }
   }
   // Without GLX_RGBA the spec asks for color-index visuals, which we don't have.
@@ -316,13 +332,13 @@ int config_attrib(const FakeConfig& c, int attribute, int* value) {
 const FakeConfig* config_for_visual(Display* dpy, VisualID visual) {
   for (int s = 0; s < ScreenCount(dpy); ++s) screen_configs(dpy, s);  // builds the visual map
   std::lock_guard lock(mutex);
-  auto it = visual_configs.find({display_key(dpy), visual});
-  return it == visual_configs.end() ? nullptr : it->second;
+  auto it = visual_configs().find({display_key(dpy), visual});
+  return it == visual_configs().end() ? nullptr : it->second;
 }
 
 void remember_visual_choice(Display* dpy, const FakeConfig* c) {
   std::lock_guard lock(mutex);
-  visual_configs[{display_key(dpy), c->visual_id}] = c;
+  visual_configs()[{display_key(dpy), c->visual_id}] = c;
 }
 
 XVisualInfo* visual_info_for(Display* dpy, const FakeConfig& c) {

@@ -12,7 +12,20 @@ namespace {
 
 std::mutex mutex;
 std::atomic<GLuint> next_context_id{1};
-thread_local CurrentState thread_current;
+
+void release_locked(FakeContext* c);
+
+// The thread's current state; when the thread ends, its context is no longer current
+// anywhere (so a deferred glXDestroyContext can happen).
+struct ThreadCurrent {
+  CurrentState state;
+  ~ThreadCurrent() {
+    if (!state.context) return;
+    std::lock_guard lock(mutex);
+    release_locked(state.context);
+  }
+};
+thread_local ThreadCurrent thread_current;
 
 FakeContext* context_from_handle(GLXContext handle) {
   auto* c = reinterpret_cast<FakeContext*>(handle);
@@ -68,7 +81,7 @@ void release_locked(FakeContext* c) {
 }
 
 Bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext handle) {
-  CurrentState& cur = thread_current;
+  CurrentState& cur = thread_current.state;
   if (!handle) {
     if (draw != None || read != None) {
       std::fprintf(stderr, "glstream: glXMakeCurrent: a drawable without a context\n");
@@ -94,6 +107,11 @@ Bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext h
   {
     std::lock_guard lock(mutex);
     if (cur.context != c) {
+      // GLX 1.4 §3.3.7: a context is current to one thread at a time (BadAccess).
+      if (c->current_on > 0) {
+        std::fprintf(stderr, "glstream: glXMakeCurrent: context %u is current on another thread\n", c->id);
+        return False;
+      }
       ++c->current_on;
       // The previous context is released below, after the chain has switched.
     }
@@ -110,7 +128,7 @@ Bool make_current(Display* dpy, GLXDrawable draw, GLXDrawable read, GLXContext h
 
 }  // namespace
 
-CurrentState& current() { return thread_current; }
+CurrentState& current() { return thread_current.state; }
 
 }  // namespace gls::interposer
 
@@ -214,11 +232,11 @@ GLS_EXPORT Bool glXMakeContextCurrent(Display* dpy, GLXDrawable draw, GLXDrawabl
 }
 
 GLS_EXPORT GLXContext glXGetCurrentContext(void) {
-  return reinterpret_cast<GLXContext>(thread_current.context);
+  return reinterpret_cast<GLXContext>(thread_current.state.context);
 }
-GLS_EXPORT GLXDrawable glXGetCurrentDrawable(void) { return thread_current.draw; }
-GLS_EXPORT GLXDrawable glXGetCurrentReadDrawable(void) { return thread_current.read; }
-GLS_EXPORT Display* glXGetCurrentDisplay(void) { return thread_current.display; }
+GLS_EXPORT GLXDrawable glXGetCurrentDrawable(void) { return thread_current.state.draw; }
+GLS_EXPORT GLXDrawable glXGetCurrentReadDrawable(void) { return thread_current.state.read; }
+GLS_EXPORT Display* glXGetCurrentDisplay(void) { return thread_current.state.display; }
 
 GLS_EXPORT Bool glXIsDirect(Display* dpy, GLXContext ctx) { return True; }
 

@@ -30,7 +30,12 @@ struct DrawableInfo {
 };
 
 std::mutex mutex;
-std::map<GLXDrawable, DrawableInfo> drawables;
+// Never destroyed: app threads may still call GLX while the process exits.
+// Built on first use (nothing runs at load time).
+std::map<GLXDrawable, DrawableInfo>& drawables() {
+  static auto* t = new std::map<GLXDrawable, DrawableInfo>;
+  return *t;
+}
 std::atomic<GLuint> next_window_id{1};
 std::atomic<uint32_t> fallback_xid{0x7f000000};
 
@@ -44,7 +49,7 @@ std::string display_name(Display* dpy) {
 
 // Called with `mutex` held.
 DrawableInfo& entry_for_window(Display* dpy, GLXDrawable drawable) {
-  auto [it, inserted] = drawables.try_emplace(drawable);
+  auto [it, inserted] = drawables().try_emplace(drawable);
   if (inserted) {
     it->second.x_window = static_cast<uint32_t>(drawable);
     it->second.display = display_name(dpy);
@@ -57,8 +62,8 @@ DrawableInfo& entry_for_window(Display* dpy, GLXDrawable drawable) {
 void apply_window_events(XWatcher* watcher) {
   if (!watcher) return;
   for (const auto& e : watcher->poll()) {
-    auto it = drawables.find(e.window);
-    if (it == drawables.end() || it->second.pbuffer) continue;
+    auto it = drawables().find(e.window);
+    if (it == drawables().end() || it->second.pbuffer) continue;
     if (e.width < 0) {
       it->second.gone = true;
     } else {
@@ -128,20 +133,6 @@ GLuint prepare_drawable(Display* dpy, GLXDrawable drawable, const FakeConfig* co
   return d.id;
 }
 
-void sync_drawable_size(GLXDrawable drawable) {
-  std::lock_guard lock(mutex);
-  auto it = drawables.find(drawable);
-  if (it == drawables.end()) return;
-  apply_window_events(it->second.watcher);
-  send_size_if_changed(it->second);
-}
-
-GLuint drawable_window_id(GLXDrawable drawable) {
-  std::lock_guard lock(mutex);
-  auto it = drawables.find(drawable);
-  return it == drawables.end() ? 0 : it->second.id;
-}
-
 }  // namespace gls::interposer
 
 using namespace gls::interposer;
@@ -153,8 +144,8 @@ GLS_EXPORT void glXSwapBuffers(Display* dpy, GLXDrawable drawable) {
   GLuint id = 0;
   {
     std::lock_guard lock(mutex);
-    auto it = drawables.find(drawable);
-    if (it != drawables.end() && it->second.id) {
+    auto it = drawables().find(drawable);
+    if (it != drawables().end() && it->second.id) {
       apply_window_events(it->second.watcher);
       send_size_if_changed(it->second);
       id = it->second.id;
@@ -183,11 +174,11 @@ GLS_EXPORT GLXWindow glXCreateWindow(Display* dpy, GLXFBConfig fbconfig, Window 
 
 GLS_EXPORT void glXDestroyWindow(Display* dpy, GLXWindow win) {
   std::lock_guard lock(mutex);
-  auto it = drawables.find(win);
-  if (it == drawables.end()) return;
+  auto it = drawables().find(win);
+  if (it == drawables().end()) return;
   if (it->second.id) gls_head->glsWindowDestroy(it->second.id);
   if (it->second.watcher) it->second.watcher->unwatch(it->second.x_window);
-  drawables.erase(it);
+  drawables().erase(it);
 }
 
 GLS_EXPORT GLXPbuffer glXCreatePbuffer(Display* dpy, GLXFBConfig fbconfig, const int* attribs) {
@@ -209,22 +200,22 @@ GLS_EXPORT GLXPbuffer glXCreatePbuffer(Display* dpy, GLXFBConfig fbconfig, const
   XWatcher* watcher = XWatcher::for_display(d.display);
   GLXPbuffer xid = watcher ? watcher->new_xid() : fallback_xid++;
   std::lock_guard lock(mutex);
-  drawables[xid] = d;
+  drawables()[xid] = d;
   return xid;
 }
 
 GLS_EXPORT void glXDestroyPbuffer(Display* dpy, GLXPbuffer pbuf) {
   std::lock_guard lock(mutex);
-  auto it = drawables.find(pbuf);
-  if (it == drawables.end() || !it->second.pbuffer) return;
+  auto it = drawables().find(pbuf);
+  if (it == drawables().end() || !it->second.pbuffer) return;
   if (it->second.id) gls_head->glsWindowDestroy(it->second.id);
-  drawables.erase(it);
+  drawables().erase(it);
 }
 
 GLS_EXPORT void glXQueryDrawable(Display* dpy, GLXDrawable drawable, int attribute, unsigned int* value) {
   std::unique_lock lock(mutex);
   DrawableInfo* d = nullptr;
-  if (auto it = drawables.find(drawable); it != drawables.end()) d = &it->second;
+  if (auto it = drawables().find(drawable); it != drawables().end()) d = &it->second;
   switch (attribute) {
     case GLX_WIDTH:
     case GLX_HEIGHT: {
@@ -259,8 +250,8 @@ GLS_EXPORT void glXSelectEvent(Display* dpy, GLXDrawable drawable, unsigned long
 
 GLS_EXPORT void glXGetSelectedEvent(Display* dpy, GLXDrawable drawable, unsigned long* mask) {
   std::lock_guard lock(mutex);
-  auto it = drawables.find(drawable);
-  *mask = it == drawables.end() ? 0 : it->second.event_mask;
+  auto it = drawables().find(drawable);
+  *mask = it == drawables().end() ? 0 : it->second.event_mask;
 }
 
 // Swap control: GLX_EXT_swap_control (per drawable), GLX_MESA_swap_control and
@@ -288,8 +279,8 @@ GLS_EXPORT int glXGetSwapIntervalMESA(void) {
   CurrentState& cur = current();
   if (!cur.context || cur.draw == None) return 0;
   std::lock_guard lock(mutex);
-  auto it = drawables.find(cur.draw);
-  return it != drawables.end() && it->second.swap_interval >= 0 ? it->second.swap_interval
+  auto it = drawables().find(cur.draw);
+  return it != drawables().end() && it->second.swap_interval >= 0 ? it->second.swap_interval
                                                                 : kDefaultSwapInterval;
 }
 

@@ -33,9 +33,5 @@ CurrentState& current();
 // use with the drawable's config or else `context_config`; its size is brought up to
 // date (glsWindowSize). 0 for None.
 GLuint prepare_drawable(Display* dpy, GLXDrawable drawable, const FakeConfig* context_config);
-// Sends a changed size of the drawable's window to the chain (glXSwapBuffers).
-void sync_drawable_size(GLXDrawable drawable);
-// The chain's window id, or 0 if the drawable was never made current.
-GLuint drawable_window_id(GLXDrawable drawable);
 
 }  // namespace gls::interposer

@@ -24,7 +24,6 @@ void silence_no_context_reports();
 // Builds the chain from the environment on first use (any thread, once). On failure it
 // prints the error and exits(1): an app whose chain cannot be built must not run.
 void ensure_chain();
-bool chain_built();
 
 // Our entry point for a GL (gl.xml or parallel API) or GLX (glx.xml) name, or nullptr.
 void* find_export(const char* name);

@@ -40,6 +40,8 @@ constexpr GlsDispatch no_context_dispatch = {
 };
 
 }  // namespace
+}  // namespace gls::interposer
+namespace gls::interposer {
 
 const GlsDispatch* no_context_table() { return &no_context_dispatch; }
 void silence_no_context_reports() { silenced.store(true); }
@@ -49,5 +51,5 @@ void silence_no_context_reports() { silenced.store(true); }
 // Constant-initialised: valid before any constructor runs, so a GL call from another
 // library's constructor is safe.
 extern "C" {
-const GlsDispatch* gls_head = gls::interposer::no_context_table();
+const GlsDispatch* gls_head = &gls::interposer::no_context_dispatch;
 }

@@ -1,7 +1,6 @@
 // The chain, built lazily on the first GLX call that needs it. Nothing here runs at load
 // time: LD_PRELOAD reaches every child process (sh, timeout, ...), which must stay
 // untouched (platform-facts §1, pitfalls 3 and 4).
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -17,14 +16,12 @@ std::once_flag chain_once;
 // Owned by the process; destroyed at exit (teardown) so SPUs can flush.
 SpuRegistry* registry = nullptr;
 Chain* chain = nullptr;
-std::atomic<bool> built{false};
 
 void teardown() {
   // The app's own atexit handlers may run after this one and still call GL or GLX:
   // they get the silent stubs, never a destroyed chain.
   silence_no_context_reports();
   __atomic_store_n(&gls_head, no_context_table(), __ATOMIC_RELEASE);
-  built.store(false);
   delete chain;
   chain = nullptr;
   // The registry stays: SPU libraries remain loaded (their code may still run at exit).
@@ -40,13 +37,11 @@ void build() {
   }
   chain = result.value().release();
   __atomic_store_n(&gls_head, chain->head(), __ATOMIC_RELEASE);
-  built.store(true);
   std::atexit(teardown);
 }
 
 }  // namespace
 
 void ensure_chain() { std::call_once(chain_once, build); }
-bool chain_built() { return built.load(); }
 
 }  // namespace gls::interposer

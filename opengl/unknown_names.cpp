@@ -24,7 +24,11 @@ struct UnknownName {
 };
 
 std::mutex mutex;
-std::map<std::string, UnknownName*, std::less<>> stubs;  // never freed: apps keep the pointers
+// Never freed: apps keep the pointers, and may call them while the process exits.
+std::map<std::string, UnknownName*, std::less<>>& stubs() {
+  static auto* t = new std::map<std::string, UnknownName*, std::less<>>;
+  return *t;
+}
 ffi_cif cif;
 bool cif_ready = false;
 
@@ -42,7 +46,7 @@ extern "C" long gls_unknown_name_noop() { return 0; }
 
 void* unknown_name_stub(const char* name) {
   std::lock_guard lock(mutex);
-  if (auto it = stubs.find(name); it != stubs.end()) return it->second->code;
+  if (auto it = stubs().find(name); it != stubs().end()) return it->second->code;
   if (!cif_ready) {
     if (ffi_prep_cif(&cif, FFI_DEFAULT_ABI, 0, &ffi_type_sint64, nullptr) != FFI_OK)
       return reinterpret_cast<void*>(&gls_unknown_name_noop);
@@ -58,7 +62,7 @@ void* unknown_name_stub(const char* name) {
   } else {
     stub->code = code;
   }
-  stubs.emplace(stub->name, stub);
+  stubs().emplace(stub->name, stub);
   return stub->code;
 }
 

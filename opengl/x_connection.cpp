@@ -8,7 +8,7 @@ namespace gls::interposer {
 
 XWatcher* XWatcher::for_display(const std::string& name) {
   static std::mutex mutex;
-  static std::map<std::string, XWatcher*> watchers;  // kept for the life of the process
+  static auto& watchers = *new std::map<std::string, XWatcher*>;  // never destroyed
   std::lock_guard lock(mutex);
   if (auto it = watchers.find(name); it != watchers.end()) return it->second;
   xcb_connection_t* c = xcb_connect(name.empty() ? nullptr : name.c_str(), nullptr);

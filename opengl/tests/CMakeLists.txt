@@ -2,10 +2,11 @@
 # real apps (glxgears links libGL; glmark2 dlopens it) against the counting test SPU.
 glstream_add_spu(opengl_test_counter SOURCES counter_spu.cpp LIBS glstream_glapi)
 
+# Native test apps link the system libGL, like any app (the interposer replaces it).
+find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 add_executable(opengl_proc_address_probe proc_address_probe.cpp)
 add_executable(opengl_glx_probe glx_probe.cpp)
 target_link_libraries(opengl_glx_probe PRIVATE OpenGL::GL X11::X11 Threads::Threads)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 
 set(lib $<TARGET_FILE:glstream_opengl>)
 set(spu_dir ${PROJECT_BINARY_DIR}/${GLS_SPU_SUBDIR})
@@ -23,6 +24,7 @@ add_test(NAME opengl_proc_address COMMAND ${check_app} --config /nonexistent/gls
 
 add_test(NAME opengl_glx_probe COMMAND ${check_app}
   --stderr-once "glXCreateGLXPixmap is not supported"
+  --stderr-once "glXMakeCurrent: context 2 is current on another thread"
   --stderr-lacks "called with no current context"
   --count glsContextCreate==3 --count glsContextDestroy==3 --count glsSwapBuffers==3 --count glClear>=4
   --event "glsContextCreate ctx=1 share=0 0x7001=8"

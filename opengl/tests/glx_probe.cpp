@@ -123,6 +123,7 @@ int main() {
   GLXContext third = glXCreateNewContext(dpy, configs[0], GLX_RGBA_TYPE, nullptr, True);
   std::thread other([&] {
     check(glXGetCurrentContext() == nullptr, "a new thread has no current context");
+    check(!glXMakeContextCurrent(dpy, pbuffer, pbuffer, core), "a context current elsewhere is refused");
     check(glXMakeContextCurrent(dpy, pbuffer, pbuffer, third), "make current on another thread");
     check(glXGetCurrentContext() == third, "the other thread's current context");
     glClear(GL_COLOR_BUFFER_BIT);

@@ -33,6 +33,7 @@ struct Egl {
 struct Window {
   int width = 1, height = 1;
   bool doublebuffer = true;
+  bool alpha = false;  // no alpha bits: RGB8, so GL reads alpha 1 and DST_ALPHA is 1, as natively
 };
 
 struct Context {
@@ -136,6 +137,7 @@ class EglBackend final : public Backend {
     w.width = r.width > 0 ? r.width : 1;
     w.height = r.height > 0 ? r.height : 1;
     w.doublebuffer = r.pbuffer ? false : r.visual.doublebuffer;
+    w.alpha = r.visual.alpha > 0;
     return true;
   }
 
@@ -246,7 +248,7 @@ class EglBackend final : public Backend {
       GLint saved_rb = 0, saved_draw = 0;
       gl.glGetIntegerv(GL_RENDERBUFFER_BINDING, &saved_rb);
       gl.glBindRenderbuffer(GL_RENDERBUFFER, t.color);
-      gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w.width, w.height);
+      gl.glRenderbufferStorage(GL_RENDERBUFFER, w.alpha ? GL_RGBA8 : GL_RGB8, w.width, w.height);
       gl.glBindRenderbuffer(GL_RENDERBUFFER, t.depth_stencil);
       gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w.width, w.height);
       gl.glBindRenderbuffer(GL_RENDERBUFFER, saved_rb);

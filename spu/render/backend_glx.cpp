@@ -30,7 +30,9 @@ struct Window {
 };
 
 struct Context {
-  glx::GLXContext handle = nullptr;
+  glx::GLXContext handle = nullptr;  // made at the first MakeCurrent
+  ContextRequest request;
+  GLuint share = 0;
 };
 
 struct Current {
@@ -62,8 +64,12 @@ class GlxBackend final : public Backend {
   ~GlxBackend() override {
     if (!display_) return;
     for (auto& [id, w] : windows_) destroy_drawable(w);
-    for (auto& [id, c] : contexts_) x_.DestroyContext(display_, c.handle);
-    XCloseDisplay(display_);
+    if (t_current.context) release_locked();
+    for (auto& [id, c] : contexts_)
+      if (c.handle) x_.DestroyContext(display_, c.handle);
+    XSync(display_, False);
+    // The connection stays open: Mesa's GLX keeps per-display state that its own exit
+    // handlers still use.
   }
 
   bool open(std::string& error) {
@@ -113,21 +119,39 @@ class GlxBackend final : public Backend {
     return reinterpret_cast<void*>(gpa_(reinterpret_cast<const unsigned char*>(name)));
   }
 
+  // The real context is made at its first MakeCurrent, with the FBConfig of the drawable
+  // it is bound to: Mesa binds a context to a drawable of another config without an
+  // error, but then draws nothing (seen with glxgears' visual). Until then it has no
+  // state to lose.
   bool create_context(GLuint id, GLuint share, const ContextRequest& r, std::string& error) override {
     std::lock_guard lock(mutex_);
+    if (share && !contexts_.count(share)) {
+      error = "glsContextCreate(" + std::to_string(id) + "): unknown share context " + std::to_string(share);
+      return false;
+    }
+    Context& c = contexts_[id];
+    c.request = r;
+    c.share = share;
+    return true;
+  }
+
+  bool realize_locked(GLuint id, glx::GLXFBConfig config, std::string& error) {
+    Context& c = contexts_.at(id);
+    if (c.handle) return true;
     glx::GLXContext share_ctx = nullptr;
-    if (share) {
-      auto it = contexts_.find(share);
-      if (it == contexts_.end()) {
-        error = "glsContextCreate(" + std::to_string(id) + "): unknown share context " + std::to_string(share);
+    if (c.share) {
+      if (!contexts_.count(c.share)) {
+        error = "context " + std::to_string(id) + ": its share context " + std::to_string(c.share) + " is gone";
         return false;
       }
-      share_ctx = it->second.handle;
+      if (!realize_locked(c.share, config, error)) return false;
+      share_ctx = contexts_.at(c.share).handle;
     }
-    glx::GLXFBConfig config = choose_config(r.visual, glx::WINDOW_BIT | glx::PBUFFER_BIT, true);
+    const ContextRequest& r = c.request;
+    if (!config) config = choose_config(r.visual, glx::WINDOW_BIT | glx::PBUFFER_BIT, true);
     if (!config) config = choose_config(r.visual, glx::WINDOW_BIT, true);
     if (!config) {
-      error = "glsContextCreate(" + std::to_string(id) + "): no GLXFBConfig matches the requested visual";
+      error = "context " + std::to_string(id) + ": no GLXFBConfig matches the requested visual";
       return false;
     }
     std::vector<int> attribs;
@@ -150,7 +174,7 @@ class GlxBackend final : public Backend {
               ") on " + display_name_;
       return false;
     }
-    contexts_[id].handle = ctx;
+    c.handle = ctx;
     return true;
   }
 
@@ -159,7 +183,7 @@ class GlxBackend final : public Backend {
     auto it = contexts_.find(id);
     if (it == contexts_.end()) return;
     if (t_current.context == id) release_locked();
-    x_.DestroyContext(display_, it->second.handle);
+    if (it->second.handle) x_.DestroyContext(display_, it->second.handle);
     contexts_.erase(it);
   }
 
@@ -244,6 +268,8 @@ class GlxBackend final : public Backend {
       error = "glsMakeCurrent: unknown window " + std::to_string(windows_.count(draw) ? read : draw);
       return false;
     }
+    const GLuint config_window = draw ? draw : read;
+    if (!realize_locked(context, config_window ? windows_.at(config_window).config : nullptr, error)) return false;
     t_current = {context, draw, read ? read : draw};
     if (!rebind_locked()) {
       error = "glXMakeContextCurrent failed for context " + std::to_string(context) + ", window " +
@@ -387,7 +413,12 @@ class GlxBackend final : public Backend {
   }
 
   bool create_pbuffer_locked(GLuint id, const WindowRequest& r, Window& w, std::string& error) {
-    w.config = choose_config(r.visual, glx::PBUFFER_BIT, false);
+    // The same choice as for contexts (window+pbuffer capable, double-buffered when
+    // asked): Mesa makes a context current on a pbuffer of a different config without
+    // complaint, but then draws nowhere.
+    w.config = choose_config(r.visual, glx::WINDOW_BIT | glx::PBUFFER_BIT, true);
+    if (!w.config) w.config = choose_config(r.visual, glx::PBUFFER_BIT, true);
+    if (!w.config) w.config = choose_config(r.visual, glx::PBUFFER_BIT, false);
     if (!w.config) {
       error = "glsWindowCreate(" + std::to_string(id) + "): no GLXFBConfig for a pbuffer with the requested visual";
       return false;

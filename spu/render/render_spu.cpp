@@ -5,6 +5,8 @@
 // single-buffered windows), where they are optionally saved, counted and presented.
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 #include <map>
 #include <mutex>
 
@@ -27,6 +29,7 @@ struct State {
   int64_t exit_after_frames = 0;
   std::mutex mutex;                      // everything below
   std::map<GLuint, bool> doublebuffered;  // per window
+  std::map<GLuint, bool> has_alpha;       // per window: false saves alpha as 255, as natively
   uint64_t frames = 0;
   Clock::time_point first_frame, last_frame;
   bool finished = false;
@@ -98,8 +101,11 @@ void end_frame(GLuint window, bool present) {
     if (!g.backend->read_frame(window, image, error)) {
       if (!g.warned_read) log(GLS_LOG_WARNING, "cannot save frame " + std::to_string(frame) + ": " + error);
       g.warned_read = true;
-    } else if (!g.saver.save(frame, std::move(image), error)) {
-      log(GLS_LOG_ERROR, error);
+    } else {
+      // OSMesa's buffer always stores alpha; a window without alpha bits reads as opaque.
+      if (!g.has_alpha[window])
+        for (size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+      if (!g.saver.save(frame, std::move(image), error)) log(GLS_LOG_ERROR, error);
     }
   }
   lock.unlock();
@@ -137,12 +143,14 @@ void GLAPIENTRY window_create(GLuint id, GLuint64 native, const GLchar* display,
   if (!g.backend->create_window(id, r, error)) return log(GLS_LOG_ERROR, error);
   std::lock_guard lock(g.mutex);
   g.doublebuffered[id] = r.visual.doublebuffer && !r.pbuffer;
+  g.has_alpha[id] = r.visual.alpha > 0;
 }
 void GLAPIENTRY window_destroy(GLuint id) {
   if (t_current.draw == id) t_current = {};
   g.backend->destroy_window(id);
   std::lock_guard lock(g.mutex);
   g.doublebuffered.erase(id);
+  g.has_alpha.erase(id);
 }
 void GLAPIENTRY window_size(GLuint id, GLint w, GLint h) { g.backend->resize_window(id, w, h); }
 void GLAPIENTRY window_position(GLuint id, GLint x, GLint y) { g.backend->move_window(id, x, y); }
@@ -180,6 +188,37 @@ void GLAPIENTRY semaphore_destroy(GLuint) {}
 void GLAPIENTRY semaphore_p(GLuint) {}
 void GLAPIENTRY semaphore_v(GLuint) {}
 
+// Slots the backend has no entry point for (OSMesaGetProcAddress returns NULL for names
+// it lacks, e.g. glGetnCompressedTexImage): report the first call of each by name through
+// the host's generic interception; without it, a silent stub that returns 0.
+uintptr_t GLAPIENTRY missing_function() { return 0; }
+void report_missing(void*, const GlsCall* call) {
+  static std::mutex mutex;
+  static std::vector<bool> reported(GLS_FUNCTION_COUNT);
+  std::lock_guard lock(mutex);
+  if (reported[call->function]) return;
+  reported[call->function] = true;
+  log(GLS_LOG_WARNING, std::string(gls_function_table[call->function].name) + " is not available with the " +
+                           g.backend->name() + " backend: call ignored");
+  if (call->result) memset(call->result, 0, sizeof(uint64_t));
+}
+void fill_missing(GlsDispatch* self) {
+  void** slots = reinterpret_cast<void**>(self);
+  std::vector<const char*> names;
+  for (size_t i = 0; i < GLS_FUNCTION_COUNT; ++i)
+    if (!slots[i]) names.push_back(gls_function_table[i].name);
+  if (names.empty()) return;
+  log(GLS_LOG_DEBUG, std::to_string(names.size()) + " GL functions are not available with the " +
+                         g.backend->name() + " backend");
+  for (size_t i = 0; i < GLS_FUNCTION_COUNT; ++i)
+    if (!slots[i]) slots[i] = reinterpret_cast<void*>(missing_function);
+  if (!g.host->intercept) return;
+  names.push_back(nullptr);
+  static GlsDispatch unused_forward;
+  if (g.host->intercept(self, names.data(), report_missing, nullptr, &unused_forward) < 0)
+    log(GLS_LOG_WARNING, "could not install reporting for the missing GL functions");
+}
+
 std::unique_ptr<Backend> open_backend(const std::string& choice, const BackendOptions& options, std::string& error) {
   if (choice == "glx") return make_glx_backend(options, log, error);
   if (choice == "egl") return make_egl_backend(options, log, error);
@@ -206,6 +245,7 @@ int create(const GlsSpuCreateArgs* args, char* error_out, size_t error_size) {
   g.finished = false;
   g.warned_read = false;
   g.doublebuffered.clear();
+  g.has_alpha.clear();
   g.host = args->host;
   const GlsHost* h = args->host;
   const GlsOptions* o = args->options;
@@ -237,10 +277,6 @@ int create(const GlsSpuCreateArgs* args, char* error_out, size_t error_size) {
     const GlsFunctionInfo& f = gls_function_table[i];
     if (f.origin == GLS_ORIGIN_CORE || f.origin == GLS_ORIGIN_EXTENSION) slots[i] = g.backend->get_proc(f.name);
   }
-  g.backend->install_intercepts(self);
-  g.real = *self;
-  self->glFlush = flush;
-  self->glFinish = finish;
   self->glsContextCreate = context_create;
   self->glsContextDestroy = context_destroy;
   self->glsWindowCreate = window_create;
@@ -258,6 +294,11 @@ int create(const GlsSpuCreateArgs* args, char* error_out, size_t error_size) {
   self->glSemaphoreDestroyCR = semaphore_destroy;
   self->glSemaphorePCR = semaphore_p;
   self->glSemaphoreVCR = semaphore_v;
+  fill_missing(self);
+  g.backend->install_intercepts(self);
+  g.real = *self;
+  self->glFlush = flush;
+  self->glFinish = finish;
   for (size_t i = 0; i < GLS_FUNCTION_COUNT; ++i)
     if (!slots[i]) return fail(std::string("render: slot ") + gls_function_table[i].name + " left empty");
   return 0;

@@ -40,7 +40,7 @@ if(GLXGEARS)
     COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
             --glstream $<TARGET_FILE:glstream> --config ${configs}/local.toml
             --set render.exit_after_frames=30 --pngstat $<TARGET_FILE:pngstat>
-            --min-frames 30 --nonblack all
+            --min-frames 30 --nonblack all --timeout 60
             -- ${GLXGEARS})
   set_tests_properties(integration.glxgears_save_frames PROPERTIES
     LABELS "integration" TIMEOUT 180)
@@ -49,7 +49,7 @@ if(GLMARK2)
   add_test(NAME integration.glmark2_save_frames
     COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
             --glstream $<TARGET_FILE:glstream> --config ${configs}/local.toml
-            --pngstat $<TARGET_FILE:pngstat> --min-frames 1 --nonblack any
+            --pngstat $<TARGET_FILE:pngstat> --min-frames 1 --nonblack any --timeout 60
             --expect-stdout "Score: [0-9]+"
             -- ${GLMARK2} -s 300x300 -b build:duration=0.5)
   set_tests_properties(integration.glmark2_save_frames PROPERTIES

@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <thread>
 
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+
 #include "test_host.h"
 
 using namespace render_test;
@@ -22,7 +25,7 @@ const GLint k_context_attribs[] = {GLS_DOUBLEBUFFER, 1, GLS_DEPTH_SIZE, 24, 0};
 class RenderBackend : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    if (GetParam() == "glx") {
+    if (GetParam() == "glx" || GetParam() == "own_window" || GetParam() == "other_visual") {
       std::string error;
       display_ = start_xvfb(xvfb_pid_, error);
       ASSERT_FALSE(display_.empty()) << error;
@@ -33,7 +36,7 @@ class RenderBackend : public ::testing::TestWithParam<std::string> {
     dir_ = std::filesystem::temp_directory_path() /
            ("glstream-render-test-" + std::to_string(getpid()));
     options_ = default_options();
-    options_.strings["backend"] = GetParam();
+    options_.strings["backend"] = GetParam() == "own_window" || GetParam() == "other_visual" ? "glx" : GetParam();
   }
   void TearDown() override {
     if (spu_.descriptor && created_) spu_.descriptor->destroy();
@@ -137,8 +140,9 @@ TEST_P(RenderBackend, SaveWhichLastWritesAtDestroy) {
 }
 
 // What an app sees of the default framebuffer; on glx this is native GLX behaviour.
-TEST_P(RenderBackend, DefaultFramebufferLooksNative) {
-  if (GetParam() == "osmesa") GTEST_SKIP() << "osmesa is single-buffered natively (no mapping)";
+// osmesa has no mapping (Mesa maps GL_BACK to its single buffer), so egl and glx only.
+class RenderMapping : public RenderBackend {};
+TEST_P(RenderMapping, DefaultFramebufferLooksNative) {
   create();
   gl().glsContextCreate(1, 0, k_context_attribs);
   gl().glsWindowCreate(1, 0, nullptr, k_window_attribs);
@@ -299,6 +303,9 @@ TEST_P(RenderBackend, PbufferDrawsAndSaves) {
   gl().glsMakeCurrent(1, 1, 1);
   gl().glClearColor(0, 1, 1, 1);
   gl().glClear(GL_COLOR_BUFFER_BIT);
+  uint8_t p[4];
+  pixel(19, 0, p);
+  EXPECT_RGBA(p, 0, 255, 255);
   gl().glsSwapBuffers(1);
   Png png;
   ASSERT_TRUE(read_png(frame_path(0), png));
@@ -311,6 +318,72 @@ TEST_P(RenderBackend, PbufferDrawsAndSaves) {
 INSTANTIATE_TEST_SUITE_P(Backends, RenderBackend, ::testing::Values("egl", "osmesa", "glx"),
                          [](const auto& info) { return info.param; });
 
+INSTANTIATE_TEST_SUITE_P(Backends, RenderMapping, ::testing::Values("egl", "glx"),
+                         [](const auto& info) { return info.param; });
+
+// glx in the app's process: drawing goes straight into the app's own X window; the
+// oracle is the X server's copy of the window (XGetImage), not our readback.
+class RenderAppWindow : public RenderBackend {};
+TEST_P(RenderAppWindow, DrawsIntoTheAppsOwnWindow) {
+  options_.ints["own_window"] = GetParam() == "own_window";
+  options_.strings["save_frames"] = (dir_ / "sub" / "frame-%03d.png").string();
+  create();
+  Display* x = XOpenDisplay(display_.c_str());
+  ASSERT_NE(x, nullptr);
+  // "other_visual": a 24-bit TrueColor visual that is not the root's, as glxgears' GLX
+  // visual is; its FBConfig differs from the one a context would pick by itself.
+  Visual* visual = DefaultVisual(x, DefaultScreen(x));
+  if (GetParam() == "other_visual") {
+    XVisualInfo wanted{};
+    wanted.depth = 24;
+    wanted.c_class = TrueColor;
+    int count = 0;
+    XVisualInfo* infos = XGetVisualInfo(x, VisualDepthMask | VisualClassMask, &wanted, &count);
+    ASSERT_GT(count, 1);
+    visual = infos[count - 1].visual;
+    ASSERT_NE(XVisualIDFromVisual(visual), XVisualIDFromVisual(DefaultVisual(x, DefaultScreen(x))));
+    XFree(infos);
+  }
+  XSetWindowAttributes swa{};
+  swa.background_pixel = 0;
+  swa.border_pixel = 0;
+  swa.colormap = XCreateColormap(x, DefaultRootWindow(x), visual, AllocNone);
+  const ::Window app = XCreateWindow(x, DefaultRootWindow(x), 0, 0, 64, 64, 0, 24, InputOutput, visual,
+                                     CWBackPixel | CWBorderPixel | CWColormap, &swa);
+  XMapWindow(x, app);
+  XSync(x, False);
+  // The context asks for other visual bits than the window has (alpha, as an app's
+  // GLXFBConfig may): it must still draw into the window.
+  const GLint alpha_context[] = {GLS_ALPHA_SIZE, 8, GLS_DOUBLEBUFFER, 1, GLS_DEPTH_SIZE, 24, 0};
+  gl().glsContextCreate(1, 0, GetParam() == "other_visual" ? alpha_context : k_context_attribs);
+  gl().glsWindowCreate(1, app, display_.c_str(), k_window_attribs);
+  gl().glsMakeCurrent(1, 1, 1);
+  gl().glClearColor(0, 1, 0, 1);
+  gl().glClear(GL_COLOR_BUFFER_BIT);
+  gl().glsSwapBuffers(1);
+  gl().glFinish();
+  XImage* image = XGetImage(x, app, 32, 32, 1, 1, AllPlanes, ZPixmap);
+  ASSERT_NE(image, nullptr);
+  const unsigned long value = XGetPixel(image, 0, 0);
+  XDestroyImage(image);
+  if (GetParam() == "own_window")
+    EXPECT_EQ(value, 0ul) << "own_window=true must leave the app's window alone";
+  else
+    EXPECT_EQ(value, 0x00ff00ul) << std::hex << value;
+  Png png;  // what save_frames read back is what the window shows
+  ASSERT_TRUE(read_png(frame_path(0), png));
+  EXPECT_EQ(png.width, 64);
+  EXPECT_RGBA(&png.rgba[(32 * 64 + 32) * 4], 0, 255, 0);
+  EXPECT_EQ(png.rgba[(32 * 64 + 32) * 4 + 3], 255);
+  gl().glsMakeCurrent(0, 0, 0);
+  gl().glsWindowDestroy(1);
+  XDestroyWindow(x, app);
+  XCloseDisplay(x);
+}
+// The parameter selects own_window or the window's visual; all run on glx.
+INSTANTIATE_TEST_SUITE_P(Glx, RenderAppWindow, ::testing::Values("glx", "other_visual", "own_window"),
+                         [](const auto& info) { return info.param; });
+
 TEST(RenderAuto, PicksEglWithoutDisplay) {
   unsetenv("DISPLAY");
   LoadedSpu spu;
@@ -319,6 +392,36 @@ TEST(RenderAuto, PicksEglWithoutDisplay) {
   for (const auto& line : log_lines()) logged |= line.find("using the egl backend") != std::string::npos;
   EXPECT_TRUE(logged);
   spu.descriptor->destroy();
+}
+
+// exit_after_frames ends the process with exit(0) at the Nth swap, after writing what
+// save_which=last kept.
+TEST(RenderExit, ExitAfterFramesFlushesAndExitsCleanly) {
+  const auto dir = std::filesystem::temp_directory_path() / ("glstream-render-exit-" + std::to_string(getpid()));
+  GlsOptions options = default_options();
+  options.strings["backend"] = "osmesa";
+  options.strings["save_frames"] = (dir / "f-%d.png").string();
+  options.strings["save_which"] = "last";
+  options.ints["exit_after_frames"] = 2;
+  EXPECT_EXIT(
+      {
+        LoadedSpu spu;
+        if (!create_spu(options, spu)) _exit(3);
+        spu.table.glsContextCreate(1, 0, k_context_attribs);
+        spu.table.glsWindowCreate(1, 0, nullptr, k_window_attribs);
+        spu.table.glsMakeCurrent(1, 1, 1);
+        for (int frame = 0; frame < 5; ++frame) {
+          spu.table.glClearColor(0, 0, frame / 4.0f, 1);
+          spu.table.glClear(GL_COLOR_BUFFER_BIT);
+          spu.table.glsSwapBuffers(1);
+        }
+        _exit(4);  // not reached when exit_after_frames works
+      },
+      ::testing::ExitedWithCode(0), "exit_after_frames=2 reached");
+  EXPECT_TRUE(std::filesystem::exists(dir / "f-1.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "f-2.png"));
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
 }
 
 TEST(RenderOptions, BadSavePatternIsRefusedNamingTheOption) {
