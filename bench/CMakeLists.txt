@@ -7,7 +7,7 @@ set_target_properties(glstream_spu_bench_noop PROPERTIES LIBRARY_OUTPUT_DIRECTOR
 
 if(TARGET glstream_opengl)
   add_executable(glstream_bench_dispatch dispatch_bench.cpp)
-  target_link_libraries(glstream_bench_dispatch PRIVATE benchmark::benchmark ${CMAKE_DL_LIBS})
+  target_link_libraries(glstream_bench_dispatch PRIVATE benchmark::benchmark X11::X11 ${CMAKE_DL_LIBS})
   add_dependencies(glstream_bench_dispatch glstream_spu_bench_noop glstream_spu_passthrough glstream_opengl)
   target_compile_definitions(glstream_bench_dispatch PRIVATE
     GLS_BENCH_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/configs/dispatch.toml"

@@ -2,7 +2,10 @@
 // -> a no-op SPU, against a direct call of the same no-op through a function pointer,
 // in the same run. The difference is what glstream adds to a call it passes through.
 //
-//   build/bin/glstream_bench_dispatch [--benchmark_repetitions=5]
+// The chain is built when the first context is created, so it needs an X display
+// (tests/harness/with-xvfb provides one):
+//   tests/harness/with-xvfb build/bin/glstream_bench_dispatch [--benchmark_repetitions=5]
+#include <X11/Xlib.h>
 #include <benchmark/benchmark.h>
 #include <dlfcn.h>
 
@@ -14,6 +17,9 @@ namespace {
 
 using Vertex3f = void (*)(float, float, float);
 using GetProcAddress = void* (*)(const unsigned char*);
+using ChooseFBConfig = void** (*)(Display*, int, const int*, int*);
+using CreateNewContext = void* (*)(Display*, void*, int, void*, int);
+constexpr int kGlxRgbaType = 0x8014;
 
 Vertex3f direct;      // the no-op SPU's function itself
 Vertex3f interposed;  // the interposer's exported glVertex3f
@@ -33,6 +39,16 @@ void setup() {
   interposed = reinterpret_cast<Vertex3f>(gpa(reinterpret_cast<const unsigned char*>("glVertex3f")));
   if (interposed != reinterpret_cast<Vertex3f>(dlsym(interposer, "glVertex3f")))
     fail("glXGetProcAddressARB(glVertex3f) is not the exported entry point");
+  // Creating a context builds the chain.
+  Display* dpy = XOpenDisplay(nullptr);
+  if (!dpy) fail("cannot open the X display (run under tests/harness/with-xvfb)");
+  auto choose = reinterpret_cast<ChooseFBConfig>(dlsym(interposer, "glXChooseFBConfig"));
+  auto create = reinterpret_cast<CreateNewContext>(dlsym(interposer, "glXCreateNewContext"));
+  const int attribs[] = {0};
+  int count = 0;
+  void** configs = choose ? choose(dpy, DefaultScreen(dpy), attribs, &count) : nullptr;
+  if (!configs || count == 0 || !create || !create(dpy, configs[0], kGlxRgbaType, nullptr, 1))
+    fail("the interposer could not create a context");
   void* noop = dlopen(GLS_BENCH_NOOP_SPU, RTLD_NOW | RTLD_NOLOAD);
   if (!noop) fail("the chain did not load the bench_noop SPU");
   direct = reinterpret_cast<Vertex3f>(dlsym(noop, "bench_noop_glVertex3f"));

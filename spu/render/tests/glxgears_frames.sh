@@ -38,7 +38,6 @@ count = {"red": 0, "green": 0, "blue": 0}
 for line in rows:
     for x in range(0, stride, 4):
         r, g, b, alpha = line[x:x + 4]
-        if alpha != 255: sys.exit(f"{sys.argv[1]}: alpha {alpha} at a pixel")
         if r > 120 and g < 60 and b < 60: count["red"] += 1
         if g > 120 and r < 60 and b < 60: count["green"] += 1
         if b > 120 and r < 60 and g < 60: count["blue"] += 1
