@@ -28,9 +28,32 @@ foreach(app ${GLS_TEST_APPS})
             --native-args "--polygon-mode line"
             --pngdiff $<TARGET_FILE:pngdiff>
             -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
-  set_tests_properties(integration.local.${app} integration.wireframe.${app}
+  # Chain [print, render]: printing every call (libffi interception) changes nothing.
+  add_test(NAME integration.print.${app}
+    COMMAND ${harness}/with-xvfb ${harness}/compare-native
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/print.toml
+            --set "print.file=\"/dev/null\""
+            --pngdiff $<TARGET_FILE:pngdiff>
+            -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
+  set_tests_properties(integration.local.${app} integration.wireframe.${app} integration.print.${app}
     PROPERTIES LABELS "integration" TIMEOUT 180)
 endforeach()
+
+# What print prints: decoded enums, return values, glstream's window/context calls.
+add_test(NAME integration.print_decodes_calls
+  COMMAND ${harness}/with-xvfb ${harness}/check-print
+          --glstream $<TARGET_FILE:glstream> --config ${configs}/print.toml --frames 3
+          --expect "glsContextCreate\\(context=1, shareContext=0, attribList=0x[0-9a-f]+\\)"
+          --expect "glsMakeCurrent\\(drawWindow=1, readWindow=1, context=1\\)"
+          --expect "glGenLists\\(range=1\\) = [1-9][0-9]*"
+          --expect "glNewList\\(list=[0-9]+, mode=GL_COMPILE\\)"
+          --expect "glNewList\\(list=[0-9]+, mode=GL_COMPILE_AND_EXECUTE\\)"
+          --expect "glCallLists\\(n=[0-9]+, type=GL_UNSIGNED_BYTE, lists=0x[0-9a-f]+\\)"
+          --expect "glClear\\(mask=GL_COLOR_BUFFER_BIT\\)"
+          --expect "glReadPixels\\(x=0, y=0, width=64, height=48, format=GL_RGBA, type=GL_UNSIGNED_BYTE, pixels=0x[0-9a-f]+\\)"
+          --expect "glGetError\\(\\) = GL_NO_ERROR"
+          -- $<TARGET_FILE:display_lists> --size 64x48)
+set_tests_properties(integration.print_decodes_calls PROPERTIES LABELS "integration" TIMEOUT 120)
 
 # Real applications through the local chain, saving frames in the render SPU.
 find_program(GLXGEARS glxgears)
