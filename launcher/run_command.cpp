@@ -3,6 +3,8 @@
 // Checks the config and every SPU option first (so mistakes show with file:line before
 // the app starts), then runs the program with the interposer preloaded and the chain
 // described in the environment; the app's process builds the chain itself.
+#include <link.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -51,6 +53,25 @@ Result<const config::NodeSpec*> choose_node(const config::Config& cfg, const std
   return &cfg.nodes.front();  // every node is an app node here; the first one runs
 }
 
+// In a sanitizer build the interposer needs ASan's runtime loaded before anything else
+// in programs that were not built with it: preload the runtime this launcher itself uses.
+std::string sanitizer_runtime_preload() {
+#if defined(__SANITIZE_ADDRESS__)
+  std::string found;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        std::string_view name = info->dlpi_name ? info->dlpi_name : "";
+        if (name.find("/libasan.so") == std::string_view::npos) return 0;
+        *static_cast<std::string*>(out) = std::string(name) + ":";
+        return 1;
+      },
+      &found);
+  return found;
+#else
+  return {};
+#endif
+}
+
 int run(const RunArgs& args) {
   if (args.program.empty()) {
     print_error("glstream run: no program given (glstream run CONFIG -- PROGRAM ARGS...)");
@@ -78,7 +99,8 @@ int run(const RunArgs& args) {
 
   std::map<std::string, std::string> env;
   const char* preload = std::getenv("LD_PRELOAD");
-  env["LD_PRELOAD"] = where.interposer.string() + (preload && *preload ? std::string(":") + preload : "");
+  env["LD_PRELOAD"] = sanitizer_runtime_preload() + where.interposer.string() +
+                      (preload && *preload ? std::string(":") + preload : "");
   // No GLSTREAM_CONFIG: the interposer's chain is then the embedded default too.
   if (args.config != kEmbeddedDefaultConfig)
     env["GLSTREAM_CONFIG"] = std::filesystem::absolute(args.config).lexically_normal().string();

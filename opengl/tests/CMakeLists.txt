@@ -1,6 +1,9 @@
 # Interposer tests: machine code, inertness, GetProcAddress/dlsym, the fake GLX, and
 # real apps (glxgears links libGL; glmark2 dlopens it) against the counting test SPU.
-glstream_add_spu(opengl_test_counter SOURCES counter_spu.cpp LIBS glstream_glapi)
+# Test SPUs stay out of lib/glstream/spu, so `glstream spu list` never shows them; the
+# loader still finds the real SPUs after GLSTREAM_SPU_PATH.
+glstream_add_spu(opengl_test_counter NO_INSTALL SOURCES counter_spu.cpp LIBS glstream_glapi)
+set_target_properties(glstream_spu_opengl_test_counter PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/spu)
 
 # Native test apps link the system libGL, like any app (the interposer replaces it).
 find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
@@ -9,7 +12,7 @@ add_executable(opengl_glx_probe glx_probe.cpp)
 target_link_libraries(opengl_glx_probe PRIVATE OpenGL::GL X11::X11 Threads::Threads)
 
 set(lib $<TARGET_FILE:glstream_opengl>)
-set(spu_dir ${PROJECT_BINARY_DIR}/${GLS_SPU_SUBDIR})
+set(spu_dir ${PROJECT_BINARY_DIR}/tests/spu)
 set(check_app ${CMAKE_CURRENT_SOURCE_DIR}/check_app.py --interposer ${lib} --spu-dir ${spu_dir})
 
 add_test(NAME opengl_binary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_binary.sh ${lib})
