@@ -6,6 +6,23 @@
 
 namespace gls::config {
 
+Result<Value> parse_value_text(const std::string& text, const Location& where, const std::string& what) {
+  if (text.find('\n') == std::string::npos) {
+    try {
+      toml::table t = toml::parse(std::string_view("x = " + text), std::string_view(where.file));
+      if (t.size() == 1 && t.contains("x")) {
+        auto v = detail::to_value(*t.get("x"), where, what);
+        if (!v) return Error{fmt::format("{}: the value is a {}; use a boolean, integer, float, string or array", what,
+                                         detail::toml_type_name(*t.get("x")))};
+        return v;
+      }
+    } catch (const toml::parse_error&) {
+    }
+  }
+  return Error{fmt::format("{}: '{}' is not a single value in config (TOML) syntax", what, text)};
+}
+
+
 namespace {
 
 std::vector<std::string> split(const std::string& s, char sep) {
@@ -23,19 +40,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
 // TOML value is taken as a bare string, so `--set print.file=out.txt` just works.
 Result<Value> parse_value(const std::string& text, const std::string& assignment) {
   const Location where{"--set", 0};
-  if (text.find('\n') == std::string::npos) {
-    try {
-      toml::table t = toml::parse(std::string_view("x = " + text), std::string_view("--set"));
-      if (t.size() == 1 && t.contains("x")) {
-        auto v = detail::to_value(*t.get("x"), where, fmt::format("--set {}", assignment));
-        if (!v) return Error{fmt::format("--set {}: the value is a {}; use a boolean, integer, float, string or array",
-                                         assignment, detail::toml_type_name(*t.get("x")))};
-        return v;
-      }
-    } catch (const toml::parse_error&) {
-      // not TOML: a bare string
-    }
-  }
+  auto strict = parse_value_text(text, where, fmt::format("--set {}", assignment));
+  if (strict || strict.error().message.find("is not a single value") == std::string::npos) return strict;
   Value v;
   v.data = text;
   v.where = where;

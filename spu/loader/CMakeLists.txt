@@ -10,5 +10,5 @@ add_library(glstream_spu_loader STATIC
 target_include_directories(glstream_spu_loader PUBLIC include)
 target_link_libraries(glstream_spu_loader
   PUBLIC glstream_spu_api glstream_config glstream_common glstream_glapi
-  PRIVATE PkgConfig::FFI PkgConfig::TOMLPP fmt::fmt ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE PkgConfig::FFI fmt::fmt ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_definitions(glstream_spu_loader PRIVATE GLSTREAM_DATA_DIR="${CMAKE_INSTALL_PREFIX}/share/glstream")

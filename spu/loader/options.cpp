@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <cmath>
 #include <string_view>
-#include <toml++/toml.h>
 
 #include "glstream/chain.h"
 #include "loader_internal.h"
@@ -41,36 +40,8 @@ std::vector<std::string> split_choices(const char* choices) {
 
 // Defaults are written in config syntax by the SPU author.
 Result<config::Value> parse_default(const GlsOptionDecl& decl) {
-  const char* text = decl.default_value ? decl.default_value : "";
-  toml::table parsed;
-  try {
-    parsed = toml::parse(std::string("v = ") + text);
-  } catch (const toml::parse_error&) {
-    return Error{fmt::format("default '{}' is not valid config syntax", text)};
-  }
-  const toml::node* node = parsed.get("v");
-  config::Value value;
-  value.where = config::Location{"", 0};
-  auto scalar = [](const toml::node& n, config::Value& out) -> bool {
-    if (auto b = n.as_boolean()) out.data = b->get();
-    else if (auto i = n.as_integer()) out.data = i->get();
-    else if (auto f = n.as_floating_point()) out.data = f->get();
-    else if (auto s = n.as_string()) out.data = s->get();
-    else return false;
-    return true;
-  };
-  if (const toml::array* arr = node->as_array()) {
-    config::ValueList list;
-    for (const toml::node& element : *arr) {
-      config::Value v;
-      if (!scalar(element, v)) return Error{fmt::format("default '{}' nests arrays", text)};
-      list.push_back(std::move(v));
-    }
-    value.data = std::move(list);
-  } else if (!scalar(*node, value)) {
-    return Error{fmt::format("default '{}' is not a scalar or array", text)};
-  }
-  return value;
+  return config::parse_value_text(decl.default_value ? decl.default_value : "", config::Location{"", 0},
+                                  fmt::format("default of option '{}'", decl.name));
 }
 
 bool is_number(const config::Value& v) {

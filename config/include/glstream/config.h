@@ -79,6 +79,10 @@ struct Config {
 Result<Config> parse(const std::string& text, const std::string& file_name);
 Result<Config> load(const std::filesystem::path& file);
 
+// One value in config (TOML) syntax: "3", "true", "0.5", "\"text\"", "[1, 2]". Errors
+// start with `what`.
+Result<Value> parse_value_text(const std::string& text, const Location& where, const std::string& what);
+
 // Applies "--set SPU.OPTION=VALUE" (VALUE in TOML syntax; a bare word is a string) to
 // every SPU of that name in every node, or "NODE.SPU.OPTION=VALUE" to one node.
 Result<void> apply_override(Config& config, const std::string& assignment);
