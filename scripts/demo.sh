@@ -12,4 +12,4 @@ exec "$root/build/bin/glstream" run \
   --set render.save_frames="$root/out/demo/frame-%05d.png" \
   --set render.save_which="0,100,200,300,400,500" \
   --set render.exit_after_frames=600 \
-  -- glxgears -info
+  -- glxgears
