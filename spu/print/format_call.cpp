@@ -117,6 +117,19 @@ void append_param(std::string& out, const GlsParamInfo& p, const void* arg, int 
     append_string(out, static_cast<const char*>(ptr));
     return;
   }
+  // glstream's attribute lists: GLS_* name/value pairs ending in 0.
+  if (std::strcmp(p.group, "GlsAttribute") == 0 && p.pointee == GLS_KIND_INT32) {
+    constexpr int kMaxPairs = 64;
+    const GLint* pairs = static_cast<const GLint*>(ptr);
+    out += '[';
+    for (int i = 0; i < kMaxPairs && pairs[2 * i] != 0; ++i) {
+      if (i) out += ", ";
+      append_enum(out, static_cast<uint32_t>(pairs[2 * i]), p.group);
+      out += fmt::format("={}", pairs[2 * i + 1]);
+    }
+    out += ']';
+    return;
+  }
   // Inputs of a constant length are shown as arrays; outputs and unknown sizes as addresses.
   long n = constant_length(p.length);
   if ((p.flags & GLS_PARAM_CONST) && n > 0 && p.pointee != GLS_KIND_POINTER && p.pointee != GLS_KIND_VOID) {

@@ -43,7 +43,8 @@ endforeach()
 add_test(NAME integration.print_decodes_calls
   COMMAND ${harness}/with-xvfb ${harness}/check-print
           --glstream $<TARGET_FILE:glstream> --config ${configs}/print.toml --frames 3
-          --expect "glsContextCreate\\(context=1, shareContext=0, attribList=0x[0-9a-f]+\\)"
+          --expect "glsContextCreate\\(context=1, shareContext=0, attribList=\\[.*GLS_DOUBLEBUFFER=1.*\\]\\)"
+          --expect "glsWindowCreate\\(window=1, nativeWindow=[0-9]+, displayName=\":[0-9]+\", attribList=\\[.*GLS_WINDOW_WIDTH=64, GLS_WINDOW_HEIGHT=48.*\\]\\)"
           --expect "glsMakeCurrent\\(drawWindow=1, readWindow=1, context=1\\)"
           --expect "glGenLists\\(range=1\\) = [1-9][0-9]*"
           --expect "glNewList\\(list=[0-9]+, mode=GL_COMPILE\\)"
