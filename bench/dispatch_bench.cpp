@@ -55,8 +55,8 @@ void setup() {
   if (!direct) fail("bench_noop exports no bench_noop_glVertex3f");
 }
 
-void BM_DirectFunctionPointer(benchmark::State& state) {
-  Vertex3f fn = direct;
+// The same loop for both cases: only the pointer called differs.
+void call_repeatedly(benchmark::State& state, Vertex3f fn) {
   benchmark::DoNotOptimize(fn);
   float x = 0;
   for (auto _ : state) {
@@ -66,16 +66,8 @@ void BM_DirectFunctionPointer(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_InterposerPassthroughNoop(benchmark::State& state) {
-  Vertex3f fn = interposed;
-  benchmark::DoNotOptimize(fn);
-  float x = 0;
-  for (auto _ : state) {
-    fn(x, 1.0f, 2.0f);
-    x += 1.0f;
-  }
-  state.SetItemsProcessed(state.iterations());
-}
+void BM_DirectFunctionPointer(benchmark::State& state) { call_repeatedly(state, direct); }
+void BM_InterposerPassthroughNoop(benchmark::State& state) { call_repeatedly(state, interposed); }
 
 BENCHMARK(BM_DirectFunctionPointer);
 BENCHMARK(BM_InterposerPassthroughNoop);
