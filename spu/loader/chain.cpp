@@ -107,6 +107,7 @@ Chain::~Chain() {
   // can still flush into its child.
   for (auto it = created_.rbegin(); it != created_.rend(); ++it)
     if ((*it)->destroy) (*it)->destroy();
+  for (const auto& table : tables_) release_closures(table.get());
 }
 
 }  // namespace gls

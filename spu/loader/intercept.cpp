@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <map>
 #include <atomic>
 #include <cstring>
 #include <memory>
@@ -94,6 +95,15 @@ struct Closure {
   void* user_data;
 };
 
+// Closures belong to the table whose slot they fill, and are freed with it
+// (release_closures), so building and destroying chains does not leak.
+struct OwnedClosure {
+  ffi_closure* closure;
+  Closure* data;
+};
+std::mutex owned_mutex;
+std::multimap<const GlsDispatch*, OwnedClosure> owned_closures;
+
 void trampoline(ffi_cif*, void* ret, void** args, void* user) {
   auto* c = static_cast<Closure*>(user);
   GlsValueKind kind = gls_function_table[c->id].return_kind;
@@ -107,17 +117,19 @@ void trampoline(ffi_cif*, void* ret, void** args, void* user) {
     std::memcpy(ret, result, natural_size(kind));
 }
 
-void* make_closure(GlsFunctionId id, GlsCallHandler handler, void* user_data) {
+void* make_closure(const GlsDispatch* owner, GlsFunctionId id, GlsCallHandler handler, void* user_data) {
   const Signature& sig = signature(id);
   void* code = nullptr;
   auto* closure = static_cast<ffi_closure*>(ffi_closure_alloc(sizeof(ffi_closure), &code));
   if (!closure) return nullptr;
-  auto* data = new Closure{id, handler, user_data};  // lives as long as the closure: the process
+  auto* data = new Closure{id, handler, user_data};
   if (ffi_prep_closure_loc(closure, const_cast<ffi_cif*>(&sig.cif), trampoline, data, code) != FFI_OK) {
     ffi_closure_free(closure);
     delete data;
     return nullptr;
   }
+  std::lock_guard lock(owned_mutex);
+  owned_closures.emplace(owner, OwnedClosure{closure, data});
   return code;
 }
 
@@ -126,6 +138,7 @@ struct MissingSlot {
   std::string spu;
   std::array<std::atomic<bool>, GLS_FUNCTION_COUNT> reported{};
 };
+std::multimap<const GlsDispatch*, std::unique_ptr<MissingSlot>> owned_missing;  // under owned_mutex
 
 void report_missing(void* user, const GlsCall* call) {
   auto* m = static_cast<MissingSlot*>(user);
@@ -157,7 +170,7 @@ long intercept_slots(GlsDispatch* table, const char* const* functions, GlsCallHa
   }
   long count = 0;
   for (int id : ids) {
-    void* code = make_closure(static_cast<GlsFunctionId>(id), handler, user_data);
+    void* code = make_closure(table, static_cast<GlsFunctionId>(id), handler, user_data);
     if (!code) {
       log_message(GLS_LOG_ERROR, fmt::format("libffi could not allocate a closure for {}", gls_function_table[id].name));
       return -1;
@@ -189,9 +202,26 @@ void fill_missing_slots(GlsDispatch* table, const std::string& spu_name) {
   MissingSlot* missing = nullptr;
   for (int id = 0; id < GLS_FUNCTION_COUNT; ++id) {
     if (slots[id]) continue;
-    if (!missing) missing = new MissingSlot{spu_name};  // process lifetime, like the closures
-    slots[id] = make_closure(static_cast<GlsFunctionId>(id), report_missing, missing);
+    if (!missing) {
+      auto owned = std::make_unique<MissingSlot>();
+      owned->spu = spu_name;
+      missing = owned.get();
+      std::lock_guard lock(owned_mutex);
+      owned_missing.emplace(table, std::move(owned));
+    }
+    slots[id] = make_closure(table, static_cast<GlsFunctionId>(id), report_missing, missing);
   }
+}
+
+void release_closures(const GlsDispatch* table) {
+  std::lock_guard lock(owned_mutex);
+  auto [first, last] = owned_closures.equal_range(table);
+  for (auto it = first; it != last; ++it) {
+    ffi_closure_free(it->second.closure);
+    delete it->second.data;
+  }
+  owned_closures.erase(first, last);
+  owned_missing.erase(table);
 }
 
 }  // namespace gls

@@ -31,6 +31,8 @@ void forward_call(const GlsDispatch* table, const GlsCall* call);
 // Points every NULL slot at a closure that reports, once per function, that `spu_name`
 // left it empty, instead of crashing on a NULL call.
 void fill_missing_slots(GlsDispatch* table, const std::string& spu_name);
+// Frees the closures intercept_slots and fill_missing_slots made for `table`.
+void release_closures(const GlsDispatch* table);
 
 void log_message(GlsLogLevel level, const std::string& message);
 
