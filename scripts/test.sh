@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the test suite with ctest.
-#   scripts/test.sh            every test (about 10 minutes on 2 cores)
+#   scripts/test.sh            every test (under a minute on 2 cores, after the build)
 #   scripts/test.sh --quick    the quick subset (label "quick")
 # Extra arguments after the options go to ctest, e.g. scripts/test.sh -R print.
 set -euo pipefail
