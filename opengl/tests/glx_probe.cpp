@@ -8,16 +8,12 @@
 
 #include <cstdio>
 #include <cstring>
+
+#include "probe_check.h"
 #include <thread>
 
 namespace {
-int failures = 0;
-void check(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "FAIL: %s\n", what);
-    ++failures;
-  }
-}
+using probe::check;
 
 Window make_window(Display* dpy, XVisualInfo* vis, int w, int h) {
   XSetWindowAttributes attrs{};
@@ -146,6 +142,5 @@ int main() {
   XFree(vis);
   XFree(sb);
   XCloseDisplay(dpy);
-  std::printf("%s\n", failures ? "glx_probe: FAILED" : "glx_probe: ok");
-  return failures ? 1 : 0;
+  return probe::finish("glx_probe");
 }

@@ -7,15 +7,10 @@
 #include <cstdio>
 #include <cstring>
 
-namespace {
-int failures = 0;
+#include "probe_check.h"
 
-void check(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "FAIL: %s\n", what);
-    ++failures;
-  }
-}
+namespace {
+using probe::check;
 
 bool in_interposer(void* p) {
   Dl_info info;
@@ -73,6 +68,5 @@ int main() {
   auto get_error = reinterpret_cast<GetError>(gpa(name("glGetError")));
   check(get_error() == 0 && get_error() == 0, "glGetError without a context returns 0");
 
-  std::printf("%s\n", failures ? "proc_address_probe: FAILED" : "proc_address_probe: ok");
-  return failures ? 1 : 0;
+  return probe::finish("proc_address_probe");
 }
