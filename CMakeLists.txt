@@ -14,9 +14,15 @@ option(GLS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(GLS_BUILD_TESTS "Build the test suite" ON)
 option(GLS_BUILD_BENCH "Build the benchmark programs" ON)
 
+set(GLS_SANITIZER_PRELOAD "")
 if(GLS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # A preloaded, instrumented interposer needs ASan's runtime loaded first in programs
+  # built without it (glxgears, sh): tests put this before it in LD_PRELOAD, and the
+  # launcher does the same at run time.
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE GLS_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 # Designated initializers leave optional descriptor fields out on purpose.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)

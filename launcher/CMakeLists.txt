@@ -14,3 +14,6 @@ target_link_libraries(glstream PRIVATE glstream_config glstream_spu_loader CLI11
 target_compile_definitions(glstream PRIVATE GLSTREAM_VERSION="${PROJECT_VERSION}")
 install(TARGETS glstream RUNTIME DESTINATION bin)
 
+
+# Sanitizer builds name ASan's runtime, which `run` preloads first (run_command.cpp).
+target_compile_definitions(glstream PRIVATE GLS_SANITIZER_PRELOAD="${GLS_SANITIZER_PRELOAD}")

@@ -3,8 +3,6 @@
 // Checks the config and every SPU option first (so mistakes show with file:line before
 // the app starts), then runs the program with the interposer preloaded and the chain
 // described in the environment; the app's process builds the chain itself.
-#include <link.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -54,22 +52,10 @@ Result<const config::NodeSpec*> choose_node(const config::Config& cfg, const std
 }
 
 // In a sanitizer build the interposer needs ASan's runtime loaded before anything else
-// in programs that were not built with it: preload the runtime this launcher itself uses.
+// in programs that were not built with it (the build system names the runtime).
 std::string sanitizer_runtime_preload() {
-#if defined(__SANITIZE_ADDRESS__)
-  std::string found;
-  dl_iterate_phdr(
-      [](dl_phdr_info* info, size_t, void* out) {
-        std::string_view name = info->dlpi_name ? info->dlpi_name : "";
-        if (name.find("/libasan.so") == std::string_view::npos) return 0;
-        *static_cast<std::string*>(out) = std::string(name) + ":";
-        return 1;
-      },
-      &found);
-  return found;
-#else
-  return {};
-#endif
+  const std::string runtime = GLS_SANITIZER_PRELOAD;
+  return runtime.empty() ? runtime : runtime + ":";
 }
 
 int run(const RunArgs& args) {

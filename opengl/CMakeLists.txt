@@ -16,6 +16,17 @@ add_library(glstream_opengl SHARED
   glx_queries.cpp
   glx_visuals.cpp
   x_connection.cpp)
+# Every GL call goes through an export: keep them one load and a tail jump in every
+# build type (checked by opengl_binary), so a Debug or sanitizer build of glstream does
+# not slow every call an app makes. There is nothing in them to sanitize.
+set(exports_options -O2)
+if(GLS_SANITIZE)
+  list(APPEND exports_options -fno-sanitize=all)
+  # The sanitizer runtimes call dlsym while they initialise, which lands in our hook
+  # before shadow memory exists: the hook must not be instrumented either.
+  set_source_files_properties(dlsym_hook.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+endif()
+set_source_files_properties(exports.cpp PROPERTIES COMPILE_OPTIONS "${exports_options}")
 target_include_directories(glstream_opengl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glstream_opengl PRIVATE
   glstream_spu_loader glstream_glapi PkgConfig::FFI PkgConfig::XCB X11::X11

@@ -35,6 +35,12 @@ void init() {
   void* f = dlvsym(RTLD_NEXT, "dlsym", "GLIBC_2.34");
   if (!f) f = dlvsym(RTLD_NEXT, "dlsym", "GLIBC_2.2.5");
   real_dlsym_fn = reinterpret_cast<DlsymFn>(f);
+}
+
+// Found on the first GL-handle lookup, not in init(): sanitizer runtimes call dlsym while
+// their own interceptors (realpath among them) are not usable yet.
+pthread_once_t own_dir_once = PTHREAD_ONCE_INIT;
+void find_own_dir() {
   Dl_info info;
   if (dladdr(reinterpret_cast<void*>(&init), &info) && info.dli_fname &&
       realpath(info.dli_fname, own_dir)) {
@@ -68,6 +74,7 @@ bool is_system_gl_library(const char* path) {
 }
 
 bool is_glstream_library(const char* path) {
+  pthread_once(&own_dir_once, find_own_dir);
   if (own_dir_length == 0) return false;
   char resolved[PATH_MAX];
   if (!realpath(path, resolved)) return false;

@@ -86,3 +86,9 @@ if(TARGET glstream_spu_render)
     -- $<TARGET_FILE:opengl_window_readback_app>)
   set_tests_properties(opengl_readback_native opengl_readback_render PROPERTIES LABELS quick TIMEOUT 120)
 endif()
+
+# Sanitizer builds: the scripts put ASan's runtime before the interposer in LD_PRELOAD.
+if(GLS_SANITIZER_PRELOAD)
+  get_property(opengl_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${opengl_tests} PROPERTIES ENVIRONMENT "GLS_SANITIZER_PRELOAD=${GLS_SANITIZER_PRELOAD}")
+endif()

@@ -17,6 +17,12 @@ import sys
 import tempfile
 
 
+def preload_first():
+    """In sanitizer builds, ASan's runtime must come before the instrumented interposer."""
+    runtime = os.environ.get("GLS_SANITIZER_PRELOAD", "")
+    return runtime + ":" if runtime else ""
+
+
 def start_xvfb():
     read_fd, write_fd = os.pipe()
     xvfb = subprocess.Popen(
@@ -60,12 +66,14 @@ def main():
                     f'  output = "{report}"\n  exit_after_swaps = {a.exit_after_swaps}\n')
         xvfb, display = start_xvfb()
         try:
-            env = dict(os.environ, DISPLAY=display, LD_PRELOAD=os.path.abspath(a.interposer),
+            env = dict(os.environ, DISPLAY=display, LD_PRELOAD=preload_first() + os.path.abspath(a.interposer),
                        GLSTREAM_CONFIG=a.config or config, GLSTREAM_SPU_PATH=os.path.abspath(a.spu_dir), vblank_mode="0")
             if a.native:
                 del env["LD_PRELOAD"]
             elif a.shim:
-                del env["LD_PRELOAD"]
+                env["LD_PRELOAD"] = preload_first().rstrip(":")
+                if not env["LD_PRELOAD"]:
+                    del env["LD_PRELOAD"]
                 env["LD_LIBRARY_PATH"] = os.path.abspath(a.shim)
             run = subprocess.run(command, env=env, capture_output=True, text=True, timeout=a.timeout)
         finally:

@@ -3,6 +3,8 @@
 # nothing on stderr, no config read (GLSTREAM_CONFIG names a missing file).
 set -u
 lib=$1
+# In sanitizer builds, ASan's runtime must come before the instrumented interposer.
+[ -n "${GLS_SANITIZER_PRELOAD:-}" ] && lib="$GLS_SANITIZER_PRELOAD:$lib"
 out=$(LD_PRELOAD=$lib GLSTREAM_CONFIG=/nonexistent/glstream.toml sh -c 'echo ok; true' 2>/tmp/gls_inert_err.$$)
 rc=$?
 err=$(cat /tmp/gls_inert_err.$$); rm -f /tmp/gls_inert_err.$$

@@ -37,7 +37,8 @@ target_link_libraries(glstream_cli_tests PRIVATE glstream_glapi_headers GTest::g
 target_compile_definitions(glstream_cli_tests PRIVATE
   GLSTREAM_BIN="${PROJECT_BINARY_DIR}/bin/glstream"
   GLS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GLSTREAM_VERSION="${PROJECT_VERSION}")
+  GLSTREAM_VERSION="${PROJECT_VERSION}"
+  GLS_SANITIZER_PRELOAD="${GLS_SANITIZER_PRELOAD}")
 # Build what the tests run (targets missing from a partial build are skipped; the
 # tests that need them fail and say what is missing).
 foreach(needed glstream glstream_opengl glstream_spu_render glstream_spu_passthrough)

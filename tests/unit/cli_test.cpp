@@ -266,15 +266,18 @@ TEST(CliRun, SetsTheEnvironment) {
       "\"$GLSTREAM_SPU_PATH\" \"$DISPLAY\"";
   const fs::path bin_dir = fs::path(kBin).parent_path();
   const std::string lib_dir = (bin_dir.parent_path() / "lib/glstream").string();
+  // Sanitizer builds preload ASan's runtime first (see launcher/run_command.cpp).
+  const std::string runtime = GLS_SANITIZER_PRELOAD;
+  const std::string preload = (runtime.empty() ? "" : runtime + ":") + lib_dir + "/libglstream_opengl.so:libm.so.6";
   fs::path cwd = fs::current_path();
   Outcome o = run_glstream({"run", "-v", kLocal, "--set", "render.backend=osmesa", "--set", "app.render.backend=auto",
                             "--", "sh", "-c", script},
                            {{"DISPLAY", ":4242"}, {"LD_PRELOAD", "libm.so.6"}, {"GLSTREAM_SPU_PATH", std::nullopt}});
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  EXPECT_EQ(o.out, lib_dir + "/libglstream_opengl.so:libm.so.6\n" + kLocal + "\napp\n" +
+  EXPECT_EQ(o.out, preload + "\n" + kLocal + "\napp\n" +
                        "render.backend=osmesa\napp.render.backend=auto\n" + lib_dir + "/spu\n:4242\n");
   EXPECT_NE(o.err.find("glstream: GLSTREAM_NODE=app\n"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("glstream: LD_PRELOAD=" + lib_dir + "/libglstream_opengl.so:libm.so.6\n"), std::string::npos)
+  EXPECT_NE(o.err.find("glstream: LD_PRELOAD=" + preload + "\n"), std::string::npos)
       << o.err;
 }
 
