@@ -48,6 +48,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 
 include(cmake/GlstreamSpu.cmake)
+include(cmake/GlstreamSanitizer.cmake)
 
 # Before the components: some keep their tests next to their code (spu/render/tests).
 if(GLS_BUILD_TESTS)
@@ -60,6 +61,9 @@ add_subdirectory(glapi)
 add_subdirectory(common)
 add_subdirectory(config)
 add_subdirectory(spu)
+add_subdirectory(state_tracker)
+add_subdirectory(packer)
+add_subdirectory(unpacker)
 # Developers may build a subset (e.g. -DGLS_PROGRAMS=launcher) while others are broken.
 set(GLS_PROGRAMS opengl launcher CACHE STRING "Program components to build")
 foreach(part ${GLS_PROGRAMS})

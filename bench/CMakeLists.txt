@@ -15,3 +15,7 @@ if(TARGET glstream_opengl)
     GLS_BENCH_NOOP_SPU="${bench_spu_dir}/libglstream_spu_bench_noop.so"
     GLS_INTERPOSER="$<TARGET_FILE:glstream_opengl>")
 endif()
+
+# State tracker: Diff vs resending the full state, context switch, setter cost.
+add_executable(glstream_bench_state_diff state_diff_bench.cpp)
+target_link_libraries(glstream_bench_state_diff PRIVATE glstream_state benchmark::benchmark)

@@ -5,15 +5,16 @@ add_executable(glstream
   run_command.cpp
   spu_command.cpp
   config_command.cpp
+  api_command.cpp
+  api_state_coverage.cpp
   checked_config.cpp
   child_process.cpp
   xvfb.cpp
   layout.cpp
   messages.cpp)
-target_link_libraries(glstream PRIVATE glstream_config glstream_spu_loader CLI11::CLI11 fmt::fmt)
+target_link_libraries(glstream PRIVATE glstream_config glstream_spu_loader glstream_wire_model glstream_state glstream_glapi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(glstream PRIVATE GLSTREAM_VERSION="${PROJECT_VERSION}")
 install(TARGETS glstream RUNTIME DESTINATION bin)
-
 
 # Sanitizer builds name ASan's runtime, which `run` preloads first (run_command.cpp).
 target_compile_definitions(glstream PRIVATE GLS_SANITIZER_PRELOAD="${GLS_SANITIZER_PRELOAD}")

@@ -26,6 +26,9 @@ using Action = std::function<int()>;
 void add_run_command(CLI::App& app, Action& action);
 void add_spu_command(CLI::App& app, Action& action);
 void add_config_command(CLI::App& app, Action& action);
+void add_api_command(CLI::App& app, Action& action);
+// `api coverage --state` (api_state_coverage.cpp).
+int state_coverage(bool summary_only);
 
 // "glstream: error: MESSAGE" on stderr (each line of a multi-line message prefixed).
 void print_error(const std::string& message);

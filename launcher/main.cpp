@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   add_run_command(app, action);
   add_spu_command(app, action);
   add_config_command(app, action);
+  add_api_command(app, action);
   try {
     app.parse(with_default_config(argc, argv));
   } catch (const CLI::CallForHelp& e) {

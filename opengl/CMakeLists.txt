@@ -18,15 +18,15 @@ add_library(glstream_opengl SHARED
   x_connection.cpp)
 # Every GL call goes through an export: keep them one load and a tail jump in every
 # build type (checked by opengl_binary), so a Debug or sanitizer build of glstream does
-# not slow every call an app makes. There is nothing in them to sanitize.
-set(exports_options -O2)
+# not slow every call an app makes. The dlsym hook must tail-jump to the real dlsym in
+# every build type too: that keeps dlsym(RTLD_NEXT) meaning "after the caller". Neither
+# has anything to sanitize, and the sanitizer runtimes call dlsym while they initialise,
+# before shadow memory exists.
+set(uninstrumented_options -O2)
 if(GLS_SANITIZE)
-  list(APPEND exports_options -fno-sanitize=all)
-  # The sanitizer runtimes call dlsym while they initialise, which lands in our hook
-  # before shadow memory exists: the hook must not be instrumented either.
-  set_source_files_properties(dlsym_hook.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+  list(APPEND uninstrumented_options -fno-sanitize=all)
 endif()
-set_source_files_properties(exports.cpp PROPERTIES COMPILE_OPTIONS "${exports_options}")
+set_source_files_properties(exports.cpp dlsym_hook.cpp PROPERTIES COMPILE_OPTIONS "${uninstrumented_options}")
 target_include_directories(glstream_opengl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glstream_opengl PRIVATE
   glstream_spu_loader glstream_glapi PkgConfig::FFI PkgConfig::XCB X11::X11
@@ -39,7 +39,9 @@ set_target_properties(glstream_opengl PROPERTIES
 # -Bsymbolic-functions: our own references (&glClear in the GetProcAddress table, the
 # loader's calls to dlsym) bind to our definitions, never to another library's.
 # --exclude-libs: the loader and config archives linked in export nothing.
-target_link_options(glstream_opengl PRIVATE -Wl,-Bsymbolic-functions -Wl,--no-undefined -Wl,--exclude-libs,ALL)
+target_link_options(glstream_opengl PRIVATE -Wl,-Bsymbolic-functions -Wl,--no-undefined -Wl,--exclude-libs,ALL
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+set_property(TARGET glstream_opengl APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 install(TARGETS glstream_opengl LIBRARY DESTINATION ${GLS_LIB_SUBDIR})
 
 # Alternative delivery for apps that bypass LD_PRELOAD: put shim/ on LD_LIBRARY_PATH and

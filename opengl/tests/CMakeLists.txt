@@ -88,7 +88,4 @@ if(TARGET glstream_spu_render)
 endif()
 
 # Sanitizer builds: the scripts put ASan's runtime before the interposer in LD_PRELOAD.
-if(GLS_SANITIZER_PRELOAD)
-  get_property(opengl_tests DIRECTORY PROPERTY TESTS)
-  set_tests_properties(${opengl_tests} PROPERTIES ENVIRONMENT "GLS_SANITIZER_PRELOAD=${GLS_SANITIZER_PRELOAD}")
-endif()
+glstream_sanitizer_test_environment(LOADS_MESA)

@@ -56,3 +56,5 @@ foreach(app ${GLS_TEST_APPS})
   set_tests_properties(apps.polygon_mode_line_differs.${app} PROPERTIES
     LABELS "quick" TIMEOUT 60)
 endforeach()
+
+glstream_sanitizer_test_environment(LOADS_MESA)

@@ -35,7 +35,14 @@ foreach(app ${GLS_TEST_APPS})
             --set "print.file=\"/dev/null\""
             --pngdiff $<TARGET_FILE:pngdiff>
             -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
+  # Chain [loopback, render]: every packable call packed and unpacked again changes nothing.
+  add_test(NAME integration.loopback.${app}
+    COMMAND ${harness}/with-xvfb ${harness}/compare-native
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/loopback.toml
+            --pngdiff $<TARGET_FILE:pngdiff>
+            -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
   set_tests_properties(integration.local.${app} integration.wireframe.${app} integration.print.${app}
+                       integration.loopback.${app}
     PROPERTIES LABELS "integration" TIMEOUT 180)
 endforeach()
 
@@ -79,3 +86,5 @@ if(GLMARK2)
   set_tests_properties(integration.glmark2_save_frames PROPERTIES
     LABELS "integration" TIMEOUT 180)
 endif()
+
+glstream_sanitizer_test_environment(LOADS_MESA)

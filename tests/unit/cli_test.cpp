@@ -272,7 +272,12 @@ TEST(CliRun, SetsTheEnvironment) {
   fs::path cwd = fs::current_path();
   Outcome o = run_glstream({"run", "-v", kLocal, "--set", "render.backend=osmesa", "--set", "app.render.backend=auto",
                             "--", "sh", "-c", script},
-                           {{"DISPLAY", ":4242"}, {"LD_PRELOAD", "libm.so.6"}, {"GLSTREAM_SPU_PATH", std::nullopt}});
+                           {{"DISPLAY", ":4242"},
+                            {"LD_PRELOAD", "libm.so.6"},
+                            {"GLSTREAM_SPU_PATH", std::nullopt},
+                            // An ASan-built glstream itself now starts with libm preloaded first.
+                            {"ASAN_OPTIONS", runtime.empty() ? std::nullopt : std::optional<std::string>(
+                                                                                  "verify_asan_link_order=0")}});
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_EQ(o.out, preload + "\n" + kLocal + "\napp\n" +
                        "render.backend=osmesa\napp.render.backend=auto\n" + lib_dir + "/spu\n:4242\n");

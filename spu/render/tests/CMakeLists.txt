@@ -7,7 +7,7 @@ target_compile_definitions(render_backend_test PRIVATE
 target_compile_options(render_backend_test PRIVATE -Wno-missing-field-initializers)
 add_dependencies(render_backend_test glstream_spu_render)
 include(GoogleTest)
-gtest_discover_tests(render_backend_test PROPERTIES LABELS quick TIMEOUT 60)
+gtest_discover_tests(render_backend_test PROPERTIES LABELS quick TIMEOUT 60 ${GLS_MESA_GTEST_PROPERTIES})
 
 # End to end: glxgears through the interposer into render, per backend (needs the
 # launcher and the interposer from this tree, and glxgears from mesa-utils).
@@ -24,3 +24,5 @@ if(GLXGEARS AND EXISTS ${PROJECT_SOURCE_DIR}/launcher/CMakeLists.txt
                          ENVIRONMENT "DISPLAY=")
   endforeach()
 endif()
+
+glstream_sanitizer_test_environment(LOADS_MESA)

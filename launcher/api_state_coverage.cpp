@@ -1,0 +1,58 @@
+// glstream api coverage --state: which glGet pnames the state tracker answers, against
+// the pnames gl.xml lists for glGet (enums in its "GetPName" group).
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "glstream/gl_api_info.h"
+#include "glstream/state/context.h"
+
+namespace gls::launcher {
+
+namespace {
+
+bool in_group(const char* groups, const char* group) {
+  const size_t n = std::strlen(group);
+  for (const char* p = groups; (p = std::strstr(p, group)) != nullptr; p += n) {
+    const bool starts = p == groups || p[-1] == ',';
+    const bool ends = p[n] == '\0' || p[n] == ',';
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int state_coverage(bool summary_only) {
+  // One row per value: gls_enum_table is sorted by value, preferred name first.
+  std::vector<const GlsEnumInfo*> covered, missing;
+  uint64_t last = ~uint64_t{0};
+  for (size_t i = 0; i < gls_enum_count; ++i) {
+    const GlsEnumInfo& e = gls_enum_table[i];
+    if (!in_group(e.groups, "GetPName") || e.value == last) continue;
+    last = e.value;
+    (state::field_for_pname(GLenum(e.value)) >= 0 ? covered : missing).push_back(&e);
+  }
+  // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).
+  std::vector<const state::FieldInfo*> extra;
+  for (const state::FieldInfo& f : state::kFields) {
+    bool listed = false;
+    for (const GlsEnumInfo* e : covered) listed = listed || e->value == f.pname;
+    if (!listed) extra.push_back(&f);
+  }
+  std::printf("state tracker: %zu of %zu glGet pnames (gl.xml group GetPName) answered locally; "
+              "%zu more outside that group\n",
+              covered.size(), covered.size() + missing.size(), extra.size());
+  if (summary_only) return kExitOk;
+  std::printf("\ncovered (%zu):\n", covered.size());
+  for (const GlsEnumInfo* e : covered) std::printf("  %s\n", e->name);
+  std::printf("\ncovered, not in GetPName (%zu):\n", extra.size());
+  for (const state::FieldInfo* f : extra) std::printf("  %s\n", f->pname_name);
+  std::printf("\nnot covered (%zu): forwarded to the real GL\n", missing.size());
+  for (const GlsEnumInfo* e : missing) std::printf("  %s\n", e->name);
+  return kExitOk;
+}
+
+}  // namespace gls::launcher

@@ -1,0 +1,45 @@
+# The wire protocol's generated code (glapi/gen_wire.py) and the packer.
+#   glstream_wire_model  opcodes, classes, size functions (shared by packer and unpacker)
+#   glstream_packer      records into a growable buffer; the packing dispatch entries
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# libFuzzer targets (tests/wire); clang only. The wire libraries get coverage
+# instrumentation so the fuzzer can steer through the decoder.
+option(GLS_BUILD_FUZZERS "Build the libFuzzer targets (needs clang, e.g. CC=clang-14 CXX=clang++-14)" OFF)
+set(wire_gen_dir ${PROJECT_BINARY_DIR}/generated/wire)
+set(wire_annotations ${PROJECT_SOURCE_DIR}/glapi/annotations/wire.toml)
+set(wire_opcodes ${PROJECT_SOURCE_DIR}/glapi/annotations/opcodes.txt)
+set(wire_gen_args
+  --gl-xml ${GLS_GL_XML} --own-xml ${PROJECT_SOURCE_DIR}/glapi/glstream.xml
+  --annotations ${wire_annotations} --opcodes ${wire_opcodes})
+set(wire_outputs
+  ${wire_gen_dir}/glstream/wire_model.h
+  ${wire_gen_dir}/glstream/wire_sizes.h
+  ${wire_gen_dir}/wire_model.cpp
+  ${wire_gen_dir}/wire_pack.cpp
+  ${wire_gen_dir}/wire_unpack.cpp
+  ${wire_gen_dir}/wire_test_cases.inc)
+add_custom_command(
+  OUTPUT ${wire_outputs}
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --out-dir ${wire_gen_dir}
+  DEPENDS ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
+          ${wire_annotations} ${wire_opcodes} ${PROJECT_SOURCE_DIR}/glapi/glstream.xml ${GLS_GL_XML}
+  COMMENT "Generating the wire protocol from gl.xml and glapi/annotations")
+add_custom_target(glstream_wire_generated DEPENDS ${wire_outputs})
+# Appends commands new to the API model to the committed opcode table (never renumbers).
+add_custom_target(update-opcodes
+  COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --update
+  COMMENT "Appending new commands to glapi/annotations/opcodes.txt")
+
+add_library(glstream_wire_model STATIC ${wire_gen_dir}/wire_model.cpp)
+add_dependencies(glstream_wire_model glstream_wire_generated)
+target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)
+
+add_library(glstream_packer STATIC writer.cpp ${wire_gen_dir}/wire_pack.cpp)
+target_link_libraries(glstream_packer PUBLIC glstream_wire_model)
+# Thousands of small generated functions: -O1 builds them in a fraction of -O2's time
+# and they are memcpy sequences either way.
+set_source_files_properties(${wire_gen_dir}/wire_pack.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+if(GLS_BUILD_FUZZERS)
+  target_compile_options(glstream_wire_model PUBLIC -fsanitize=fuzzer-no-link)
+endif()

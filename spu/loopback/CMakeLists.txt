@@ -1,0 +1,1 @@
+glstream_add_spu(loopback SOURCES loopback.cpp LIBS glstream_packer glstream_unpacker glstream_glapi)

@@ -1,0 +1,25 @@
+# The state tracker (DESIGN.md §6): state_items.py describes the state; gen_state.py
+# turns it into C++ in the build tree at build time.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(state_gen_dir ${PROJECT_BINARY_DIR}/generated/state_tracker)
+set(state_gen_outputs
+  ${state_gen_dir}/glstream/state/values.h
+  ${state_gen_dir}/glstream/state/context_methods.inc
+  ${state_gen_dir}/glstream/state/generated.cpp
+  ${state_gen_dir}/glstream/state/random_calls.inc)
+add_custom_command(
+  OUTPUT ${state_gen_outputs}
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/gen_state.py
+          --items ${CMAKE_CURRENT_SOURCE_DIR}/state_items.py --out-dir ${state_gen_dir}
+  DEPENDS gen_state.py state_items.py
+  COMMENT "Generating the state tracker from state_items.py")
+add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
+
+add_library(glstream_state STATIC
+  bits.cpp
+  context.cpp
+  tracking_queries.cpp
+  ${state_gen_dir}/glstream/state/generated.cpp)
+add_dependencies(glstream_state glstream_state_generated)
+target_include_directories(glstream_state PUBLIC include ${state_gen_dir})
+target_link_libraries(glstream_state PUBLIC glstream_glapi_headers)

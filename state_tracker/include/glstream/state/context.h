@@ -1,0 +1,171 @@
+// The state tracker: one GL context's state as an object (no globals), fed by setter
+// calls that mirror GL's, answering glGet* locally, and differenced against another
+// context to emit only the calls a destination lacks. See state_tracker/README.md.
+#pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "glstream/gl_api.h"
+#include "glstream/state/bits.h"
+#include "glstream/state/values.h"
+
+namespace gls::state {
+
+// Implementation limits the setters validate against and the getters depend on. The
+// defaults are Mesa llvmpipe's (22.3, 4.5 compatibility profile).
+struct Limits {
+  int max_combined_texture_image_units = 192;  // at most kMaxTextureUnits
+  int max_texture_units = 8;                   // fixed-function units (texture enables)
+  int max_patch_vertices = 32;
+  int max_viewport_dims[2] = {16384, 16384};
+  int stencil_bits = 8;
+  float max_point_size = 255.0f;  // GL_POINT_SIZE_MAX starts here
+  // The draw framebuffer has fixed-point color: GL_FIXED_ONLY clamping applies to the
+  // clear/blend/fog colors that glGet returns.
+  bool fixed_point_color = true;
+};
+
+// What Diff/Switch emitted: calls, and bytes as a packer would encode them (4-byte
+// opcode, arguments at their sizes; see ItemInfo::wire_bytes).
+struct EmitStats {
+  uint64_t calls = 0;
+  uint64_t bytes = 0;
+  EmitStats& operator+=(const EmitStats& o) {
+    calls += o.calls;
+    bytes += o.bytes;
+    return *this;
+  }
+};
+
+// Which texture unit the destination has active while Diff/Switch emit per-unit calls.
+class UnitCursor {
+ public:
+  explicit UnitCursor(GLenum active) : active(active) {}
+  void select(const GlsDispatch* d, unsigned unit) {
+    if (active != GL_TEXTURE0 + unit) {
+      active = GL_TEXTURE0 + unit;
+      d->glActiveTexture(active);
+      ++switches;
+    }
+  }
+  GLenum active;
+  uint64_t switches = 0;  // glActiveTexture calls emitted
+};
+
+class Context {
+ public:
+  static constexpr unsigned kDefaultDestinations = 256;
+  explicit Context(unsigned destinations = kDefaultDestinations, const Limits& limits = {});
+
+  // What GL does at a context's first MakeCurrent: viewport and scissor box become the
+  // drawable's size. Not a change a destination needs (it does the same itself).
+  void set_initial_drawable(int width, int height);
+
+  // Queries for the pnames the tracker covers, with GL's conversions between types.
+  // Each returns false, writing nothing, for a pname it does not cover (the caller asks
+  // the real GL). `out` must hold the pname's component count. A covered pname that GL
+  // refuses in the current state (a fixed-function texture enable on a unit past
+  // GL_MAX_TEXTURE_UNITS) records GL_INVALID_OPERATION and writes nothing, as GL does.
+  bool get_booleanv(GLenum pname, GLboolean* out) const;
+  bool get_integerv(GLenum pname, GLint* out) const;
+  bool get_integer64v(GLenum pname, GLint64* out) const;
+  bool get_floatv(GLenum pname, GLfloat* out) const;
+  bool get_doublev(GLenum pname, GLdouble* out) const;
+  bool is_enabled(GLenum cap, GLboolean* out) const;
+  // Components a covered pname returns, 0 if not covered.
+  static int component_count(GLenum pname);
+  // The first error a covered setter raised since the last call, as glGetError.
+  GLenum get_error() const {
+    GLenum e = error_;
+    error_ = GL_NO_ERROR;
+    return e;
+  }
+
+  const Values& values() const { return v; }
+  const Limits& limits() const { return limits_; }
+  DirtyBits& dirty() { return dirty_; }
+  const DirtyBits& dirty() const { return dirty_; }
+  // Items changed since the defaults, at any time (Switch walks these).
+  const BitVector& touched_items() const { return touched_items_; }
+  const BitVector& touched_groups() const { return touched_groups_; }
+  // A destination that starts (or restarts) with default state: everything this context
+  // changed from the defaults becomes dirty for it.
+  void add_destination(unsigned dest);
+  unsigned active_unit() const { return v.active_texture[0] - GL_TEXTURE0; }
+
+ private:
+  friend EmitStats diff(Context& from, Context& to, const GlsDispatch* d, unsigned dest);
+  friend EmitStats switch_context(const Context& from, const Context& to, const GlsDispatch* d);
+  void mark(uint32_t item_instance, uint32_t group_instance, uint32_t group) {
+    dirty_.mark(item_instance, group_instance, group);
+    touched_items_.set(item_instance);
+    touched_groups_.set(group_instance);
+  }
+  void error(GLenum e) const {
+    if (error_ == GL_NO_ERROR) error_ = e;
+  }
+  // Returns the field and where its components are for the active unit.
+  const FieldInfo* locate(GLenum pname, const uint8_t** data) const;
+  bool color_clamping() const;
+  bool draw_buffer_fixed_point() const;
+  int draw_buffer_stencil_bits() const;
+  // Component i of a located field as a double, after query-time clamping.
+  double component(const FieldInfo& f, const uint8_t* data, int i) const;
+
+  template <typename T>
+  static T clamp01(T x) { return std::clamp<T>(x, T(0), T(1)); }
+  template <typename T>
+  static T clampm11(T x) { return std::clamp<T>(x, T(-1), T(1)); }
+  // Float to GLenum/GLuint and GLint as Mesa's C casts compile on x86-64 (the low 32
+  // bits of the 64-bit conversion; INT_MIN when out of range), without C++'s undefined
+  // behaviour for values out of range.
+  static GLint to_int(double f) { return f > -2147483649.0 && f < 2147483648.0 ? GLint(f) : GLint(-2147483647 - 1); }
+  static GLenum to_enum(double f) {
+    return f > -9.2e18 && f < 9.2e18 ? GLenum(uint64_t(int64_t(f))) : GLenum(0);
+  }
+  // Mesa's IROUND: lroundf, then the low 32 bits.
+  static GLint iround(GLfloat f) { return GLint(uint32_t(uint64_t(std::lround(f)))); }
+  // Mesa's INT_TO_FLOAT and UBYTE_TO_FLOAT (what glFogiv / glColor4ub store).
+  static GLfloat int_to_float_norm(GLint i) { return GLfloat((2.0f * GLfloat(i) + 1.0f) * (1.0f / 4294967294.0)); }
+  static GLfloat ubyte_to_float(GLubyte u) { return GLfloat(u) / 255.0f; }
+
+  Values v;
+  Limits limits_;
+  mutable GLenum error_ = GL_NO_ERROR;  // queries raise errors too
+  DirtyBits dirty_;
+  BitVector touched_items_, touched_groups_;
+
+  // The generated setters (one per GL command covered) and per-item set_ helpers.
+#include "glstream/state/context_methods.inc"
+};
+
+// Emits into `d` the calls that bring destination `dest`, whose state `from` mirrors,
+// to `to`'s state: walks only groups and items dirty in `to` for dest, emits calls only
+// for values that differ, copies them into `from` and clears to's bits for dest.
+EmitStats diff(Context& from, Context& to, const GlsDispatch* d, unsigned dest);
+// A server whose GL holds `from`'s state moves to `to`: emits every difference between
+// the two (walking the items either ever changed). Changes neither context.
+EmitStats switch_context(const Context& from, const Context& to, const GlsDispatch* d);
+// Emits every item of `c` (all units), for a destination whose state is unknown: the
+// "resend everything" baseline. The destination's active unit is assumed GL_TEXTURE0.
+EmitStats emit_full(const Context& c, const GlsDispatch* d);
+
+// Emits item `item` of unit `unit` from `v` (generated).
+void emit_item(unsigned item, unsigned unit, const Values& v, const GlsDispatch* d, UnitCursor& cursor);
+
+// The tracking dispatch entries: each updates the calling thread's context (if any)
+// and calls on to the child table.
+struct Tracking {
+  Context* context = nullptr;
+  const GlsDispatch* child = nullptr;
+};
+Tracking& current_tracking();
+// Points the setter slots of `table` at the tracking entries (other slots untouched).
+void install_tracking(GlsDispatch* table);
+// Points glGet{Boolean,Integer,Integer64,Float,Double}v and glIsEnabled at entries that
+// answer covered pnames from the tracked context and pass the others to the child.
+// (glGetError is not merged yet: errors of covered setters stay in Context::get_error.)
+void install_local_queries(GlsDispatch* table);
+
+}  // namespace gls::state

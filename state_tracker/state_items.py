@@ -1,0 +1,734 @@
+# The GL state the tracker knows, as data. gen_state.py turns it into C++ (storage,
+# setters, getters, the diff emitters, the tracking dispatch and the random-call
+# generators the tests use). See README.md for the model and how to add an item.
+#
+# An ITEM is the unit of dirtiness and of emission: the fields one GL call restores
+# together (stencil func+ref+mask for a face). A FIELD answers one glGet pname.
+# A GROUP collects items so that Diff can skip whole groups. Items marked units="texture"
+# exist once per texture image unit and their fields answer for the active unit.
+#
+# Field types: bool int uint enum float double. `norm` marks normalized values (colors,
+# depth values): glGetIntegerv maps [-1,1] onto the integer range instead of rounding.
+# `clamp` marks colors glGet clamps to [0,1] while color clamping is in effect.
+#
+# Emit templates: `*` is every component of every field of the item, in order; `&f` is a
+# pointer to field f's components; `%unit` the unit index. "enable:GL_X" is glEnable/
+# glDisable of that cap; "code:..." is C++ as it stands (values `v`, dispatch `d`).
+#
+# Setter commands: a C++ body (parameters named as in the signature), using the
+# generated set_<field>(...) helpers (which compare, store and mark dirty), is_<list>()
+# enum checks and error(GL_...). `gen` describes each parameter for the random tests:
+#   enum:LIST  mostly a member of LIST, sometimes any GL enum (to test errors)
+#   int:lo:hi  uint:lo:hi  float:lo:hi  double:lo:hi  bool   name:POOL (objects the test made)
+#   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi  a pointer to N values.
+
+class F:
+    def __init__(self, pname, type, count=1, default=0, norm=False, clamp=False, id=None, aliases=(),
+                 fixed_function_unit=False):
+        # fixed_function_unit: a per-unit field that exists only for the fixed-function
+        # texture units (GL_MAX_TEXTURE_UNITS); on other units Mesa reads it as 'zero' or
+        # raises GL_INVALID_VALUE ('invalid_value').
+        self.fixed_function_unit = fixed_function_unit
+        self.pname, self.type, self.count = pname, type, count
+        self.default = default if isinstance(default, (list, tuple)) else [default] * count
+        assert len(self.default) == count, pname
+        self.norm, self.clamp, self.aliases = norm, clamp, list(aliases)
+        self.id = id or pname[3:].lower()
+
+
+class Item:
+    def __init__(self, name, group, fields, emit, units=None):
+        self.name, self.group, self.fields, self.emit, self.units = name, group, fields, emit, units
+
+
+class Cmd:
+    def __init__(self, name, params, gen, body):
+        self.name, self.params, self.gen, self.body = name, params, gen, body
+
+
+ENUM_LISTS = {
+    'compare_func': 'NEVER LESS EQUAL LEQUAL GREATER NOTEQUAL GEQUAL ALWAYS',
+    'blend_factor': 'ZERO ONE SRC_COLOR ONE_MINUS_SRC_COLOR DST_COLOR ONE_MINUS_DST_COLOR SRC_ALPHA '
+                    'ONE_MINUS_SRC_ALPHA DST_ALPHA ONE_MINUS_DST_ALPHA CONSTANT_COLOR ONE_MINUS_CONSTANT_COLOR '
+                    'CONSTANT_ALPHA ONE_MINUS_CONSTANT_ALPHA SRC_ALPHA_SATURATE SRC1_COLOR ONE_MINUS_SRC1_COLOR '
+                    'SRC1_ALPHA ONE_MINUS_SRC1_ALPHA',
+    'blend_equation': 'FUNC_ADD FUNC_SUBTRACT FUNC_REVERSE_SUBTRACT MIN MAX',
+    # KHR_blend_equation_advanced (glBlendEquation only, Mesa llvmpipe has it)
+    'blend_equation_advanced': 'MULTIPLY SCREEN OVERLAY DARKEN LIGHTEN COLORDODGE COLORBURN HARDLIGHT SOFTLIGHT '
+                               'DIFFERENCE EXCLUSION HSL_HUE HSL_SATURATION HSL_COLOR HSL_LUMINOSITY',
+    'stencil_op': 'KEEP ZERO REPLACE INCR DECR INVERT INCR_WRAP DECR_WRAP',
+    'face': 'FRONT BACK FRONT_AND_BACK',
+    'front_face': 'CW CCW',
+    'polygon_mode': 'POINT LINE FILL',
+    'shade_model': 'FLAT SMOOTH',
+    'logic_op': 'CLEAR AND AND_REVERSE COPY AND_INVERTED NOOP XOR OR NOR EQUIV INVERT OR_REVERSE '
+                'COPY_INVERTED OR_INVERTED NAND SET',
+    'matrix_mode': 'MODELVIEW PROJECTION TEXTURE ' + ' '.join('MATRIX%d_ARB' % i for i in range(8)),
+    'hint_mode': 'DONT_CARE FASTEST NICEST',
+    'fog_mode': 'LINEAR EXP EXP2',
+    'fog_coord_src': 'FOG_COORD FRAGMENT_DEPTH',
+    'color_control': 'SINGLE_COLOR SEPARATE_SPECULAR_COLOR',
+    'clip_origin': 'LOWER_LEFT UPPER_LEFT',
+    'clip_depth': 'NEGATIVE_ONE_TO_ONE ZERO_TO_ONE',
+    'provoking_vertex': 'FIRST_VERTEX_CONVENTION LAST_VERTEX_CONVENTION',
+    'clamp_target': 'CLAMP_VERTEX_COLOR CLAMP_FRAGMENT_COLOR CLAMP_READ_COLOR',
+    'clamp_mode': 'TRUE FALSE FIXED_ONLY',
+    'sprite_origin': 'LOWER_LEFT UPPER_LEFT',
+    'point_param': 'POINT_SIZE_MIN POINT_SIZE_MAX POINT_FADE_THRESHOLD_SIZE POINT_SPRITE_COORD_ORIGIN',
+    'point_param_vector': 'POINT_SIZE_MIN POINT_SIZE_MAX POINT_FADE_THRESHOLD_SIZE POINT_DISTANCE_ATTENUATION',
+}
+ENUM_LISTS = {k: ['GL_' + n for n in v.split()] for k, v in ENUM_LISTS.items()}
+
+items = []
+commands = []
+group_order = []
+
+
+def item(name, group, fields, emit, units=None):
+    if group not in group_order:
+        group_order.append(group)
+    items.append(Item(name, group, fields, emit, units))
+
+
+def cmd(name, params, gen, body):
+    commands.append(Cmd(name, params, gen, body))
+
+
+# --- Enables (glEnable/glDisable/glIsEnabled) -----------------------------------------
+ENABLES_OFF = '''ALPHA_TEST AUTO_NORMAL BLEND COLOR_LOGIC_OP COLOR_MATERIAL COLOR_SUM CULL_FACE
+  DEPTH_CLAMP DEPTH_TEST FOG FRAMEBUFFER_SRGB LIGHTING LINE_SMOOTH LINE_STIPPLE
+  MAP1_COLOR_4 MAP1_INDEX MAP1_NORMAL MAP1_TEXTURE_COORD_1 MAP1_TEXTURE_COORD_2 MAP1_TEXTURE_COORD_3
+  MAP1_TEXTURE_COORD_4 MAP1_VERTEX_3 MAP1_VERTEX_4 MAP2_COLOR_4 MAP2_INDEX MAP2_NORMAL
+  MAP2_TEXTURE_COORD_1 MAP2_TEXTURE_COORD_2 MAP2_TEXTURE_COORD_3 MAP2_TEXTURE_COORD_4 MAP2_VERTEX_3
+  MAP2_VERTEX_4 NORMALIZE POINT_SMOOTH POINT_SPRITE POLYGON_OFFSET_FILL POLYGON_OFFSET_LINE
+  POLYGON_OFFSET_POINT POLYGON_SMOOTH POLYGON_STIPPLE PRIMITIVE_RESTART PRIMITIVE_RESTART_FIXED_INDEX
+  PROGRAM_POINT_SIZE VERTEX_PROGRAM_TWO_SIDE RASTERIZER_DISCARD RESCALE_NORMAL SAMPLE_ALPHA_TO_COVERAGE
+  SAMPLE_ALPHA_TO_ONE SAMPLE_COVERAGE SAMPLE_SHADING SAMPLE_MASK SCISSOR_TEST STENCIL_TEST
+  TEXTURE_CUBE_MAP_SEAMLESS DEBUG_OUTPUT DEBUG_OUTPUT_SYNCHRONOUS INDEX_LOGIC_OP
+  STENCIL_TEST_TWO_SIDE_EXT VERTEX_PROGRAM_ARB FRAGMENT_PROGRAM_ARB FRAGMENT_SHADER_ATI RASTER_POSITION_UNCLIPPED_IBM
+  LIGHT0 LIGHT1 LIGHT2 LIGHT3 LIGHT4 LIGHT5 LIGHT6 LIGHT7
+  CLIP_DISTANCE0 CLIP_DISTANCE1 CLIP_DISTANCE2 CLIP_DISTANCE3 CLIP_DISTANCE4 CLIP_DISTANCE5
+  CLIP_DISTANCE6 CLIP_DISTANCE7'''.split()
+ENABLES_ON = 'DITHER MULTISAMPLE BLEND_ADVANCED_COHERENT_KHR'.split()
+# The list is what glIsEnabled accepts on a fresh Mesa 22 llvmpipe compatibility context
+# (every gl.xml enum tried), less the per-unit and client-array caps below.
+# (GL_PRIMITIVE_RESTART_NV: glIsEnabled takes it, glEnable does not: not covered.)
+ENABLE_ALIASES = {}
+ENABLE_CAPS = []
+ENABLE_ALIAS_CASES = []
+for cap, on in [(c, False) for c in ENABLES_OFF] + [(c, True) for c in ENABLES_ON]:
+    pname = 'GL_' + cap
+    ENABLE_CAPS.append(pname)
+    aliases = ENABLE_ALIASES.get(cap, [])
+    ENABLE_ALIAS_CASES += [(a, cap.lower()) for a in aliases]
+    item('enable_' + cap.lower(), 'enable', [F(pname, 'bool', default=int(on), aliases=aliases)], 'enable:' + pname)
+# Fixed-function texture enables: per texture unit, only for the first
+# GL_MAX_TEXTURE_UNITS units (on other units Mesa ignores glEnable/glDisable of
+# GL_TEXTURE_1D..., and refuses GL_TEXTURE_GEN_* with GL_INVALID_OPERATION).
+TEXTURE_ENABLES = 'TEXTURE_1D TEXTURE_2D TEXTURE_3D TEXTURE_CUBE_MAP TEXTURE_RECTANGLE TEXTURE_GEN_S TEXTURE_GEN_T TEXTURE_GEN_R TEXTURE_GEN_Q'.split()
+for cap in TEXTURE_ENABLES:
+    beyond = 'invalid_value' if 'GEN' in cap else 'zero'
+    item('enable_' + cap.lower(), 'texture_enable', [F('GL_' + cap, 'bool', fixed_function_unit=beyond)],
+         'enable:GL_' + cap, units='texture')
+ENUM_LISTS['texture_enable_cap'] = ['GL_' + c for c in TEXTURE_ENABLES]
+# Client arrays are vertex array object state, not tracked yet: valid caps, no error.
+ENUM_LISTS['untracked_cap'] = ['GL_' + c for c in '''VERTEX_ARRAY NORMAL_ARRAY COLOR_ARRAY INDEX_ARRAY
+  TEXTURE_COORD_ARRAY EDGE_FLAG_ARRAY FOG_COORD_ARRAY SECONDARY_COLOR_ARRAY'''.split()]
+ENUM_LISTS['enable_cap'] = (ENABLE_CAPS + [a for a, _ in ENABLE_ALIAS_CASES] + ENUM_LISTS['texture_enable_cap'] +
+                            ENUM_LISTS['untracked_cap'])
+
+# --- Viewport, scissor, depth range ---------------------------------------------------
+# Defaults are the drawable's size at the first MakeCurrent: Context::set_initial_drawable.
+item('viewport', 'viewport', [F('GL_VIEWPORT', 'int', 4)], 'glViewport(*)')
+item('scissor_box', 'viewport', [F('GL_SCISSOR_BOX', 'int', 4)], 'glScissor(*)')
+# Mesa keeps the depth range as floats.
+item('depth_range', 'viewport', [F('GL_DEPTH_RANGE', 'float', 2, [0, 1], norm=True)], 'glDepthRange(*)')
+cmd('glViewport', 'GLint x, GLint y, GLsizei width, GLsizei height',
+    'int:-100:100 int:-100:100 int:-3:5000 int:-3:5000', '''
+  if (width < 0 || height < 0) return error(GL_INVALID_VALUE);
+  set_viewport(x, y, std::min<GLint>(width, limits_.max_viewport_dims[0]), std::min<GLint>(height, limits_.max_viewport_dims[1]));''')
+cmd('glScissor', 'GLint x, GLint y, GLsizei width, GLsizei height',
+    'int:-100:100 int:-100:100 int:-3:5000 int:-3:5000', '''
+  if (width < 0 || height < 0) return error(GL_INVALID_VALUE);
+  set_scissor_box(x, y, width, height);''')
+cmd('glDepthRange', 'GLdouble n, GLdouble f', 'double:-0.5:1.5 double:-0.5:1.5',
+    'set_depth_range(clamp01(n), clamp01(f));')
+cmd('glDepthRangef', 'GLfloat n, GLfloat f', 'float:-0.5:1.5 float:-0.5:1.5',
+    'set_depth_range(clamp01(n), clamp01(f));')
+
+# --- Clear values ---------------------------------------------------------------------
+item('color_clear_value', 'clear', [F('GL_COLOR_CLEAR_VALUE', 'float', 4, norm=True, clamp=True)], 'glClearColor(*)')
+item('depth_clear_value', 'clear', [F('GL_DEPTH_CLEAR_VALUE', 'double', 1, 1, norm=True)], 'glClearDepth(*)')
+item('stencil_clear_value', 'clear', [F('GL_STENCIL_CLEAR_VALUE', 'int')], 'glClearStencil(*)')
+item('accum_clear_value', 'clear', [F('GL_ACCUM_CLEAR_VALUE', 'float', 4, norm=True)], 'glClearAccum(*)')
+item('index_clear_value', 'clear', [F('GL_INDEX_CLEAR_VALUE', 'uint')], 'glClearIndex(*)')  # Mesa keeps a GLuint
+cmd('glClearColor', 'GLfloat r, GLfloat g, GLfloat b, GLfloat a',
+    'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_color_clear_value(r, g, b, a);')
+cmd('glClearDepth', 'GLdouble d', 'double:-1:2', 'set_depth_clear_value(clamp01(d));')
+cmd('glClearDepthf', 'GLfloat d', 'float:-1:2', 'set_depth_clear_value(clamp01(d));')
+cmd('glClearStencil', 'GLint s', 'int:-5:300', 'set_stencil_clear_value(s);')
+cmd('glClearAccum', 'GLfloat r, GLfloat g, GLfloat b, GLfloat a',
+    'float:-2:2 float:-2:2 float:-2:2 float:-2:2',
+    'set_accum_clear_value(clampm11(r), clampm11(g), clampm11(b), clampm11(a));')
+cmd('glClearIndex', 'GLfloat c', 'float:0:300', 'set_index_clear_value(to_enum(c));')
+
+# Stencil masks start as Mesa has them for an 8-bit stencil buffer (all ones, 0xFF);
+# values set later are returned as given.
+# --- Write masks ----------------------------------------------------------------------
+item('color_writemask', 'masks', [F('GL_COLOR_WRITEMASK', 'bool', 4, 1)], 'glColorMask(*)')
+item('depth_writemask', 'masks', [F('GL_DEPTH_WRITEMASK', 'bool', 1, 1)], 'glDepthMask(*)')
+item('stencil_writemask', 'masks', [F('GL_STENCIL_WRITEMASK', 'uint', 1, 0xFF)],
+     'glStencilMaskSeparate(GL_FRONT, *)')
+item('stencil_back_writemask', 'masks', [F('GL_STENCIL_BACK_WRITEMASK', 'uint', 1, 0xFF)],
+     'glStencilMaskSeparate(GL_BACK, *)')
+cmd('glColorMask', 'GLboolean r, GLboolean g, GLboolean b, GLboolean a', 'bool bool bool bool',
+    'set_color_writemask(r != 0, g != 0, b != 0, a != 0);')  # unlike glDepthMask, normalized by Mesa
+cmd('glDepthMask', 'GLboolean flag', 'bool', 'set_depth_writemask(flag);')
+cmd('glStencilMask', 'GLuint mask', 'uint:0:4294967295',
+    'set_stencil_writemask(mask); set_stencil_back_writemask(mask);')
+cmd('glStencilMaskSeparate', 'GLenum face, GLuint mask', 'enum:face uint:0:4294967295', '''
+  if (!is_face(face)) return error(GL_INVALID_ENUM);
+  if (face != GL_BACK) set_stencil_writemask(mask);
+  if (face != GL_FRONT) set_stencil_back_writemask(mask);''')
+
+# --- Blending -------------------------------------------------------------------------
+item('blend_func', 'blend', [F('GL_BLEND_SRC_RGB', 'enum', 1, 'GL_ONE', aliases=['GL_BLEND_SRC']),
+                             F('GL_BLEND_DST_RGB', 'enum', 1, 'GL_ZERO', aliases=['GL_BLEND_DST']),
+                             F('GL_BLEND_SRC_ALPHA', 'enum', 1, 'GL_ONE'),
+                             F('GL_BLEND_DST_ALPHA', 'enum', 1, 'GL_ZERO')], 'glBlendFuncSeparate(*)')
+# Advanced equations exist only for glBlendEquation (both parts equal).
+item('blend_equation', 'blend', [F('GL_BLEND_EQUATION_RGB', 'enum', 1, 'GL_FUNC_ADD'),
+                                 F('GL_BLEND_EQUATION_ALPHA', 'enum', 1, 'GL_FUNC_ADD')],
+     'code:if (v.blend_equation_rgb[0] == v.blend_equation_alpha[0]) d->glBlendEquation(v.blend_equation_rgb[0]); '
+     'else d->glBlendEquationSeparate(v.blend_equation_rgb[0], v.blend_equation_alpha[0]);')
+item('blend_color', 'blend', [F('GL_BLEND_COLOR', 'float', 4, norm=True, clamp=True)], 'glBlendColor(*)')
+cmd('glBlendFunc', 'GLenum sfactor, GLenum dfactor', 'enum:blend_factor enum:blend_factor', '''
+  if (!is_blend_factor(sfactor) || !is_blend_factor(dfactor)) return error(GL_INVALID_ENUM);
+  set_blend_func(sfactor, dfactor, sfactor, dfactor);''')
+cmd('glBlendFuncSeparate', 'GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha',
+    'enum:blend_factor enum:blend_factor enum:blend_factor enum:blend_factor', '''
+  if (!is_blend_factor(sfactorRGB) || !is_blend_factor(dfactorRGB) || !is_blend_factor(sfactorAlpha) ||
+      !is_blend_factor(dfactorAlpha))
+    return error(GL_INVALID_ENUM);
+  set_blend_func(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha);''')
+cmd('glBlendEquation', 'GLenum mode', 'enum:blend_equation|enum:blend_equation_advanced', '''
+  if (!is_blend_equation(mode) && !is_blend_equation_advanced(mode)) return error(GL_INVALID_ENUM);
+  set_blend_equation(mode, mode);''')
+cmd('glBlendEquationSeparate', 'GLenum modeRGB, GLenum modeAlpha', 'enum:blend_equation enum:blend_equation', '''
+  if (!is_blend_equation(modeRGB) || !is_blend_equation(modeAlpha)) return error(GL_INVALID_ENUM);
+  set_blend_equation(modeRGB, modeAlpha);''')
+cmd('glBlendColor', 'GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha',
+    'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_blend_color(red, green, blue, alpha);')
+
+# --- Depth and stencil tests ----------------------------------------------------------
+item('depth_func', 'depth', [F('GL_DEPTH_FUNC', 'enum', 1, 'GL_LESS')], 'glDepthFunc(*)')
+cmd('glDepthFunc', 'GLenum func', 'enum:compare_func', '''
+  if (!is_compare_func(func)) return error(GL_INVALID_ENUM);
+  set_depth_func(func);''')
+for face, prefix in (('FRONT', 'GL_STENCIL_'), ('BACK', 'GL_STENCIL_BACK_')):
+    low = face.lower()
+    item('stencil_func_' + low, 'stencil', [F(prefix + 'FUNC', 'enum', 1, 'GL_ALWAYS'),
+                                            F(prefix + 'REF', 'int', 1, 0),
+                                            F(prefix + 'VALUE_MASK', 'uint', 1, 0xFF)],
+         'glStencilFuncSeparate(GL_%s, *)' % face)
+    item('stencil_op_' + low, 'stencil', [F(prefix + 'FAIL', 'enum', 1, 'GL_KEEP'),
+                                          F(prefix + 'PASS_DEPTH_FAIL', 'enum', 1, 'GL_KEEP'),
+                                          F(prefix + 'PASS_DEPTH_PASS', 'enum', 1, 'GL_KEEP')],
+         'glStencilOpSeparate(GL_%s, *)' % face)
+cmd('glStencilFunc', 'GLenum func, GLint ref, GLuint mask', 'enum:compare_func int:-5:300 uint:0:4294967295', '''
+  if (!is_compare_func(func)) return error(GL_INVALID_ENUM);
+  set_stencil_func_front(func, ref, mask);
+  set_stencil_func_back(func, ref, mask);''')
+cmd('glStencilFuncSeparate', 'GLenum face, GLenum func, GLint ref, GLuint mask',
+    'enum:face enum:compare_func int:-5:300 uint:0:4294967295', '''
+  if (!is_face(face) || !is_compare_func(func)) return error(GL_INVALID_ENUM);
+  if (face != GL_BACK) set_stencil_func_front(func, ref, mask);
+  if (face != GL_FRONT) set_stencil_func_back(func, ref, mask);''')
+cmd('glStencilOp', 'GLenum fail, GLenum zfail, GLenum zpass', 'enum:stencil_op enum:stencil_op enum:stencil_op', '''
+  if (!is_stencil_op(fail) || !is_stencil_op(zfail) || !is_stencil_op(zpass)) return error(GL_INVALID_ENUM);
+  set_stencil_op_front(fail, zfail, zpass);
+  set_stencil_op_back(fail, zfail, zpass);''')
+cmd('glStencilOpSeparate', 'GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass',
+    'enum:face enum:stencil_op enum:stencil_op enum:stencil_op', '''
+  if (!is_face(face) || !is_stencil_op(sfail) || !is_stencil_op(dpfail) || !is_stencil_op(dppass))
+    return error(GL_INVALID_ENUM);
+  if (face != GL_BACK) set_stencil_op_front(sfail, dpfail, dppass);
+  if (face != GL_FRONT) set_stencil_op_back(sfail, dpfail, dppass);''')
+
+# --- Rasterization --------------------------------------------------------------------
+item('cull_face_mode', 'raster', [F('GL_CULL_FACE_MODE', 'enum', 1, 'GL_BACK')], 'glCullFace(*)')
+item('front_face', 'raster', [F('GL_FRONT_FACE', 'enum', 1, 'GL_CCW')], 'glFrontFace(*)')
+item('polygon_mode_front', 'raster', [F('GL_POLYGON_MODE', 'enum', 2, ['GL_FILL', 'GL_FILL'])],
+     'glPolygonMode(GL_FRONT, v.polygon_mode[0]); d->glPolygonMode(GL_BACK, v.polygon_mode[1])')
+item('polygon_offset', 'raster', [F('GL_POLYGON_OFFSET_FACTOR', 'float'), F('GL_POLYGON_OFFSET_UNITS', 'float')],
+     'glPolygonOffset(*)')
+item('line_width', 'raster', [F('GL_LINE_WIDTH', 'float', 1, 1)], 'glLineWidth(*)')
+item('point_size', 'raster', [F('GL_POINT_SIZE', 'float', 1, 1)], 'glPointSize(*)')
+item('shade_model', 'raster', [F('GL_SHADE_MODEL', 'enum', 1, 'GL_SMOOTH')], 'glShadeModel(*)')
+item('line_stipple', 'raster', [F('GL_LINE_STIPPLE_REPEAT', 'int', 1, 1), F('GL_LINE_STIPPLE_PATTERN', 'int', 1, 0xFFFF)],
+     'glLineStipple(*)')
+item('provoking_vertex', 'raster', [F('GL_PROVOKING_VERTEX', 'enum', 1, 'GL_LAST_VERTEX_CONVENTION')],
+     'glProvokingVertex(*)')
+item('point_size_min', 'raster', [F('GL_POINT_SIZE_MIN', 'float', 1, 0)], 'glPointParameterf(GL_POINT_SIZE_MIN, *)')
+# The default is the largest point size (llvmpipe: 255; Context uses Limits::max_point_size).
+item('point_size_max', 'raster', [F('GL_POINT_SIZE_MAX', 'float', 1, 255)], 'glPointParameterf(GL_POINT_SIZE_MAX, *)')
+item('point_distance_attenuation', 'raster', [F('GL_POINT_DISTANCE_ATTENUATION', 'float', 3, [1, 0, 0])],
+     'glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, &point_distance_attenuation)')
+item('point_fade_threshold_size', 'raster', [F('GL_POINT_FADE_THRESHOLD_SIZE', 'float', 1, 1)],
+     'glPointParameterf(GL_POINT_FADE_THRESHOLD_SIZE, *)')
+item('point_sprite_coord_origin', 'raster', [F('GL_POINT_SPRITE_COORD_ORIGIN', 'enum', 1, 'GL_UPPER_LEFT')],
+     'glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, *)')
+cmd('glCullFace', 'GLenum mode', 'enum:face', '''
+  if (!is_face(mode)) return error(GL_INVALID_ENUM);
+  set_cull_face_mode(mode);''')
+cmd('glFrontFace', 'GLenum mode', 'enum:front_face', '''
+  if (!is_front_face(mode)) return error(GL_INVALID_ENUM);
+  set_front_face(mode);''')
+cmd('glPolygonMode', 'GLenum face, GLenum mode', 'enum:face enum:polygon_mode', '''
+  if (!is_face(face) || !is_polygon_mode(mode)) return error(GL_INVALID_ENUM);
+  set_polygon_mode_front(face == GL_BACK ? v.polygon_mode[0] : mode, face == GL_FRONT ? v.polygon_mode[1] : mode);''')
+cmd('glPolygonOffset', 'GLfloat factor, GLfloat units', 'float:-4:4 float:-4:4', 'set_polygon_offset(factor, units);')
+cmd('glLineWidth', 'GLfloat width', 'float:-1:8', '''
+  if (!(width > 0)) return error(GL_INVALID_VALUE);
+  set_line_width(width);''')
+cmd('glPointSize', 'GLfloat size', 'float:-1:8', '''
+  if (!(size > 0)) return error(GL_INVALID_VALUE);
+  set_point_size(size);''')
+cmd('glShadeModel', 'GLenum mode', 'enum:shade_model', '''
+  if (!is_shade_model(mode)) return error(GL_INVALID_ENUM);
+  set_shade_model(mode);''')
+cmd('glLineStipple', 'GLint factor, GLushort pattern', 'int:-3:300 uint:0:65535',
+    'set_line_stipple(std::clamp<GLint>(factor, 1, 256), pattern);')
+cmd('glProvokingVertex', 'GLenum mode', 'enum:provoking_vertex', '''
+  if (!is_provoking_vertex(mode)) return error(GL_INVALID_ENUM);
+  set_provoking_vertex(mode);''')
+# Shared by glPointParameter{f,i}{,v}: `p` holds the values as floats; the scalar forms
+# give (param, 0, 0), as Mesa does, also for the vector pname.
+POINT_PARAM_BODY = '''
+  const GLfloat param = p[0];
+  switch (pname) {
+    case GL_POINT_DISTANCE_ATTENUATION: set_point_distance_attenuation(p[0], p[1], p[2]); return;
+    case GL_POINT_SIZE_MIN: if (param < 0) return error(GL_INVALID_VALUE); set_point_size_min(param); return;
+    case GL_POINT_SIZE_MAX: if (param < 0) return error(GL_INVALID_VALUE); set_point_size_max(param); return;
+    case GL_POINT_FADE_THRESHOLD_SIZE: if (param < 0) return error(GL_INVALID_VALUE); set_point_fade_threshold_size(param); return;
+    case GL_POINT_SPRITE_COORD_ORIGIN:
+      if (!is_sprite_origin(to_enum(param))) return error(GL_INVALID_VALUE);
+      set_point_sprite_coord_origin(to_enum(param)); return;
+    default: return error(GL_INVALID_ENUM);
+  }'''
+cmd('glPointParameterf', 'GLenum pname, GLfloat param_',
+    'enum:point_param float:-1:4|enum:sprite_origin', 'const GLfloat p[3] = {param_, 0, 0};' + POINT_PARAM_BODY)
+cmd('glPointParameteri', 'GLenum pname, GLint param_',
+    'enum:point_param int:-1:4|enum:sprite_origin', 'const GLfloat p[3] = {GLfloat(param_), 0, 0};' + POINT_PARAM_BODY)
+cmd('glPointParameterfv', 'GLenum pname, const GLfloat * params', 'enum:point_param_vector fv:4:-1:4', '''
+  GLfloat p[3] = {params[0], 0, 0};
+  if (pname == GL_POINT_DISTANCE_ATTENUATION) p[1] = params[1], p[2] = params[2];''' + POINT_PARAM_BODY)
+
+# --- Multisample ----------------------------------------------------------------------
+item('sample_coverage', 'multisample', [F('GL_SAMPLE_COVERAGE_VALUE', 'float', 1, 1),
+                                        F('GL_SAMPLE_COVERAGE_INVERT', 'bool', 1, 0)], 'glSampleCoverage(*)')
+item('min_sample_shading', 'multisample', [F('GL_MIN_SAMPLE_SHADING_VALUE', 'float', 1, 0)],
+     'glMinSampleShading(*)')
+cmd('glSampleCoverage', 'GLfloat value, GLboolean invert', 'float:-1:2 bool',
+    'set_sample_coverage(clamp01(value), invert);  // Mesa keeps the GLboolean as given')
+cmd('glMinSampleShading', 'GLfloat value', 'float:-1:2', 'set_min_sample_shading(clamp01(value));')
+
+# --- Fragment: alpha test, logic op, color clamping ------------------------------------
+item('alpha_func', 'fragment', [F('GL_ALPHA_TEST_FUNC', 'enum', 1, 'GL_ALWAYS'),
+                                F('GL_ALPHA_TEST_REF', 'float', 1, 0, norm=True, clamp=True)], 'glAlphaFunc(*)')
+item('logic_op_mode', 'fragment', [F('GL_LOGIC_OP_MODE', 'enum', 1, 'GL_COPY')], 'glLogicOp(*)')
+item('clamp_vertex_color', 'fragment', [F('GL_CLAMP_VERTEX_COLOR', 'enum', 1, 'GL_TRUE')],
+     'glClampColor(GL_CLAMP_VERTEX_COLOR, *)')
+item('clamp_fragment_color', 'fragment', [F('GL_CLAMP_FRAGMENT_COLOR', 'enum', 1, 'GL_FIXED_ONLY')],
+     'glClampColor(GL_CLAMP_FRAGMENT_COLOR, *)')
+item('clamp_read_color', 'fragment', [F('GL_CLAMP_READ_COLOR', 'enum', 1, 'GL_FIXED_ONLY')],
+     'glClampColor(GL_CLAMP_READ_COLOR, *)')
+cmd('glAlphaFunc', 'GLenum func, GLfloat ref', 'enum:compare_func float:-1:2', '''
+  if (!is_compare_func(func)) return error(GL_INVALID_ENUM);
+  set_alpha_func(func, ref);''')
+cmd('glLogicOp', 'GLenum opcode', 'enum:logic_op', '''
+  if (!is_logic_op(opcode)) return error(GL_INVALID_ENUM);
+  set_logic_op_mode(opcode);''')
+cmd('glClampColor', 'GLenum target, GLenum clamp', 'enum:clamp_target enum:clamp_mode', '''
+  if (!is_clamp_target(target) || !is_clamp_mode(clamp)) return error(GL_INVALID_ENUM);
+  if (target == GL_CLAMP_VERTEX_COLOR) set_clamp_vertex_color(clamp);
+  else if (target == GL_CLAMP_FRAGMENT_COLOR) set_clamp_fragment_color(clamp);
+  else set_clamp_read_color(clamp);''')
+
+# --- Hints ----------------------------------------------------------------------------
+HINTS = '''PERSPECTIVE_CORRECTION_HINT POINT_SMOOTH_HINT LINE_SMOOTH_HINT POLYGON_SMOOTH_HINT FOG_HINT
+  GENERATE_MIPMAP_HINT TEXTURE_COMPRESSION_HINT FRAGMENT_SHADER_DERIVATIVE_HINT'''.split()
+ENUM_LISTS['hint_target'] = ['GL_' + h for h in HINTS]
+for h in HINTS:
+    item(h.lower(), 'hint', [F('GL_' + h, 'enum', 1, 'GL_DONT_CARE')], 'glHint(GL_%s, *)' % h)
+cmd('glHint', 'GLenum target, GLenum mode', 'enum:hint_target enum:hint_mode', '''
+  if (!is_hint_mode(mode)) return error(GL_INVALID_ENUM);
+  switch (target) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % '\n'.join('    case GL_%s: set_%s(mode); return;' % (h, h.lower()) for h in HINTS))
+
+# --- Pixel store (pack and unpack) ----------------------------------------------------
+PIXEL_BOOL = 'SWAP_BYTES LSB_FIRST'.split()
+PIXEL_INT = '''ROW_LENGTH IMAGE_HEIGHT SKIP_ROWS SKIP_PIXELS SKIP_IMAGES COMPRESSED_BLOCK_WIDTH
+  COMPRESSED_BLOCK_HEIGHT COMPRESSED_BLOCK_DEPTH COMPRESSED_BLOCK_SIZE'''.split()
+pixel_cases = []
+ENUM_LISTS['pixel_store'] = []
+for direction in ('PACK', 'UNPACK'):
+    group = 'pixel_' + direction.lower()
+    for n in PIXEL_BOOL + PIXEL_INT + ['ALIGNMENT']:
+        pname = 'GL_%s_%s' % (direction, n)
+        ENUM_LISTS['pixel_store'].append(pname)
+        fid = pname[3:].lower()
+        t = 'bool' if n in PIXEL_BOOL else 'int'
+        item(fid, group, [F(pname, t, 1, 4 if n == 'ALIGNMENT' else 0)], 'glPixelStorei(%s, *)' % pname)
+        if n in PIXEL_BOOL:
+            pixel_cases.append('    case %s: set_%s(param != 0); return;' % (pname, fid))
+        elif n == 'ALIGNMENT':
+            pixel_cases.append('    case %s: if (param != 1 && param != 2 && param != 4 && param != 8) '
+                               'return error(GL_INVALID_VALUE); set_%s(param); return;' % (pname, fid))
+        else:
+            pixel_cases.append('    case %s: if (param < 0) return error(GL_INVALID_VALUE); set_%s(param); return;'
+                               % (pname, fid))
+item('pack_invert_mesa', 'pixel_pack_mesa', [F('GL_PACK_INVERT_MESA', 'bool')], 'glPixelStorei(GL_PACK_INVERT_MESA, *)')
+ENUM_LISTS['pixel_store'].append('GL_PACK_INVERT_MESA')
+pixel_cases.append('    case GL_PACK_INVERT_MESA: set_pack_invert_mesa(GLboolean(param)); return;')  # kept as given
+PIXEL_BODY = '''
+  switch (pname) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % '\n'.join(pixel_cases)
+cmd('glPixelStorei', 'GLenum pname, GLint param', 'enum:pixel_store int:-2:9', PIXEL_BODY)
+cmd('glPixelStoref', 'GLenum pname, GLfloat param_f', 'enum:pixel_store float:-2:9',
+    'const GLint param = iround(param_f);' + PIXEL_BODY)
+
+# --- Pixel transfer and zoom (compatibility) -------------------------------------------
+PIXEL_TRANSFER_FLOAT = ('RED_SCALE RED_BIAS GREEN_SCALE GREEN_BIAS BLUE_SCALE BLUE_BIAS ALPHA_SCALE ALPHA_BIAS '
+                        'DEPTH_SCALE DEPTH_BIAS').split()
+PIXEL_TRANSFER_INT = 'INDEX_SHIFT INDEX_OFFSET'.split()
+PIXEL_TRANSFER_BOOL = 'MAP_COLOR MAP_STENCIL'.split()
+transfer_cases = []
+for n in PIXEL_TRANSFER_FLOAT + PIXEL_TRANSFER_INT + PIXEL_TRANSFER_BOOL:
+    t = 'float' if n in PIXEL_TRANSFER_FLOAT else 'int' if n in PIXEL_TRANSFER_INT else 'bool'
+    default = 1 if n.endswith('_SCALE') else 0
+    item(n.lower(), 'pixel_transfer', [F('GL_' + n, t, 1, default)],
+         'glPixelTransferf(GL_%s, *)' % n if t == 'float' else 'glPixelTransferi(GL_%s, *)' % n)
+    value = {'float': 'param', 'int': 'to_int(param)', 'bool': 'param != 0.0f'}[t]
+    transfer_cases.append('    case GL_%s: set_%s(%s); return;' % (n, n.lower(), value))
+ENUM_LISTS['pixel_transfer'] = ['GL_' + n for n in PIXEL_TRANSFER_FLOAT + PIXEL_TRANSFER_INT + PIXEL_TRANSFER_BOOL]
+PIXEL_TRANSFER_BODY = '''
+  switch (pname) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % '\n'.join(transfer_cases)
+# Mesa's glPixelTransferi is glPixelTransferf((GLfloat) param).
+cmd('glPixelTransferf', 'GLenum pname, GLfloat param', 'enum:pixel_transfer float:-3:3', PIXEL_TRANSFER_BODY)
+cmd('glPixelTransferi', 'GLenum pname, GLint param_i', 'enum:pixel_transfer int:-3:3',
+    'const GLfloat param = GLfloat(param_i);' + PIXEL_TRANSFER_BODY)
+item('pixel_zoom', 'pixel_transfer', [F('GL_ZOOM_X', 'float', 1, 1), F('GL_ZOOM_Y', 'float', 1, 1)], 'glPixelZoom(*)')
+cmd('glPixelZoom', 'GLfloat xfactor, GLfloat yfactor', 'float:-3:3 float:-3:3', 'set_pixel_zoom(xfactor, yfactor);')
+
+# --- Evaluator grids (compatibility) ---------------------------------------------------
+item('map1_grid', 'evaluator', [F('GL_MAP1_GRID_DOMAIN', 'float', 2, [0, 1]), F('GL_MAP1_GRID_SEGMENTS', 'int', 1, 1)],
+     'glMapGrid1f(v.map1_grid_segments[0], v.map1_grid_domain[0], v.map1_grid_domain[1])')
+item('map2_grid', 'evaluator', [F('GL_MAP2_GRID_DOMAIN', 'float', 4, [0, 1, 0, 1]),
+                                F('GL_MAP2_GRID_SEGMENTS', 'int', 2, [1, 1])],
+     'glMapGrid2f(v.map2_grid_segments[0], v.map2_grid_domain[0], v.map2_grid_domain[1], '
+     'v.map2_grid_segments[1], v.map2_grid_domain[2], v.map2_grid_domain[3])')
+cmd('glMapGrid1f', 'GLint un, GLfloat u1, GLfloat u2', 'int:-1:20 float:-2:2 float:-2:2', '''
+  if (un < 1) return error(GL_INVALID_VALUE);
+  set_map1_grid(u1, u2, un);''')
+cmd('glMapGrid2f', 'GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2',
+    'int:-1:20 float:-2:2 float:-2:2 int:-1:20 float:-2:2 float:-2:2', '''
+  if (un < 1 || vn < 1) return error(GL_INVALID_VALUE);
+  set_map2_grid(u1, u2, v1, v2, un, vn);''')
+
+# --- Fog ------------------------------------------------------------------------------
+item('fog_mode', 'fog', [F('GL_FOG_MODE', 'enum', 1, 'GL_EXP')], 'glFogi(GL_FOG_MODE, *)')
+item('fog_density', 'fog', [F('GL_FOG_DENSITY', 'float', 1, 1)], 'glFogf(GL_FOG_DENSITY, *)')
+item('fog_start', 'fog', [F('GL_FOG_START', 'float', 1, 0)], 'glFogf(GL_FOG_START, *)')
+item('fog_end', 'fog', [F('GL_FOG_END', 'float', 1, 1)], 'glFogf(GL_FOG_END, *)')
+item('fog_index', 'fog', [F('GL_FOG_INDEX', 'float', 1, 0)], 'glFogf(GL_FOG_INDEX, *)')
+# Mesa ignores a fog color equal to its current one clamped (see FOG_BODY below), so
+# the emitter first sets a color in [0,1] that differs from the wanted one, then that.
+item('fog_color', 'fog', [F('GL_FOG_COLOR', 'float', 4, norm=True, clamp=True)],
+     'code:{ const GLfloat other[4] = {v.fog_color[0] == 0.5f ? 0.25f : 0.5f, 0.5f, 0.5f, 0.5f}; '
+     'd->glFogfv(GL_FOG_COLOR, other); d->glFogfv(GL_FOG_COLOR, v.fog_color); }')
+item('fog_coord_src', 'fog', [F('GL_FOG_COORD_SRC', 'enum', 1, 'GL_FRAGMENT_DEPTH')], 'glFogi(GL_FOG_COORD_SRC, *)')
+ENUM_LISTS['fog_vector'] = ['GL_FOG_MODE', 'GL_FOG_DENSITY', 'GL_FOG_START', 'GL_FOG_END', 'GL_FOG_INDEX',
+                            'GL_FOG_COORD_SRC', 'GL_FOG_COLOR']
+# The scalar forms take GL_FOG_COLOR too in Mesa (as {param, 0, 0, 0}).
+ENUM_LISTS['fog_scalar'] = ENUM_LISTS['fog_vector']
+# Shared by glFog{f,i}{,v}: `p` holds the values as floats (colors from integers already
+# mapped to [-1,1]), as Mesa's _mesa_Fogfv receives them.
+FOG_BODY = '''
+  switch (pname) {
+    case GL_FOG_MODE: {
+      const GLenum m = to_enum(p[0]);
+      if (!is_fog_mode(m)) return error(GL_INVALID_ENUM);
+      set_fog_mode(m); return;
+    }
+    case GL_FOG_DENSITY: if (p[0] < 0) return error(GL_INVALID_VALUE); set_fog_density(p[0]); return;
+    case GL_FOG_START: set_fog_start(p[0]); return;
+    case GL_FOG_END: set_fog_end(p[0]); return;
+    case GL_FOG_INDEX: set_fog_index(p[0]); return;
+    case GL_FOG_COLOR:
+      // As Mesa 22: a color equal to the current color clamped to [0,1] changes nothing
+      // (not even the unclamped color glGet returns while clamping is off).
+      if (p[0] == clamp01(v.fog_color[0]) && p[1] == clamp01(v.fog_color[1]) && p[2] == clamp01(v.fog_color[2]) &&
+          p[3] == clamp01(v.fog_color[3]))
+        return;
+      set_fog_color(p[0], p[1], p[2], p[3]);
+      return;
+    case GL_FOG_COORD_SRC: {
+      const GLenum m = to_enum(p[0]);
+      if (!is_fog_coord_src(m)) return error(GL_INVALID_ENUM);
+      set_fog_coord_src(m); return;
+    }
+    default: return error(GL_INVALID_ENUM);
+  }'''
+cmd('glFogf', 'GLenum pname, GLfloat param', 'enum:fog_scalar float:-1:3|enum:fog_mode|enum:fog_coord_src',
+    'const GLfloat p[4] = {param, 0, 0, 0};' + FOG_BODY)
+# Mesa's glFogi passes {float(param), 0, 0, 0} on to glFogfv, also for GL_FOG_COLOR.
+cmd('glFogi', 'GLenum pname, GLint param', 'enum:fog_scalar int:-1:3|enum:fog_mode|enum:fog_coord_src',
+    'const GLfloat p[4] = {GLfloat(param), 0, 0, 0};' + FOG_BODY)
+cmd('glFogfv', 'GLenum pname, const GLfloat * params', 'enum:fog_vector fv:4:-1.5:1.5', '''
+  GLfloat p[4] = {params[0], 0, 0, 0};
+  if (pname == GL_FOG_COLOR) for (int i = 1; i < 4; ++i) p[i] = params[i];''' + FOG_BODY)
+cmd('glFogiv', 'GLenum pname, const GLint * params', 'enum:fog_vector iv:4:-3:3', '''
+  GLfloat p[4] = {GLfloat(params[0]), 0, 0, 0};
+  if (pname == GL_FOG_COLOR) for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(params[i]);''' + FOG_BODY)
+
+# --- Lighting model -------------------------------------------------------------------
+item('light_model_ambient', 'lighting', [F('GL_LIGHT_MODEL_AMBIENT', 'float', 4, [0.2, 0.2, 0.2, 1], norm=True)],
+     'glLightModelfv(GL_LIGHT_MODEL_AMBIENT, &light_model_ambient)')
+item('light_model_local_viewer', 'lighting', [F('GL_LIGHT_MODEL_LOCAL_VIEWER', 'bool')],
+     'glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, *)')
+item('light_model_two_side', 'lighting', [F('GL_LIGHT_MODEL_TWO_SIDE', 'bool')], 'glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, *)')
+item('light_model_color_control', 'lighting', [F('GL_LIGHT_MODEL_COLOR_CONTROL', 'enum', 1, 'GL_SINGLE_COLOR')],
+     'glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, *)')
+# The scalar forms take GL_LIGHT_MODEL_AMBIENT too in Mesa (as {param, 0, 0, 0}).
+ENUM_LISTS['light_model_vector'] = ['GL_LIGHT_MODEL_LOCAL_VIEWER', 'GL_LIGHT_MODEL_TWO_SIDE',
+                                    'GL_LIGHT_MODEL_COLOR_CONTROL', 'GL_LIGHT_MODEL_AMBIENT']
+ENUM_LISTS['light_model_scalar'] = ENUM_LISTS['light_model_vector']
+LIGHT_MODEL_BODY = '''
+  switch (pname) {
+    case GL_LIGHT_MODEL_AMBIENT: set_light_model_ambient(p[0], p[1], p[2], p[3]); return;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: set_light_model_local_viewer(p[0] != 0); return;
+    case GL_LIGHT_MODEL_TWO_SIDE: set_light_model_two_side(p[0] != 0); return;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: {
+      const GLenum m = to_enum(p[0]);
+      if (!is_color_control(m)) return error(GL_INVALID_ENUM);
+      set_light_model_color_control(m); return;
+    }
+    default: return error(GL_INVALID_ENUM);
+  }'''
+cmd('glLightModelf', 'GLenum pname, GLfloat param', 'enum:light_model_scalar bool|enum:color_control',
+    'const GLfloat p[4] = {param, 0, 0, 0};' + LIGHT_MODEL_BODY)
+cmd('glLightModeli', 'GLenum pname, GLint param', 'enum:light_model_scalar bool|enum:color_control', '''
+  GLfloat p[4] = {GLfloat(param), 0, 0, 0};
+  if (pname == GL_LIGHT_MODEL_AMBIENT) for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(i ? 0 : param);''' +
+    LIGHT_MODEL_BODY)
+cmd('glLightModelfv', 'GLenum pname, const GLfloat * params', 'enum:light_model_vector fv:4:-1.5:1.5', '''
+  GLfloat p[4] = {params[0], 0, 0, 0};
+  if (pname == GL_LIGHT_MODEL_AMBIENT) for (int i = 1; i < 4; ++i) p[i] = params[i];''' + LIGHT_MODEL_BODY)
+
+# --- Color material ---------------------------------------------------------------------
+item('color_material', 'lighting', [F('GL_COLOR_MATERIAL_FACE', 'enum', 1, 'GL_FRONT_AND_BACK'),
+                                    F('GL_COLOR_MATERIAL_PARAMETER', 'enum', 1, 'GL_AMBIENT_AND_DIFFUSE')],
+     'glColorMaterial(*)')
+ENUM_LISTS['color_material_mode'] = ['GL_EMISSION', 'GL_AMBIENT', 'GL_DIFFUSE', 'GL_SPECULAR', 'GL_AMBIENT_AND_DIFFUSE']
+cmd('glColorMaterial', 'GLenum face, GLenum mode', 'enum:face enum:color_material_mode', '''
+  if (!is_face(face) || !is_color_material_mode(mode)) return error(GL_INVALID_ENUM);
+  set_color_material(face, mode);''')
+
+# --- Transform ------------------------------------------------------------------------
+item('matrix_mode', 'transform', [F('GL_MATRIX_MODE', 'enum', 1, 'GL_MODELVIEW')], 'glMatrixMode(*)')
+item('clip_control', 'transform', [F('GL_CLIP_ORIGIN', 'enum', 1, 'GL_LOWER_LEFT'),
+                                   F('GL_CLIP_DEPTH_MODE', 'enum', 1, 'GL_NEGATIVE_ONE_TO_ONE')], 'glClipControl(*)')
+# Mesa 22 accepts GL_TEXTUREi (i < GL_MAX_TEXTURE_COORDS) without error, leaving
+# GL_MATRIX_MODE as it was.
+cmd('glMatrixMode', 'GLenum mode', 'enum:matrix_mode', '''
+  if (mode >= GL_TEXTURE0 && mode < GL_TEXTURE0 + GLenum(limits_.max_texture_units)) return;
+  if (!is_matrix_mode(mode)) return error(GL_INVALID_ENUM);
+  set_matrix_mode(mode);''')
+cmd('glClipControl', 'GLenum origin, GLenum depth', 'enum:clip_origin enum:clip_depth', '''
+  if (!is_clip_origin(origin) || !is_clip_depth(depth)) return error(GL_INVALID_ENUM);
+  set_clip_control(origin, depth);''')
+
+# --- Vertex processing: primitive restart, patches ------------------------------------
+item('primitive_restart_index', 'vertex', [F('GL_PRIMITIVE_RESTART_INDEX', 'int', 1, 0)], 'glPrimitiveRestartIndex(*)')
+item('patch_vertices', 'vertex', [F('GL_PATCH_VERTICES', 'int', 1, 3)], 'glPatchParameteri(GL_PATCH_VERTICES, *)')
+item('patch_default_outer_level', 'vertex', [F('GL_PATCH_DEFAULT_OUTER_LEVEL', 'float', 4, 1)],
+     'glPatchParameterfv(GL_PATCH_DEFAULT_OUTER_LEVEL, &patch_default_outer_level)')
+item('patch_default_inner_level', 'vertex', [F('GL_PATCH_DEFAULT_INNER_LEVEL', 'float', 2, 1)],
+     'glPatchParameterfv(GL_PATCH_DEFAULT_INNER_LEVEL, &patch_default_inner_level)')
+cmd('glPrimitiveRestartIndex', 'GLuint index', 'uint:0:4294967295', 'set_primitive_restart_index(GLint(index));  // Mesa returns it as a signed int')
+cmd('glPatchParameteri', 'GLenum pname, GLint value', 'enum:patch_int int:-1:40', '''
+  if (pname != GL_PATCH_VERTICES) return error(GL_INVALID_ENUM);
+  if (value <= 0 || value > limits_.max_patch_vertices) return error(GL_INVALID_VALUE);
+  set_patch_vertices(value);''')
+ENUM_LISTS['patch_int'] = ['GL_PATCH_VERTICES']
+ENUM_LISTS['patch_float'] = ['GL_PATCH_DEFAULT_OUTER_LEVEL', 'GL_PATCH_DEFAULT_INNER_LEVEL']
+cmd('glPatchParameterfv', 'GLenum pname, const GLfloat * values', 'enum:patch_float fv:4:-2:8', '''
+  if (pname == GL_PATCH_DEFAULT_OUTER_LEVEL) set_patch_default_outer_level(values[0], values[1], values[2], values[3]);
+  else if (pname == GL_PATCH_DEFAULT_INNER_LEVEL) set_patch_default_inner_level(values[0], values[1]);
+  else error(GL_INVALID_ENUM);''')
+
+# --- Current vertex attributes --------------------------------------------------------
+item('current_color', 'current', [F('GL_CURRENT_COLOR', 'float', 4, 1, norm=True)], 'glColor4f(*)')
+item('current_secondary_color', 'current', [F('GL_CURRENT_SECONDARY_COLOR', 'float', 4, [0, 0, 0, 1], norm=True)],
+     'glSecondaryColor3f(v.current_secondary_color[0], v.current_secondary_color[1], v.current_secondary_color[2])')
+item('current_normal', 'current', [F('GL_CURRENT_NORMAL', 'float', 3, [0, 0, 1], norm=True)], 'glNormal3f(*)')
+item('current_fog_coord', 'current', [F('GL_CURRENT_FOG_COORD', 'float', 1, 0)], 'glFogCoordf(*)')
+cmd('glColor4f', 'GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha',
+    'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_current_color(red, green, blue, alpha);')
+# Not in the random tests: after a 4-component color, Mesa 22's glColor3f leaves alpha
+# as it was (the spec, which the tracker follows, says 1).
+cmd('glColor3f', 'GLfloat red, GLfloat green, GLfloat blue', 'none',
+    'set_current_color(red, green, blue, 1.0f);')
+cmd('glColor4fv', 'const GLfloat * c', 'fv:4:-2:2', 'set_current_color(c[0], c[1], c[2], c[3]);')
+cmd('glColor4ub', 'GLubyte red, GLubyte green, GLubyte blue, GLubyte alpha',
+    'uint:0:255 uint:0:255 uint:0:255 uint:0:255',
+    'set_current_color(ubyte_to_float(red), ubyte_to_float(green), ubyte_to_float(blue), ubyte_to_float(alpha));')
+cmd('glSecondaryColor3f', 'GLfloat red, GLfloat green, GLfloat blue', 'float:-2:2 float:-2:2 float:-2:2',
+    'set_current_secondary_color(red, green, blue, 1.0f);')
+cmd('glNormal3f', 'GLfloat nx, GLfloat ny, GLfloat nz', 'float:-2:2 float:-2:2 float:-2:2',
+    'set_current_normal(nx, ny, nz);')
+cmd('glFogCoordf', 'GLfloat coord', 'float:-2:2', 'set_current_fog_coord(coord);')
+
+item('current_index', 'current', [F('GL_CURRENT_INDEX', 'float', 1, 1)], 'glIndexf(*)')
+item('edge_flag', 'current', [F('GL_EDGE_FLAG', 'bool', 1, 1)], 'glEdgeFlag(*)')
+cmd('glIndexf', 'GLfloat c', 'float:-3:300', 'set_current_index(c);')
+# Mesa keeps the flag as a float attribute and reads it back as (value == 1.0).
+cmd('glEdgeFlag', 'GLboolean flag', 'bool', 'set_edge_flag(flag == 1);')
+item('list_base', 'lists', [F('GL_LIST_BASE', 'int')], 'glListBase(*)')  # Mesa reads it as a signed int
+cmd('glListBase', 'GLuint base', 'uint:0:4294967295', 'set_list_base(GLint(base));')
+item('client_active_texture', 'client', [F('GL_CLIENT_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')],
+     'glClientActiveTexture(*)')
+cmd('glClientActiveTexture', 'GLenum texture', 'texture_unit', '''
+  if (texture < GL_TEXTURE0 || texture - GL_TEXTURE0 >= GLuint(limits_.max_texture_units))
+    return error(GL_INVALID_ENUM);
+  set_client_active_texture(texture);''')
+
+# --- Bindings -------------------------------------------------------------------------
+BUFFER_TARGETS = [  # (target, binding pname)
+    ('GL_ARRAY_BUFFER', 'GL_ARRAY_BUFFER_BINDING'),
+    ('GL_COPY_READ_BUFFER', 'GL_COPY_READ_BUFFER_BINDING'),
+    ('GL_COPY_WRITE_BUFFER', 'GL_COPY_WRITE_BUFFER_BINDING'),
+    ('GL_DISPATCH_INDIRECT_BUFFER', 'GL_DISPATCH_INDIRECT_BUFFER_BINDING'),
+    ('GL_DRAW_INDIRECT_BUFFER', 'GL_DRAW_INDIRECT_BUFFER_BINDING'),
+    ('GL_PIXEL_PACK_BUFFER', 'GL_PIXEL_PACK_BUFFER_BINDING'),
+    ('GL_PIXEL_UNPACK_BUFFER', 'GL_PIXEL_UNPACK_BUFFER_BINDING'),
+    ('GL_QUERY_BUFFER', 'GL_QUERY_BUFFER_BINDING'),
+    ('GL_SHADER_STORAGE_BUFFER', 'GL_SHADER_STORAGE_BUFFER_BINDING'),
+    ('GL_TEXTURE_BUFFER', 'GL_TEXTURE_BUFFER_BINDING'),
+    ('GL_TRANSFORM_FEEDBACK_BUFFER', 'GL_TRANSFORM_FEEDBACK_BUFFER_BINDING'),
+    ('GL_UNIFORM_BUFFER', 'GL_UNIFORM_BUFFER_BINDING'),
+    ('GL_ATOMIC_COUNTER_BUFFER', 'GL_ATOMIC_COUNTER_BUFFER_BINDING'),
+    ('GL_PARAMETER_BUFFER', 'GL_PARAMETER_BUFFER_BINDING'),
+]
+# Valid targets whose binding is not tracked yet: the element array buffer is vertex
+# array object state; AMD_pinned_memory's target has no query.
+UNTRACKED_BUFFER_TARGETS = ['GL_ELEMENT_ARRAY_BUFFER', 'GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD']
+ENUM_LISTS['buffer_target'] = [t for t, _ in BUFFER_TARGETS] + UNTRACKED_BUFFER_TARGETS
+for target, pname in BUFFER_TARGETS:
+    item(pname[3:].lower(), 'buffer_binding', [F(pname, 'uint', id=pname[3:].lower())], 'glBindBuffer(%s, *)' % target)
+cmd('glBindBuffer', 'GLenum target, GLuint buffer', 'enum:buffer_target name:buffer', '''
+  switch (target) {
+%s
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % ('\n'.join('    case %s: set_%s(buffer); return;' % (t, p[3:].lower()) for t, p in BUFFER_TARGETS),
+         '\n'.join('    case %s: return;' % t for t in UNTRACKED_BUFFER_TARGETS)))
+
+TEXTURE_TARGETS = [  # (target, binding pname)
+    ('GL_TEXTURE_1D', 'GL_TEXTURE_BINDING_1D'), ('GL_TEXTURE_2D', 'GL_TEXTURE_BINDING_2D'),
+    ('GL_TEXTURE_3D', 'GL_TEXTURE_BINDING_3D'), ('GL_TEXTURE_1D_ARRAY', 'GL_TEXTURE_BINDING_1D_ARRAY'),
+    ('GL_TEXTURE_2D_ARRAY', 'GL_TEXTURE_BINDING_2D_ARRAY'), ('GL_TEXTURE_RECTANGLE', 'GL_TEXTURE_BINDING_RECTANGLE'),
+    ('GL_TEXTURE_CUBE_MAP', 'GL_TEXTURE_BINDING_CUBE_MAP'),
+    ('GL_TEXTURE_CUBE_MAP_ARRAY', 'GL_TEXTURE_BINDING_CUBE_MAP_ARRAY'),
+    ('GL_TEXTURE_BUFFER', 'GL_TEXTURE_BINDING_BUFFER'),
+    ('GL_TEXTURE_2D_MULTISAMPLE', 'GL_TEXTURE_BINDING_2D_MULTISAMPLE'),
+    ('GL_TEXTURE_2D_MULTISAMPLE_ARRAY', 'GL_TEXTURE_BINDING_2D_MULTISAMPLE_ARRAY'),
+]
+ENUM_LISTS['texture_target'] = [t for t, _ in TEXTURE_TARGETS]
+for target, pname in TEXTURE_TARGETS:
+    item(pname[3:].lower(), 'texture_binding', [F(pname, 'uint')], 'glBindTexture(%s, *)' % target, units='texture')
+item('sampler_binding', 'texture_binding', [F('GL_SAMPLER_BINDING', 'uint')], 'glBindSampler(%unit, *)', units='texture')
+# Restored last by Diff itself (the per-unit items above select units as they go).
+item('active_texture', 'texture', [F('GL_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')], '')
+# The tracker does not track texture objects yet: a name bound to a second target gives
+# GL_INVALID_OPERATION in GL but not here (the tests keep one name pool per target).
+cmd('glBindTexture', 'GLenum target, GLuint texture', 'enum:texture_target name:texture', '''
+  const unsigned unit = active_unit();
+  switch (target) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % '\n'.join('    case %s: set_%s(unit, texture); return;' % (t, p[3:].lower()) for t, p in TEXTURE_TARGETS))
+cmd('glBindSampler', 'GLuint unit, GLuint sampler', 'uint:0:200 name:sampler', '''
+  if (unit >= GLuint(limits_.max_combined_texture_image_units)) return error(GL_INVALID_VALUE);
+  set_sampler_binding(unit, sampler);''')
+cmd('glActiveTexture', 'GLenum texture', 'texture_unit', '''
+  if (texture < GL_TEXTURE0 || texture - GL_TEXTURE0 >= GLuint(limits_.max_combined_texture_image_units))
+    return error(GL_INVALID_ENUM);
+  set_active_texture(texture);''')
+
+item('vertex_array_binding', 'object_binding', [F('GL_VERTEX_ARRAY_BINDING', 'uint')], 'glBindVertexArray(*)')
+# One item: Mesa ignores glBindProgramPipeline while a program is in use (see below), so
+# the pipeline is restored with no program installed.
+item('program_binding', 'object_binding', [F('GL_CURRENT_PROGRAM', 'uint'), F('GL_PROGRAM_PIPELINE_BINDING', 'uint')],
+     'code:d->glUseProgram(0); d->glBindProgramPipeline(v.program_pipeline_binding[0]); '
+     'if (v.current_program[0]) d->glUseProgram(v.current_program[0]);')
+item('renderbuffer_binding', 'object_binding', [F('GL_RENDERBUFFER_BINDING', 'uint')],
+     'glBindRenderbuffer(GL_RENDERBUFFER, *)')
+item('draw_framebuffer_binding', 'object_binding', [F('GL_DRAW_FRAMEBUFFER_BINDING', 'uint')],
+     'glBindFramebuffer(GL_DRAW_FRAMEBUFFER, *)')
+item('read_framebuffer_binding', 'object_binding', [F('GL_READ_FRAMEBUFFER_BINDING', 'uint')],
+     'glBindFramebuffer(GL_READ_FRAMEBUFFER, *)')
+item('transform_feedback_binding', 'object_binding', [F('GL_TRANSFORM_FEEDBACK_BINDING', 'uint')],
+     'glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, *)')
+ENUM_LISTS['framebuffer_target'] = ['GL_FRAMEBUFFER', 'GL_DRAW_FRAMEBUFFER', 'GL_READ_FRAMEBUFFER']
+ENUM_LISTS['renderbuffer_target'] = ['GL_RENDERBUFFER']
+ENUM_LISTS['transform_feedback_target'] = ['GL_TRANSFORM_FEEDBACK']
+# Object names are not validated yet (no object tracking): the tests bind names they made.
+cmd('glBindVertexArray', 'GLuint array', 'name:vertex_array', 'set_vertex_array_binding(array);')
+cmd('glUseProgram', 'GLuint program', 'name:program', 'set_program_binding(program, v.program_pipeline_binding[0]);')
+# Mesa 22 skips the bind when `pipeline` names the pipeline in effect, which is none
+# (0) while glUseProgram has a program installed: glBindProgramPipeline(0) then leaves
+# GL_PROGRAM_PIPELINE_BINDING as it was.
+cmd('glBindProgramPipeline', 'GLuint pipeline', 'name:pipeline', '''
+  const GLuint in_effect = v.current_program[0] ? 0 : v.program_pipeline_binding[0];
+  if (in_effect == pipeline) return;
+  set_program_binding(v.current_program[0], pipeline);''')
+cmd('glBindRenderbuffer', 'GLenum target, GLuint renderbuffer', 'enum:renderbuffer_target name:renderbuffer', '''
+  if (target != GL_RENDERBUFFER) return error(GL_INVALID_ENUM);
+  set_renderbuffer_binding(renderbuffer);''')
+cmd('glBindFramebuffer', 'GLenum target, GLuint framebuffer', 'enum:framebuffer_target name:framebuffer', '''
+  if (!is_framebuffer_target(target)) return error(GL_INVALID_ENUM);
+  if (target != GL_READ_FRAMEBUFFER) set_draw_framebuffer_binding(framebuffer);
+  if (target != GL_DRAW_FRAMEBUFFER) set_read_framebuffer_binding(framebuffer);''')
+cmd('glBindTransformFeedback', 'GLenum target, GLuint id', 'enum:transform_feedback_target name:transform_feedback', '''
+  if (target != GL_TRANSFORM_FEEDBACK) return error(GL_INVALID_ENUM);
+  set_transform_feedback_binding(id);''')
+
+# Enables last: they refer to every enable item above.
+ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE); return;' % (c, c[3:].lower()) for c in ENABLE_CAPS] +
+                          ['    case %s: set_enable_%s(VALUE); return;' % a for a in ENABLE_ALIAS_CASES] +
+                          ['    case %s: if (active_unit() >= unsigned(limits_.max_texture_units)) '
+                           'return%s; set_enable_%s(active_unit(), VALUE); return;'
+                           % (c, ' error(GL_INVALID_OPERATION)' if 'GEN' in c else '', c[3:].lower())
+                           for c in ENUM_LISTS['texture_enable_cap']] +
+                          ['    case %s: return;' % c for c in ENUM_LISTS['untracked_cap']] +
+                          # Mesa takes the sample coverage invert flag as a cap too.
+                          ['    case GL_SAMPLE_COVERAGE_INVERT: set_sample_coverage(v.sample_coverage_value[0], VALUE); return;'])
+cmd('glEnable', 'GLenum cap', 'enum:enable_cap', '''
+  switch (cap) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % ENABLE_SWITCH.replace('VALUE', 'true'))
+cmd('glDisable', 'GLenum cap', 'enum:enable_cap', '''
+  switch (cap) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % ENABLE_SWITCH.replace('VALUE', 'false'))

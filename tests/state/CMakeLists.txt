@@ -1,0 +1,14 @@
+# State tracker oracles (label quick): differential against real Mesa through OSMesa
+# (dlopen, never linked), Diff and Switch applied to real contexts, and dirty bits.
+add_executable(glstream_state_tests
+  osmesa_gl.cpp
+  state_oracle.cpp
+  differential_test.cpp
+  diff_test.cpp
+  dirty_bits_test.cpp)
+target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_glapi GTest::gtest_main ${CMAKE_DL_LIBS})
+gtest_discover_tests(glstream_state_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)
+# The long randomized variant: ten times the sequences (about 25 s).
+add_test(NAME state_differential_long COMMAND glstream_state_tests --gtest_filter=StateDifferential.*)
+set_tests_properties(state_differential_long PROPERTIES LABELS integration ENVIRONMENT GLS_STATE_SEQUENCES=300000
+  TIMEOUT 300)

@@ -1,0 +1,72 @@
+// Oracle: random sequences of setter calls go both into the tracker and into a real
+// Mesa compatibility context (through the tracking dispatch, whose child is Mesa);
+// glGetError is compared after every call, and every covered pname after each sequence.
+// GLS_STATE_SEQUENCES sets the number of sequences, GLS_STATE_SEED=N replays sequence N
+// alone on a fresh context; GLS_STATE_TRACE=1 prints every sequence's calls.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "state_oracle.h"
+
+namespace gls::state::test {
+namespace {
+
+long env_or(const char* name, long fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::strtol(v, nullptr, 10) : fallback;
+}
+
+std::string replay_text(uint64_t seed, const RandomArgs& r) {
+  std::string s = "seed " + std::to_string(seed) + " (replay: GLS_STATE_SEED=" + std::to_string(seed) + "), calls:\n";
+  for (const auto& c : r.calls) s += "  " + c + "\n";
+  return s;
+}
+
+TEST(StateDifferential, RandomSequencesMatchMesa) {
+  RealGl real;
+  std::string error;
+  ASSERT_TRUE(open_real_gl(real, 1, error)) << error;
+  const GlsDispatch& gl = real.mesa->gl();
+  const long replay = env_or("GLS_STATE_SEED", -1);
+  const long count = replay >= 0 ? 1 : env_or("GLS_STATE_SEQUENCES", 30000);
+  const Context defaults = fresh_context();
+  ASSERT_EQ(compare_state(gl, defaults), "") << "a fresh Mesa context differs from the tracker's defaults";
+
+  Context previous = fresh_context();
+  long calls = 0;
+  for (long i = 0; i < count; ++i) {
+    const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(i);
+    // Back to defaults: the real context gets Switch(previous -> defaults).
+    switch_context(previous, defaults, &gl);
+    while (gl.glGetError() != GL_NO_ERROR) {
+    }
+    if (i % 64 == 0) {
+      const std::string reset = compare_state(gl, defaults);
+      ASSERT_EQ(reset, "") << "Switch back to the defaults failed after sequence " << i - 1;
+    }
+    Context t = fresh_context();
+    RandomArgs r(seed, real.pools);
+    current_tracking() = {&t, &gl};
+    const int length = 1 + r.below(24);
+    for (int k = 0; k < length; ++k) {
+      random_call(r, tracking_table());
+      ++calls;
+      const GLenum real_error = gl.glGetError(), mine = t.get_error();
+      if (real_error != mine) {
+        current_tracking() = {};
+        FAIL() << "glGetError after the last call: mesa " << real_error << ", tracker " << mine << "\n"
+               << replay_text(seed, r);
+      }
+    }
+    current_tracking() = {};
+    if (std::getenv("GLS_STATE_TRACE")) std::printf("%s", replay_text(seed, r).c_str());
+    const std::string diff = compare_state(gl, t);
+    if (!diff.empty()) FAIL() << diff << replay_text(seed, r);
+    previous = std::move(t);
+  }
+  std::printf("%ld sequences, %ld calls, %d fields compared after each\n", count, calls, int(kFieldCount));
+}
+
+}  // namespace
+}  // namespace gls::state::test

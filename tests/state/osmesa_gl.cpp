@@ -1,0 +1,46 @@
+#include "osmesa_gl.h"
+
+#include <dlfcn.h>
+
+namespace gls::state::test {
+
+std::unique_ptr<OsMesa> OsMesa::open(std::string& error) {
+  auto m = std::make_unique<OsMesa>();
+  m->lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+  if (!m->lib_) {
+    error = std::string("dlopen(libOSMesa.so.8): ") + dlerror();
+    return nullptr;
+  }
+  m->create_ = reinterpret_cast<void* (*)(const int*, void*)>(dlsym(m->lib_, "OSMesaCreateContextAttribs"));
+  m->make_current_ = reinterpret_cast<unsigned char (*)(void*, void*, GLenum, GLsizei, GLsizei)>(
+      dlsym(m->lib_, "OSMesaMakeCurrent"));
+  m->get_proc_ = reinterpret_cast<void* (*)(const char*)>(dlsym(m->lib_, "OSMesaGetProcAddress"));
+  if (!m->create_ || !m->make_current_ || !m->get_proc_) {
+    error = "libOSMesa.so.8 lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress";
+    return nullptr;
+  }
+#define GLS_FUNCTION(ret, name, params, args) \
+  m->table_.name = reinterpret_cast<gls_pfn_##name>(m->get_proc_(#name));
+#include "glstream/gl_functions.inc"
+#undef GLS_FUNCTION
+  return m;
+}
+
+int OsMesa::create_context(std::string& error) {
+  // OSMESA_FORMAT=RGBA, depth 24, stencil 8, compatibility profile.
+  const int attribs[] = {0x22, int(GL_RGBA), 0x30, 24, 0x31, 8, 0x33, 0x35, 0};
+  void* ctx = create_(attribs, nullptr);
+  if (!ctx) {
+    error = "OSMesaCreateContextAttribs failed (compatibility profile)";
+    return -1;
+  }
+  contexts_.push_back(ctx);
+  buffers_.emplace_back(size_t(kWidth) * kHeight * 4);
+  return int(contexts_.size()) - 1;
+}
+
+bool OsMesa::make_current(int context) {
+  return make_current_(contexts_[context], buffers_[context].data(), GL_UNSIGNED_BYTE, kWidth, kHeight);
+}
+
+}  // namespace gls::state::test

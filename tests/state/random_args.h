@@ -1,0 +1,92 @@
+// Random arguments for the generated random setter calls (random_calls.inc): mostly
+// valid values, sometimes invalid ones (any GL enum, out-of-range numbers) so that
+// error semantics are compared too. Every call is logged so a failure can show it.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <initializer_list>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "glstream/gl_api.h"
+#include "glstream/gl_api_info.h"
+
+namespace gls::state::test {
+
+// Object names the test created in the real context, by pool and key (a texture's target).
+using NamePools = std::map<std::string, std::map<GLenum, std::vector<GLuint>>>;
+
+class RandomArgs {
+ public:
+  RandomArgs(uint64_t seed, const NamePools& pools) : rng_(seed), pools_(pools) {}
+
+  GLenum enum_of(std::initializer_list<GLenum> valid) {
+    const int roll = below(100);
+    if (roll < 88) return valid.begin()[below(int(valid.size()))];
+    if (roll < 96) return GLenum(gls_enum_table[below(int(gls_enum_count))].value);
+    return GLenum(below(0x10000));
+  }
+  long long integer(long long lo, long long hi) { return std::uniform_int_distribution<long long>(lo, hi)(rng_); }
+  double real(double lo, double hi) {
+    static const double special[] = {0.0, 1.0, 0.5, -1.0, 2.0, 0.25};
+    if (below(4) == 0) {
+      const double s = special[below(6)];
+      if (s >= lo && s <= hi) return s;
+    }
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
+  int boolean() { return below(10) == 0 ? below(256) : below(2); }
+  GLuint name(const std::string& pool, GLenum key) {
+    if (below(5) == 0) return 0;
+    auto p = pools_.find(pool);
+    if (p == pools_.end() || p->second.empty()) return 0;
+    auto k = p->second.find(key);
+    const std::vector<GLuint>& names = k != p->second.end() ? k->second : p->second.begin()->second;
+    return names.empty() ? 0 : names[below(int(names.size()))];
+  }
+  GLenum texture_unit() {
+    const int roll = below(100);
+    if (roll < 80) return GL_TEXTURE0 + below(8);
+    if (roll < 92) return GL_TEXTURE0 + below(192);
+    if (roll < 96) return GL_TEXTURE0 + 192 + below(10);
+    return GLenum(below(0x10000));
+  }
+  template <typename T>
+  T pick(std::initializer_list<std::function<T()>> makers) {
+    return makers.begin()[below(int(makers.size()))]();
+  }
+  int below(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
+
+  std::string show(double x) { return std::to_string(x); }
+  std::string show(long long x) { return std::to_string(x); }
+  std::string show(GLenum x) {
+    const char* n = gls_enum_name(x, nullptr);
+    return n ? std::string(n) + "/" + std::to_string(x) : std::to_string(x);
+  }
+  std::string show(GLint x) { return std::to_string(x); }
+  std::string show(GLboolean x) { return std::to_string(int(x)); }
+  std::string show(GLushort x) { return std::to_string(int(x)); }
+  std::string show(GLfloat x) { return std::to_string(x); }
+  template <typename T>
+  std::string show(const T* p) {
+    std::string s = "{";
+    for (int i = 0; i < 4; ++i) s += (i ? ", " : "") + show(p[i]);
+    return s + "}";
+  }
+  void log(const char* command, std::initializer_list<std::string> args) {
+    std::string line = command;
+    line += "(";
+    int i = 0;
+    for (const auto& a : args) line += (i++ ? ", " : "") + a;
+    calls.push_back(line + ")");
+  }
+  std::vector<std::string> calls;
+
+ private:
+  std::mt19937_64 rng_;
+  const NamePools& pools_;
+};
+
+}  // namespace gls::state::test

@@ -1,0 +1,44 @@
+// Shared by the state oracles: real Mesa contexts prepared with the same object names,
+// and the comparison of every covered pname between a real context and a tracker.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "glstream/state/context.h"
+#include "osmesa_gl.h"
+#include "random_args.h"
+
+namespace gls::state::test {
+
+struct RealGl {
+  std::unique_ptr<OsMesa> mesa;
+  NamePools pools;
+  std::vector<int> contexts;
+};
+// Opens OSMesa and creates `count` contexts, each with the same object names made
+// (buffers, textures per target, samplers, VAOs, a linked program, pipelines,
+// renderbuffers, framebuffers, transform feedbacks). Leaves context 0 current.
+bool open_real_gl(RealGl& real, int count, std::string& error);
+
+// Every covered pname read from the current real context (glGetBooleanv/Integerv/
+// Integer64v/Floatv/Doublev, glIsEnabled for caps) and from `t`; "" if all agree, else
+// a description of the first disagreements. Also fails if the real GL raises an error.
+std::string compare_state(const GlsDispatch& gl, const Context& t);
+// The tracked values of two contexts, field by field (all units); "" if equal.
+std::string compare_values(const Context& a, const Context& b);
+
+// A tracker in the state a fresh real context has.
+inline Context fresh_context() {
+  Context c;
+  c.set_initial_drawable(OsMesa::kWidth, OsMesa::kHeight);
+  return c;
+}
+
+// One random setter call (random_calls.inc) into `table`.
+void random_call(RandomArgs& r, const GlsDispatch* table);
+// A table whose setter slots feed current_tracking() (the others are null).
+const GlsDispatch* tracking_table();
+// Runs random_calls through the tracking dispatch into `t` (and `child` if not null).
+void random_calls_tracked(RandomArgs& r, Context& t, const GlsDispatch* child, int count);
+
+}  // namespace gls::state::test

@@ -1,0 +1,31 @@
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Wire protocol tests: packer -> unpacker round trip for every packable opcode, the
+# decoder on hostile input, the opcode table's append-only rule; the libFuzzer target
+# when GLS_BUILD_FUZZERS is on (clang only, see docs/wire-protocol.md §8).
+add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp)
+target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker GTest::gtest_main)
+# The generated recorder/random-call code for ~2000 commands: -O1 keeps its build short.
+target_compile_options(glstream_wire_tests PRIVATE -O1)
+gtest_discover_tests(glstream_wire_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)
+
+add_test(NAME wire.opcode_table_is_append_only
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/opcode_table_test.py
+          ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${GLS_GL_XML} ${PROJECT_SOURCE_DIR}/glapi/glstream.xml
+          ${PROJECT_SOURCE_DIR}/glapi/annotations/wire.toml ${PROJECT_SOURCE_DIR}/glapi/annotations/opcodes.txt)
+set_tests_properties(wire.opcode_table_is_append_only PROPERTIES LABELS quick TIMEOUT 120)
+
+add_executable(glstream_wire_make_seeds make_seeds.cpp)
+target_link_libraries(glstream_wire_make_seeds PRIVATE glstream_packer)
+target_compile_options(glstream_wire_make_seeds PRIVATE -O1)
+
+if(GLS_BUILD_FUZZERS)
+  add_executable(fuzz_unpacker fuzz_unpacker.cpp)
+  target_link_libraries(fuzz_unpacker PRIVATE glstream_unpacker)
+  target_compile_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
+  set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds)
+  set(corpus_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  add_test(NAME wire.fuzz_unpacker_short
+    COMMAND sh -c "mkdir -p '${seed_dir}' '${corpus_dir}' && '$<TARGET_FILE:glstream_wire_make_seeds>' '${seed_dir}' && '$<TARGET_FILE:fuzz_unpacker>' -max_total_time=20 -rss_limit_mb=2048 '${corpus_dir}' '${seed_dir}'")
+  set_tests_properties(wire.fuzz_unpacker_short PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()
