@@ -20,6 +20,7 @@ UNIT_COUNTS = {'texture': 'kMaxTextureUnits'}
 
 
 def load(path):
+    sys.dont_write_bytecode = True  # no __pycache__ in the source tree
     sys.path.insert(0, os.path.dirname(os.path.abspath(path)))
     import state_items  # noqa: E402
     return state_items
@@ -256,7 +257,7 @@ void init_defaults(Values& v);
         args = ', '.join(n for _, n in ps)
         g.append('  Tracking& t = t_tracking;')
         g.append('  if (t.context) t.context->%s(%s);' % (cmd.name, args))
-        g.append("  if (t.child) t.child->%s(%s);\n}" % (cmd.name, args))
+        g.append("  if (t.child && t.child->%s) t.child->%s(%s);\n}" % (cmd.name, cmd.name, args))
     g.append('\nvoid install_tracking(GlsDispatch* table) {')
     for cmd in commands:
         g.append('  table->%s = track_%s;' % (cmd.name, cmd.name))

@@ -15,8 +15,10 @@ std::unique_ptr<OsMesa> OsMesa::open(std::string& error) {
   m->make_current_ = reinterpret_cast<unsigned char (*)(void*, void*, GLenum, GLsizei, GLsizei)>(
       dlsym(m->lib_, "OSMesaMakeCurrent"));
   m->get_proc_ = reinterpret_cast<void* (*)(const char*)>(dlsym(m->lib_, "OSMesaGetProcAddress"));
-  if (!m->create_ || !m->make_current_ || !m->get_proc_) {
-    error = "libOSMesa.so.8 lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress";
+  m->destroy_ = reinterpret_cast<void (*)(void*)>(dlsym(m->lib_, "OSMesaDestroyContext"));
+  if (!m->create_ || !m->make_current_ || !m->get_proc_ || !m->destroy_) {
+    error = "libOSMesa.so.8 lacks OSMesaCreateContextAttribs/OSMesaMakeCurrent/OSMesaGetProcAddress/"
+            "OSMesaDestroyContext";
     return nullptr;
   }
 #define GLS_FUNCTION(ret, name, params, args) \
@@ -24,6 +26,13 @@ std::unique_ptr<OsMesa> OsMesa::open(std::string& error) {
 #include "glstream/gl_functions.inc"
 #undef GLS_FUNCTION
   return m;
+}
+
+OsMesa::~OsMesa() {
+  if (!make_current_) return;
+  make_current_(nullptr, nullptr, 0, 0, 0);
+  for (void* c : contexts_) destroy_(c);
+  // The library stays loaded: Mesa's atexit handlers may still run.
 }
 
 int OsMesa::create_context(std::string& error) {

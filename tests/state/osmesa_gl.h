@@ -14,6 +14,7 @@ class OsMesa {
  public:
   // Loads the library and fills table(); empty error on success.
   static std::unique_ptr<OsMesa> open(std::string& error);
+  ~OsMesa();
   // A 4.5 compatibility context (24-bit depth, 8-bit stencil); returns an index.
   int create_context(std::string& error);
   bool make_current(int context);
@@ -25,6 +26,7 @@ class OsMesa {
   void* (*create_)(const int*, void*) = nullptr;
   unsigned char (*make_current_)(void*, void*, GLenum, GLsizei, GLsizei) = nullptr;
   void* (*get_proc_)(const char*) = nullptr;
+  void (*destroy_)(void*) = nullptr;
   std::vector<void*> contexts_;
   std::vector<std::vector<unsigned char>> buffers_;
   GlsDispatch table_{};

@@ -155,7 +155,7 @@ EmitStats emit_full(const Context& c, const GlsDispatch* d);
 void emit_item(unsigned item, unsigned unit, const Values& v, const GlsDispatch* d, UnitCursor& cursor);
 
 // The tracking dispatch entries: each updates the calling thread's context (if any)
-// and calls on to the child table.
+// and calls on to the child table (if any, and if it has the slot).
 struct Tracking {
   Context* context = nullptr;
   const GlsDispatch* child = nullptr;
