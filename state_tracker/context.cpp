@@ -148,72 +148,53 @@ double Context::component(const FieldInfo& f, const uint8_t* data, int i) const 
   return x;
 }
 
-bool Context::get_booleanv(GLenum pname, GLboolean* out) const {
+template <typename T, typename Convert>
+bool Context::read_components(GLenum pname, T* out, Convert convert) const {
   const uint8_t* data;
   const FieldInfo* f = locate(pname, &data);
   if (!f) return false;
   if (!data) return true;  // refused: error recorded
+  for (int i = 0; i < f->count; ++i) out[i] = convert(*f, component(*f, data, i));
+  return true;
+}
+
+bool Context::get_booleanv(GLenum pname, GLboolean* out) const {
   // A stored GLboolean comes back as stored (Mesa keeps e.g. glSampleCoverage's `invert`
   // unnormalized); everything else is "nonzero is GL_TRUE".
-  for (int i = 0; i < f->count; ++i) {
-    const double x = component(*f, data, i);
-    out[i] = f->type == Type::Bool ? GLboolean(x) : x != 0.0 ? GL_TRUE : GL_FALSE;
-  }
-  return true;
+  return read_components(pname, out, [](const FieldInfo& f, double x) -> GLboolean {
+    return f.type == Type::Bool ? GLboolean(x) : x != 0.0 ? GL_TRUE : GL_FALSE;
+  });
 }
 
 bool Context::get_integerv(GLenum pname, GLint* out) const {
-  const uint8_t* data;
-  const FieldInfo* f = locate(pname, &data);
-  if (!f) return false;
-  if (!data) return true;  // refused: error recorded
-  for (int i = 0; i < f->count; ++i) {
-    const double x = component(*f, data, i);
-    switch (f->type) {
+  return read_components(pname, out, [](const FieldInfo& f, double x) -> GLint {
+    switch (f.type) {
       case Type::Float:
-      case Type::Double: out[i] = float_to_integer(x, f->normalized); break;
-      case Type::Uint: out[i] = GLint(std::min(x, double(INT_MAX))); break;  // Mesa: MIN2(v, INT_MAX)
-      default: out[i] = GLint(x); break;
+      case Type::Double: return float_to_integer(x, f.normalized);
+      case Type::Uint: return GLint(std::min(x, double(INT_MAX)));  // Mesa: MIN2(v, INT_MAX)
+      default: return GLint(x);
     }
-  }
-  return true;
+  });
 }
 
 bool Context::get_integer64v(GLenum pname, GLint64* out) const {
-  const uint8_t* data;
-  const FieldInfo* f = locate(pname, &data);
-  if (!f) return false;
-  if (!data) return true;  // refused: error recorded
-  for (int i = 0; i < f->count; ++i) {
-    const double x = component(*f, data, i);
-    switch (f->type) {
+  return read_components(pname, out, [](const FieldInfo& f, double x) -> GLint64 {
+    switch (f.type) {
       case Type::Float:
-      case Type::Double: out[i] = float_to_integer64(x, f->normalized); break;
-      default: out[i] = GLint64(x); break;
+      case Type::Double: return float_to_integer64(x, f.normalized);
+      default: return GLint64(x);
     }
-  }
-  return true;
+  });
 }
 
 bool Context::get_floatv(GLenum pname, GLfloat* out) const {
-  const uint8_t* data;
-  const FieldInfo* f = locate(pname, &data);
-  if (!f) return false;
-  if (!data) return true;  // refused: error recorded
-  for (int i = 0; i < f->count; ++i) {
-    const double x = component(*f, data, i);
-    out[i] = f->type == Type::Bool ? (x != 0.0 ? 1.0f : 0.0f) : GLfloat(x);  // Mesa: BOOLEAN_TO_FLOAT
-  }
-  return true;
+  return read_components(pname, out, [](const FieldInfo& f, double x) -> GLfloat {
+    return f.type == Type::Bool ? (x != 0.0 ? 1.0f : 0.0f) : GLfloat(x);  // Mesa: BOOLEAN_TO_FLOAT
+  });
 }
 
 bool Context::get_doublev(GLenum pname, GLdouble* out) const {
-  const uint8_t* data;
-  const FieldInfo* f = locate(pname, &data);
-  if (!f) return false;
-  if (!data) return true;  // refused: error recorded
-  for (int i = 0; i < f->count; ++i) out[i] = component(*f, data, i);
-  return true;
+  return read_components(pname, out, [](const FieldInfo&, double x) { return x; });
 }
 
 bool Context::is_enabled(GLenum cap, GLboolean* out) const {

@@ -112,6 +112,10 @@ class Context {
   int draw_buffer_stencil_bits() const;
   // Component i of a located field as a double, after query-time clamping.
   double component(const FieldInfo& f, const uint8_t* data, int i) const;
+  // The shared shape of the glGet* answers: locate pname, then out[i] = convert(field,
+  // component i). False when pname is not covered (defined in context.cpp).
+  template <typename T, typename Convert>
+  bool read_components(GLenum pname, T* out, Convert convert) const;
 
   template <typename T>
   static T clamp01(T x) { return std::clamp<T>(x, T(0), T(1)); }
