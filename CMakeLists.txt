@@ -64,6 +64,10 @@ add_subdirectory(spu)
 add_subdirectory(state_tracker)
 add_subdirectory(packer)
 add_subdirectory(unpacker)
+# ZeroMQ connections (net) and the server's library and `glstream server` command,
+# which the launcher links (docs/network.md).
+add_subdirectory(net)
+add_subdirectory(server)
 # Developers may build a subset (e.g. -DGLS_PROGRAMS=launcher) while others are broken.
 set(GLS_PROGRAMS opengl launcher CACHE STRING "Program components to build")
 foreach(part ${GLS_PROGRAMS})

@@ -19,3 +19,9 @@ endif()
 # State tracker: Diff vs resending the full state, context switch, setter cost.
 add_executable(glstream_bench_state_diff state_diff_bench.cpp)
 target_link_libraries(glstream_bench_state_diff PRIVATE glstream_state benchmark::benchmark)
+
+# Network: glstream's connection vs raw ZeroMQ on the same transport (docs/performance.md).
+if(TARGET glstream_net)
+  add_executable(glstream_bench_net net_bench.cpp)
+  target_link_libraries(glstream_bench_net PRIVATE glstream_net)
+endif()

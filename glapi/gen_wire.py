@@ -9,7 +9,8 @@ Outputs, in OUT_DIR (the build tree; nothing generated is committed):
   glstream/wire_model.h     opcodes, classes, the opcode-table hash
   wire_model.cpp            per-function class/opcode/reason table, opcode -> function id
   glstream/wire_sizes.h     one size function per variable-size parameter (packer AND unpacker)
-  wire_pack.cpp             pack functions and the packing dispatch entries
+  wire_pack.cpp             pack functions, reply decoders and the packing dispatch entries
+  glstream/wire_pack_records.h  declarations of the pack functions
   wire_unpack.cpp           the bounds-checked record decoder (one case per opcode)
   wire_test_cases.inc       tests: recorder entries and random-argument calls per opcode
 
@@ -113,8 +114,9 @@ class Size:
     """How many elements a pointer parameter points at. kind: const, param, table, strlen,
     label, attribs; factor/param/table describe the expression."""
 
-    def __init__(self, kind, const=1, param=None, table=None, key=None):
+    def __init__(self, kind, const=1, param=None, table=None, key=None, lengths=None):
         self.kind, self.const, self.param, self.table, self.key = kind, const, param, table, key
+        self.lengths = lengths  # strings(N, L): the const GLint* L of per-string lengths
 
     def params_used(self):
         return [p for p in (self.param, self.key) if p]
@@ -125,6 +127,9 @@ def parse_size(expr, cmd, tables, where):
     e = expr.replace(" ", "")
     if e in ("strlen", "attribs"):
         return Size(e)
+    m = re.fullmatch(r"strings\((\w+)(?:,(\w+))?\)", e)
+    if m and m.group(1) in names and (m.group(2) is None or m.group(2) in names):
+        return Size("strings", param=m.group(1), lengths=m.group(2))
     m = re.fullmatch(r"label\((\w+)\)", e)
     if m and m.group(1) in names:
         return Size("label", param=m.group(1))
@@ -155,6 +160,20 @@ class Wire:
         self.opcode = 0
         self.sizes = {}  # param name -> Size
         self.packable = False
+        # create class: ("array", type, param) for glGen*(n, names), ("ret", type) for a
+        # returned GLuint name, ("sync",) for glFenceSync; extra: the field that carries
+        # a returned name (the client's choice) in the record.
+        self.create = None
+        self.extra = None
+
+
+class ExtraParam:
+    """A record field that is not a GL parameter: the name a create command returns."""
+
+    def __init__(self, name, base):
+        self.name, self.base, self.ctype = name, base, base
+        self.pointer = self.const = False
+        self.length = self.group = ""
 
 
 CLIENT_RE = re.compile(r"^gl(?!Get)\w*Pointer(v|Ext)?(ARB|EXT|NV|ATI|IBM|INTEL|APPLE|SUN|OES)?$")
@@ -165,11 +184,33 @@ def base_kind(p):
     return model.SCALAR_KINDS.get(p.base)
 
 
+# Queries that return a string the client must keep (docs §5): the reply is the string.
+RETURNED_STRINGS = {"glGetString", "glGetStringi"}
+QUERY_CLASSES = ("get", "sync")
+
+
+def is_output(p):
+    return p.pointer and not p.const
+
+
+def find_size(cmd, p, ann, tables):
+    for pattern, expr in ann.get("size", {}).items():
+        cglob, _, pname = pattern.partition(".")
+        if pname == p.name and fnmatch.fnmatchcase(cmd.name, cglob):
+            return parse_size(expr, cmd, tables, f"wire.toml [size] {pattern!r} for {cmd.name}")
+    L = p.length
+    if L and not L.startswith("COMPSIZE") and L != p.name:
+        return parse_size(L, cmd, tables, None)
+    if not L and p.base in ("GLchar", "GLcharARB") and p.const:
+        return Size("strlen")
+    return None
+
+
 def classify(cmd, ann, tables, origin):
     w = Wire(cmd)
     name = cmd.name
     returns = cmd.ret != "void"
-    outputs = [p for p in cmd.params if p.pointer and not p.const]
+    outputs = [p for p in cmd.params if is_output(p)]
     if name in ann.get("class", {}):
         w.cls = ann["class"][name]
         if w.cls not in CLASSES:
@@ -184,37 +225,48 @@ def classify(cmd, ann, tables, origin):
         w.cls = "get" if re.match(r"^gl(Get|Is|Are)", name) else "sync"
     else:
         w.cls = "sink"
-    if w.cls != "sink":
+    if w.cls == "create":
+        shape = create_shape(cmd, outputs, returns)
+        if isinstance(shape, str):
+            w.reason = shape
+            return w
+        w.create = shape
+        if shape[0] == "ret":
+            w.extra = ExtraParam("gls_name", "GLuint")
+        elif shape[0] == "sync":
+            w.extra = ExtraParam("gls_sync", "GLuint64")
+    elif w.cls not in ("sink",) + QUERY_CLASSES:
         w.reason = f"class {w.cls}: not packed yet"
         return w
+    query = w.cls in QUERY_CLASSES
     for pattern, reason in ann.get("unsupported", {}).items():
         if fnmatch.fnmatchcase(name, pattern):
-            return unsupported(w, reason)
-    # A sink is packable when every parameter can travel by value.
+            return cannot(w, reason)
+    if query and returns:
+        if cmd.ret_pointer:
+            if name not in RETURNED_STRINGS:
+                return cannot(w, f"returns a pointer ({cmd.ret})")
+        elif model.SCALAR_KINDS.get(cmd.ret_base) not in KIND_SIZE:
+            return cannot(w, f"returns {cmd.ret}, an opaque handle (needs name translation)")
+    # Packable when every parameter can travel by value and every array has a size.
     for p in cmd.params:
         where = f"{name}.{p.name}"
         if not p.pointer:
-            if base_kind(p) not in KIND_SIZE:
-                return unsupported(w, f"{p.name}: {p.ctype} is an opaque handle (needs name translation)")
+            if base_kind(p) not in KIND_SIZE and not is_sync(p):
+                return cannot(w, f"{p.name}: {p.ctype} is an opaque handle (needs name translation)")
             continue
-        if p.ctype.count("*") > 1:
-            return unsupported(w, f"{p.name}: pointer to pointers ({p.ctype}) not packed yet")
+        size = find_size(cmd, p, ann, tables)
+        if p.ctype.count("*") > 1 and not (size and size.kind == "strings"):
+            return cannot(w, f"{p.name}: pointer to pointers ({p.ctype}) not packed yet")
+        if size and size.kind == "strings" and (p.base not in ("GLchar", "GLcharARB") or not p.const):
+            fail(f"{where}: a strings size needs const GLchar* const*, not {p.ctype}")
         if p.base != "void" and base_kind(p) not in KIND_SIZE:
-            return unsupported(w, f"{p.name}: points at {p.base}")
-        size = None
-        for pattern, expr in ann.get("size", {}).items():
-            cglob, _, pname = pattern.partition(".")
-            if pname == p.name and fnmatch.fnmatchcase(name, cglob):
-                size = parse_size(expr, cmd, tables, f"wire.toml [size] {pattern!r} for {name}")
-                break
+            return cannot(w, f"{p.name}: points at {p.base}")
         if size is None:
-            L = p.length
-            if L and not L.startswith("COMPSIZE") and L != p.name:
-                size = parse_size(L, cmd, tables, None)
-            elif not L and p.base in ("GLchar", "GLcharARB") and p.const:
-                size = Size("strlen")
-        if size is None:
-            return unsupported(w, f"{p.name}: len {p.length or '(none)'!r} not sized yet")
+            what = "output " if is_output(p) else ""
+            return cannot(w, f"{what}{p.name}: len {p.length or '(none)'!r} not sized yet")
+        if is_output(p) and size.kind not in ("const", "param", "table"):
+            return cannot(w, f"output {p.name}: a {size.kind} size cannot bound what GL writes")
         if size.kind in ("strlen", "label") and p.base not in ("GLchar", "GLcharARB", "GLubyte", "void"):
             fail(f"{where}: {size.kind} size on a non-character pointer")
         if size.kind == "attribs" and p.base != "GLint":
@@ -222,14 +274,54 @@ def classify(cmd, ann, tables, origin):
         for used in size.params_used():
             q = next(q for q in cmd.params if q.name == used)
             if q.pointer or base_kind(q) not in KIND_SIZE:
-                return unsupported(w, f"{p.name}: size from {used}, which is not a scalar")
+                return cannot(w, f"{p.name}: size from {used}, which is not a scalar")
         w.sizes[p.name] = size
     w.packable = True
     return w
 
 
-def unsupported(w, reason):
-    w.cls = "unsupported"
+# gl.xml's class= attribute on names -> NameType (packer/include/glstream/wire_names.h).
+NAME_TYPES = {
+    "texture": "kTexture", "buffer": "kBuffer", "renderbuffer": "kRenderbuffer", "sampler": "kSampler",
+    "shader": "kShaderProgram", "program": "kShaderProgram", "sync": "kSync", "display list": "kDisplayList",
+    "framebuffer": "kFramebuffer", "vertex array": "kVertexArray", "query": "kQuery",
+    "transform feedback": "kTransformFeedback", "program pipeline": "kProgramPipeline",
+}
+
+
+def name_type(cmd, p):
+    """The NameType of a parameter that holds object names, or None."""
+    cls = getattr(cmd, "param_classes", {}).get(p.name)
+    return NAME_TYPES.get(cls) if cls else None
+
+
+def is_sync(p):
+    return p.base == "GLsync" and not p.pointer
+
+
+def create_shape(cmd, outputs, returns):
+    """How a create command travels, or the reason it cannot yet."""
+    if returns:
+        if outputs:
+            return "create: returns a name and writes outputs (not packed yet)"
+        if cmd.ret_base == "GLsync":
+            return ("sync",)
+        t = NAME_TYPES.get(getattr(cmd, "ret_class", None) or "")
+        if cmd.ret_base == "GLuint" and not cmd.ret_pointer and t:
+            return ("ret", t)
+        return f"create: returns {cmd.ret} (no name class in gl.xml)"
+    if len(outputs) == 1 and outputs[0].base == "GLuint" and outputs[0].ctype.count("*") == 1:
+        t = name_type(cmd, outputs[0])
+        if t:
+            return ("array", t, outputs[0].name)
+    return "create: writes no single array of named objects (not packed yet)"
+
+
+def cannot(w, reason):
+    """Not packable: a sink becomes `unsupported`; a query keeps its class (get/sync) and
+    is listed as not packed, with the reason."""
+    if w.cls == "sink":
+        w.cls = "unsupported"
     w.reason = reason
     return w
 
@@ -239,13 +331,24 @@ def align(n, a):
     return (n + a - 1) // a * a
 
 
+def wire_params(w):
+    """The record's fields: the command's parameters, then a create's returned name."""
+    return list(w.cmd.params) + ([w.extra] if w.extra else [])
+
+
+def wire_out(w, p):
+    """An output on the wire (capacity in the record, bytes in the reply). A create's
+    names array is written by the client and travels as an input."""
+    return is_output(p) and not (w.create and w.create[0] == "array" and p.name == w.create[2])
+
+
 def layout(w):
     """Offsets of each scalar and each pointer's u32 byte-count word, from the record start
     (the 8-byte header comes first). Returns (fields, fixed_size)."""
     off = 8
     fields = []
-    for p in w.cmd.params:
-        size = 4 if p.pointer else KIND_SIZE[base_kind(p)]
+    for p in wire_params(w):
+        size = 4 if p.pointer else 8 if is_sync(p) else KIND_SIZE[base_kind(p)]
         off = align(off, size)
         fields.append((p, off, size))
         off += size
@@ -313,68 +416,243 @@ def scalar_args(w):
     return ", ".join(p.name for p in w.cmd.params if not p.pointer)
 
 
-def emit_pack(wires):
-    o = ["/* Generated by glapi/gen_wire.py. Do not edit. */",
-         '#include "glstream/wire_pack.h"', '#include "glstream/wire_sizes.h"', "#include <cstring>", "",
-         "namespace gls::wire {", ""]
-    for w in wires:
-        if not w.packable:
+def blob_param(idx, p):
+    """Large arrays of this parameter may travel as a blob (a separate message part):
+    void* inputs only (images, buffer data), so a receiver needs no alignment."""
+    return p.pointer and p.const and p.base == "void" and idx < 32
+
+
+def ret_info(w):
+    """(C type, bytes) of a query's scalar return value in the reply; None if it has none
+    (void, or a returned string, whose reply is the string)."""
+    c = w.cmd
+    if c.ret == "void" or c.ret_pointer or w.create:
+        return None
+    return c.ret_base, KIND_SIZE[model.SCALAR_KINDS[c.ret_base]]
+
+
+def counted_bytes(w, p, target, on_fail, indent):
+    """Code that sets `target` to the byte count of array p from its size function."""
+    return [f"{indent}{{ int64_t gls_n = gls_wire_count_{w.cmd.name}_{p.name}({scalar_args(w)});",
+            f"{indent}  if (gls_n < 0 || !checked_bytes(gls_n, {elem_size_expr(p)}, &{target})) {on_fail} }}"]
+
+
+def emit_pack_function(w, o):
+    c = w.cmd
+    fields, fixed = layout(w)
+    o.append(f"bool pack_{c.name}(Writer& gls_w{''.join(', ' + p.ctype + ' ' + p.name for p in wire_params(w))}) {{")
+    o.append(f"  uint64_t gls_total = {fixed};")
+    for idx, (p, off, _) in enumerate(fields):
+        if not p.pointer:
             continue
-        c = w.cmd
-        fields, fixed = layout(w)
-        o.append(f"bool pack_{c.name}(Writer& gls_w{''.join(', ' + p.ctype + ' ' + p.name for p in c.params)}) {{")
-        o.append(f"  uint64_t gls_total = {fixed};")
-        for p, off, _ in fields:
-            if not p.pointer:
-                continue
-            s = w.sizes[p.name]
-            o.append(f"  uint64_t gls_bytes_{p.name} = 0;")
-            o.append(f"  if ({p.name}) {{")
-            if s.kind in ("const", "param", "table"):
-                o.append(f"    int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
-                o.append("    if (gls_n < 0) return false;")
-                o.append(f"    if (!checked_bytes(gls_n, {elem_size_expr(p)}, &gls_bytes_{p.name})) return false;")
-            elif s.kind == "strlen":
-                o.append(f"    gls_bytes_{p.name} = std::strlen(reinterpret_cast<const char*>({p.name})) + 1;")
-            elif s.kind == "label":
-                o.append(f"    gls_bytes_{p.name} = {s.param} < 0 ? std::strlen(reinterpret_cast<const char*>({p.name})) + 1 : (uint64_t){s.param};")
-            elif s.kind == "attribs":
-                o.append(f"    int64_t gls_n = attrib_list_count({p.name});")
-                o.append("    if (gls_n < 0) return false;")
-                o.append(f"    gls_bytes_{p.name} = (uint64_t)gls_n * sizeof(GLint);")
-            o.append(f"    if (gls_bytes_{p.name} >= kNullMark) return false;")
+        s = w.sizes[p.name]
+        o.append(f"  uint64_t gls_bytes_{p.name} = 0;")
+        if blob_param(idx, p):
+            o.append(f"  bool gls_blob_{p.name} = false;")
+        o.append(f"  if ({p.name}) {{")
+        if s.kind in ("const", "param", "table"):
+            o += counted_bytes(w, p, f"gls_bytes_{p.name}", "return false;", "    ")
+        elif s.kind == "strlen":
+            o.append(f"    gls_bytes_{p.name} = std::strlen(reinterpret_cast<const char*>({p.name})) + 1;")
+        elif s.kind == "label":
+            o.append(f"    gls_bytes_{p.name} = {s.param} < 0 ? std::strlen(reinterpret_cast<const char*>({p.name})) + 1 : (uint64_t){s.param};")
+        elif s.kind == "attribs":
+            o.append(f"    int64_t gls_n = attrib_list_count({p.name});")
+            o.append("    if (gls_n < 0) return false;")
+            o.append(f"    gls_bytes_{p.name} = (uint64_t)gls_n * sizeof(GLint);")
+        elif s.kind == "strings":
+            L = s.lengths or "nullptr"
+            o.append(f"    gls_bytes_{p.name} = strings_bytes({p.name}, {s.param}, {L});")
+        o.append(f"    if (gls_bytes_{p.name} >= kNullMark) return false;")
+        if wire_out(w, p):
+            pass  # the record carries the capacity only; the reply brings the bytes
+        elif blob_param(idx, p):
+            o.append(f"    if (gls_bytes_{p.name} >= gls_w.blob_threshold) gls_blob_{p.name} = true;")
+            o.append(f"    else gls_total = align8(gls_total) + gls_bytes_{p.name};")
+        else:
             o.append(f"    gls_total = align8(gls_total) + gls_bytes_{p.name};")
-            o.append("  }")
-        o.append("  gls_total = align8(gls_total);")
-        o.append("  if (gls_total > gls_w.max_record_bytes) return false;")
-        o.append(f"  uint8_t* gls_r = gls_w.reserve(gls_total);")
-        o.append(f"  put_header(gls_r, OP_{c.name}, (uint32_t)gls_total);")
-        for p, off, size in fields:
-            if p.pointer:
-                o.append(f"  put_u32(gls_r + {off}, {p.name} ? (uint32_t)gls_bytes_{p.name} : kNullMark);")
-            else:
-                o.append(f"  std::memcpy(gls_r + {off}, &{p.name}, {size});")
-        o.append(f"  uint64_t gls_at = {fixed};")
-        for p, off, _ in fields:
-            if p.pointer:
-                o.append(f"  if ({p.name}) {{ gls_at = align8(gls_at); std::memcpy(gls_r + gls_at, {p.name}, gls_bytes_{p.name}); gls_at += gls_bytes_{p.name}; }}")
-        o.append("  (void)gls_at;")
-        o.append("  return true;")
-        o.append("}")
-        o.append("")
-    # Packing dispatch entries: pack into the thread's Writer, or hand the call to the fallback.
-    o.append("namespace {")
-    for w in wires:
-        if not w.packable:
-            continue
-        c = w.cmd
-        decl = ", ".join(f"{p.ctype} {p.name}" for p in c.params) or "void"
-        args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params])
-        o.append(f"void GLAPIENTRY entry_{c.name}({decl}) {{")
-        o.append("  PackContext& gls_ctx = current_pack_context();")
+        o.append("  }")
+    o.append("  gls_total = align8(gls_total);")
+    o.append("  if (gls_total > gls_w.max_record_bytes) return false;")
+    for idx, (p, off, _) in enumerate(fields):
+        if blob_param(idx, p):
+            o.append(f"  if (gls_blob_{p.name}) put_blob_record(gls_w, {idx}, {p.name}, gls_bytes_{p.name});")
+    o.append(f"  uint8_t* gls_r = gls_w.reserve(gls_total);")
+    o.append(f"  put_header(gls_r, OP_{c.name}, (uint32_t)gls_total);")
+    for p, off, size in fields:
+        if p.pointer:
+            o.append(f"  put_u32(gls_r + {off}, {p.name} ? (uint32_t)gls_bytes_{p.name} : kNullMark);")
+        else:
+            o.append(f"  std::memcpy(gls_r + {off}, &{p.name}, {size});")
+    o.append(f"  uint64_t gls_at = {fixed};")
+    for idx, (p, off, _) in enumerate(fields):
+        if p.pointer and not wire_out(w, p) and w.sizes[p.name].kind == "strings":
+            L = w.sizes[p.name].lengths or "nullptr"
+            o.append(f"  if ({p.name}) {{ gls_at = align8(gls_at); put_strings(gls_r + gls_at, {p.name}, {w.sizes[p.name].param}, {L}); gls_at += gls_bytes_{p.name}; }}")
+        elif p.pointer and not wire_out(w, p):
+            cond = f"{p.name} && !gls_blob_{p.name}" if blob_param(idx, p) else p.name
+            o.append(f"  if ({cond}) {{ gls_at = align8(gls_at); std::memcpy(gls_r + gls_at, {p.name}, gls_bytes_{p.name}); gls_at += gls_bytes_{p.name}; }}")
+    o.append("  (void)gls_at;")
+    o.append("  return true;")
+    o.append("}")
+    o.append("")
+
+
+def emit_reply_functions(w, o):
+    """Client side of a query: copy a reply into the outputs (false when its size is not
+    what the arguments need), and zero the outputs after a failure."""
+    c = w.cmd
+    outs = [p for p in c.params if is_output(p)]
+    ri = ret_info(w)
+    decl = "".join(f", {p.ctype} {p.name}" for p in c.params)
+    ret_decl = f", {ri[0]}* gls_ret" if ri else ""
+    o.append(f"bool reply_{c.name}(std::span<const uint8_t> gls_rep{ret_decl}{decl}) {{")
+    o.append(f"  uint64_t gls_at = {ri[1] if ri else 0};")
+    for p in outs:
+        o.append(f"  uint64_t gls_off_{p.name} = 0, gls_bytes_{p.name} = 0;")
+        o.append(f"  if ({p.name}) {{")
+        o += counted_bytes(w, p, f"gls_bytes_{p.name}", "return false;", "    ")
+        o.append(f"    gls_off_{p.name} = gls_at = align8(gls_at);")
+        o.append(f"    gls_at += gls_bytes_{p.name};")
+        o.append("  }")
+    o.append("  if (gls_at != gls_rep.size()) return false;")
+    if ri:
+        o.append(f"  std::memcpy(gls_ret, gls_rep.data(), {ri[1]});")
+    for p in outs:
+        o.append(f"  if ({p.name}) std::memcpy({p.name}, gls_rep.data() + gls_off_{p.name}, gls_bytes_{p.name});")
+    o.append("  return true;")
+    o.append("}")
+    o.append(f"void zero_{c.name}({', '.join(f'{p.ctype} {p.name}' for p in c.params) or 'void'}) {{")
+    for p in c.params:
+        if not p.pointer:
+            o.append(f"  (void){p.name};")
+    for p in outs:
+        o.append(f"  if ({p.name}) {{ uint64_t gls_b = 0;")
+        o += counted_bytes(w, p, "gls_b", "gls_b = 0;", "    ")
+        o.append(f"    std::memset({p.name}, 0, gls_b); }}")
+    o.append("}")
+
+
+def emit_entry(w, o):
+    c = w.cmd
+    decl = ", ".join(f"{p.ctype} {p.name}" for p in c.params) or "void"
+    args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params])
+    o.append(f"{c.ret} GLAPIENTRY entry_{c.name}({decl}) {{")
+    o.append("  PackContext& gls_ctx = current_pack_context();")
+    if w.create:
+        emit_create_entry(w, o)
+        return
+    if w.cls not in QUERY_CLASSES:
+        if c.name == "glsContextCreate":
+            o.append("  ClientNames::process().groups().context_created(context, shareContext);")
         o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
         o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); gls_ctx.fallback->{c.name}({c.args()}); }}")
+        if c.name == "glsMakeCurrent":
+            o.append("  gls_ctx.current_context = context;")
         o.append("}")
+        return
+    fallback = f"{{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); return gls_ctx.fallback->{c.name}({c.args()}); }}"
+    if c.name in RETURNED_STRINGS:
+        key = " + \"/\" + ".join(["std::to_string(gls_ctx.current_context)", f"std::to_string(OP_{c.name})"] +
+                                 [f"std::to_string({p.name})" for p in c.params])
+        o.append(f"  const std::string gls_key = {key};")
+        o.append("  if (const GLubyte* gls_s = cached_string(gls_ctx, gls_key)) return gls_s;")
+        o.append(f"  if (!gls_ctx.round_trip || !pack_{c.name}({args})) {fallback}")
+        o.append("  auto gls_rep = gls_ctx.round_trip(gls_ctx);")
+        o.append("  if (!gls_rep) { gls_ctx.transport_failed(gls_ctx, gls_rep.error()); return nullptr; }")
+        o.append("  if (gls_rep->empty()) return nullptr;  // GL answered NULL (and recorded an error)")
+        o.append("  if (std::memchr(gls_rep->data(), 0, gls_rep->size()) != gls_rep->data() + gls_rep->size() - 1) {")
+        o.append(f"    gls_ctx.transport_failed(gls_ctx, Error{{\"wire: the reply to {c.name} is not one NUL-terminated string\"}});")
+        o.append("    return nullptr;")
+        o.append("  }")
+        o.append("  return remember_string(gls_ctx, gls_key, *gls_rep);")
+        o.append("}")
+        return
+    ri = ret_info(w)
+    o.append(f"  if (!gls_ctx.round_trip || !pack_{c.name}({args})) {fallback}")
+    o.append("  auto gls_rep = gls_ctx.round_trip(gls_ctx);")
+    call_args = ", ".join(p.name for p in c.params)
+    if ri:
+        o.append(f"  {ri[0]} gls_ret{{}};")
+        o.append(f"  if (gls_rep && reply_{c.name}(*gls_rep, &gls_ret{', ' + call_args if call_args else ''})) return gls_ret;")
+    else:
+        o.append(f"  if (gls_rep && reply_{c.name}(*gls_rep{', ' + call_args if call_args else ''})) return;")
+    o.append(f"  zero_{c.name}({call_args});")
+    o.append(f"  gls_ctx.transport_failed(gls_ctx, gls_rep ? Error{{\"wire: the reply to {c.name} does not have the size its arguments need\"}} : gls_rep.error());")
+    if ri:
+        o.append(f"  return {ri[0]}{{}};")
+    o.append("}")
+
+
+def emit_pack_declarations(wires):
+    o = ["/* Generated by glapi/gen_wire.py. Do not edit.",
+         " * The record encoders behind the packing entries: pack_<command>(writer, args...)",
+         " * appends the command's record (and its blobs) to the writer; false, writing nothing,",
+         " * when the call cannot be encoded (an enum the size tables lack, over the limit).",
+         " * For tests and for hand-written entries that wrap the generated ones. */",
+         "#pragma once", '#include "glstream/wire_pack.h"', "", "namespace gls::wire {"]
+    for w in wires:
+        if w.packable:
+            o.append(f"bool pack_{w.cmd.name}(Writer& gls_w{''.join(', ' + p.ctype + ' ' + p.name for p in wire_params(w))});")
+    o.append("}  // namespace gls::wire")
+    return "\n".join(o) + "\n"
+
+
+def emit_create_entry(w, o):
+    """The client chooses the names (ClientNames), returns/writes them at once, and sends
+    them in the record: no round trip."""
+    c = w.cmd
+    kind = w.create[0]
+    fallback_call = f"gls_ctx.fallback->{c.name}({c.args()})"
+    if kind == "array":
+        arr = w.create[2]
+        count = f"gls_wire_count_{c.name}_{arr}({scalar_args(w)})"
+        o.append(f"  if ({arr}) {{")
+        o.append(f"    const int64_t gls_n = {count};")
+        o.append(f"    const GLuint gls_first = ClientNames::process().allocate(gls_ctx.current_context, NameType::{w.create[1]}, gls_n);")
+        o.append(f"    for (int64_t gls_i = 0; gls_i < gls_n; ++gls_i) {arr}[gls_i] = gls_first ? gls_first + (GLuint)gls_i : 0;")
+        o.append("  }")
+        args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params])
+        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+        o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); {fallback_call}; }}")
+        o.append("}")
+        return
+    if kind == "ret":
+        # glGenLists(range) reserves `range` names; glCreateShader/Program one.
+        n = "range" if c.name == "glGenLists" else "1"
+        o.append(f"  const GLuint gls_name = ClientNames::process().allocate(gls_ctx.current_context, NameType::{w.create[1]}, {n});")
+        args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params] + ["gls_name"])
+        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+        o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); return {fallback_call}; }}")
+        o.append("  return gls_name;")
+        o.append("}")
+        return
+    o.append("  const GLuint64 gls_sync = ClientNames::process().allocate_sync();")
+    args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params] + ["gls_sync"])
+    o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+    o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); return {fallback_call}; }}")
+    o.append("  return reinterpret_cast<GLsync>(static_cast<uintptr_t>(gls_sync));")
+    o.append("}")
+
+
+def emit_pack(wires):
+    o = ["/* Generated by glapi/gen_wire.py. Do not edit. */",
+         '#include "glstream/wire_names.h"', '#include "glstream/wire_pack_records.h"', '#include "glstream/wire_sizes.h"',
+         "#include <cstring>",
+         "#include <span>", "#include <string>", "",
+         "namespace gls::wire {", ""]
+    for w in wires:
+        if w.packable:
+            emit_pack_function(w, o)
+    # Packing dispatch entries: pack into the thread's Writer, or hand the call to the
+    # fallback; queries wait for their reply through ctx.round_trip.
+    o.append("namespace {")
+    for w in wires:
+        if w.packable and w.cls in QUERY_CLASSES and w.cmd.name not in RETURNED_STRINGS:
+            emit_reply_functions(w, o)
+    for w in wires:
+        if w.packable:
+            emit_entry(w, o)
     o.append("}  // namespace")
     o.append("")
     o.append("size_t fill_pack_dispatch(GlsDispatch* d) {")
@@ -390,57 +668,188 @@ def emit_pack(wires):
     return "\n".join(o) + "\n"
 
 
+def emit_decode_case(w, o):
+    c = w.cmd
+    fields, fixed = layout(w)
+    query = w.cls in QUERY_CLASSES
+    o.append(f"    case OP_{c.name}: {{")
+    o.append(f"      if (gls_len < {fixed}) return short_record(\"{c.name}\", gls_len, {fixed});")
+    blob_mask = sum(1 << i for i, (p, _, _) in enumerate(fields) if blob_param(i, p))
+    o.append(f"      if (gls_rc.blob_mask & ~0x{blob_mask:X}u) return stray_blob(\"{c.name}\", gls_rc.blob_mask & ~0x{blob_mask:X}u);")
+    for p, off, size in fields:
+        if p.pointer:
+            o.append(f"      const uint32_t gls_bytes_{p.name} = get_u32(gls_r + {off});")
+        elif is_sync(p):
+            o.append(f"      const GLsync {p.name} = gls_rc.sync(get_u64(gls_r + {off}));")
+        else:
+            o.append(f"      {p.base} {p.name}; std::memcpy(&{p.name}, gls_r + {off}, {size});")
+            t = translated_type(w, p)
+            if t:
+                o.append(f"      {p.name} = gls_rc.name(NameType::{t}, {p.name});")
+    o.append(f"      uint64_t gls_at = {fixed};")
+    ri = ret_info(w)
+    if query:
+        o.append(f"      uint64_t gls_rep_at = {ri[1] if ri else 0};")
+        o.append("      (void)gls_rep_at;")
+    for idx, (p, off, _) in enumerate(fields):
+        if not p.pointer:
+            continue
+        s = w.sizes[p.name]
+        if wire_out(w, p):
+            o.append(f"      uint64_t gls_off_{p.name} = 0;")
+            o.append(f"      if (gls_bytes_{p.name} != kNullMark) {{")
+        elif s.kind == "strings":
+            o.append(f"      const {p.base}* const* {p.name} = nullptr;")
+            o.append(f"      std::vector<const {p.base}*> gls_ptrs_{p.name};")
+            o.append(f"      std::vector<GLint> gls_lens_{p.name};")
+            o.append(f"      if (gls_bytes_{p.name} != kNullMark) {{")
+            o.append(f"        gls_at = align8(gls_at);")
+            o.append(f"        if (gls_bytes_{p.name} > gls_len - gls_at) return overrun(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name}, gls_len - gls_at);")
+            o.append(f"        if (!take_strings(gls_r + gls_at, gls_bytes_{p.name}, {s.param}, &gls_ptrs_{p.name}, &gls_lens_{p.name}))")
+            o.append(f"          return bad_strings(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name});")
+            o.append(f"        gls_at += gls_bytes_{p.name};")
+            o.append(f"        {p.name} = reinterpret_cast<const {p.base}* const*>(gls_ptrs_{p.name}.data());")
+            o.append("      }")
+            continue
+        else:
+            o.append(f"      const {p.base}* {p.name} = nullptr;")
+            if translated_type(w, p):
+                o.append(f"      std::vector<GLuint> gls_tr_{p.name};")
+            o.append(f"      if (gls_bytes_{p.name} != kNullMark) {{")
+            o.append(f"        const uint8_t* gls_src;")
+            if blob_param(idx, p):
+                o.append(f"        if (gls_rc.blob_mask & (1u << {idx})) {{")
+                o.append(f"          if (gls_rc.blobs[{idx}].size() != gls_bytes_{p.name}) return blob_size(\"{c.name}\", \"{p.name}\", gls_rc.blobs[{idx}].size(), gls_bytes_{p.name});")
+                o.append(f"          gls_src = gls_rc.blobs[{idx}].data();")
+                o.append(f"          gls_rc.blob_mask &= ~(1u << {idx});")
+                o.append("        } else {")
+                ind = "          "
+            else:
+                ind = "        "
+            o.append(f"{ind}gls_at = align8(gls_at);")
+            o.append(f"{ind}if (gls_bytes_{p.name} > gls_len - gls_at) return overrun(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name}, gls_len - gls_at);")
+            o.append(f"{ind}gls_src = gls_r + gls_at;")
+            o.append(f"{ind}gls_at += gls_bytes_{p.name};")
+            if blob_param(idx, p):
+                o.append("        }")
+        if s.kind in ("const", "param", "table"):
+            o.append(f"        int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
+            o.append(f"        if (gls_n < 0) return bad_size_enum(\"{c.name}\", \"{p.name}\", \"{s.key}\", (uint32_t){s.key or 0});")
+            o.append(f"        uint64_t gls_want;")
+            o.append(f"        if (!checked_bytes(gls_n, {elem_size_expr(p)}, &gls_want)) return size_overflow(\"{c.name}\", \"{p.name}\");")
+            o.append(f"        if (gls_want != gls_bytes_{p.name}) return size_mismatch(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name}, gls_want);")
+        elif s.kind == "strlen":
+            o.append(f"        if (!is_c_string(gls_src, gls_bytes_{p.name})) return bad_string(\"{c.name}\", \"{p.name}\");")
+        elif s.kind == "label":
+            o.append(f"        if ({s.param} >= 0 ? gls_bytes_{p.name} != (uint64_t){s.param} : !is_c_string(gls_src, gls_bytes_{p.name}))")
+            o.append(f"          return bad_string(\"{c.name}\", \"{p.name}\");")
+        elif s.kind == "attribs":
+            o.append(f"        if (!is_attrib_list(gls_src, gls_bytes_{p.name})) return bad_attribs(\"{c.name}\", \"{p.name}\");")
+        if wire_out(w, p):
+            o.append(f"        gls_off_{p.name} = gls_rep_at = align8(gls_rep_at);")
+            o.append(f"        gls_rep_at += gls_bytes_{p.name};")
+        else:
+            o.append(f"        {p.name} = reinterpret_cast<const {p.base}*>(gls_src);")
+            t = translated_type(w, p)
+            if t:
+                o.append(f"        {p.name} = gls_rc.names_array(NameType::{t}, {p.name}, gls_bytes_{p.name} / sizeof(GLuint), gls_tr_{p.name});")
+        o.append("      }")
+    o.append(f"      if (align8(gls_at) != gls_len) return trailing(\"{c.name}\", gls_len, align8(gls_at));")
+    o.append(f"      if (gls_rc.blob_mask) return stray_blob(\"{c.name}\", gls_rc.blob_mask);")
+    for pn, sz in w.sizes.items():
+        if sz.kind == "strings" and sz.lengths:
+            # The strings travel with their exact lengths; GL gets those.
+            o.append(f"      if ({pn}) {sz.lengths} = gls_lens_{pn}.data();")
+    if w.create:
+        emit_create_call(w, o)
+        o.append("      return {};")
+        o.append("    }")
+        return
+    if not query:
+        o.append(f"      gls_d.{c.name}({c.args()});")
+        hook = {"glsContextCreate": "gls_rc.context_created(context, shareContext);",
+                "glsContextDestroy": "gls_rc.context_destroyed(context);",
+                "glsMakeCurrent": "gls_rc.make_current(context);"}.get(c.name)
+        if hook:
+            o.append(f"      {hook}")
+        o.append("      return {};")
+        o.append("    }")
+        return
+    if c.name in RETURNED_STRINGS:
+        o.append(f"      const GLubyte* gls_s = gls_d.{c.name}({c.args()});")
+        o.append("      const uint64_t gls_n = gls_s ? std::strlen(reinterpret_cast<const char*>(gls_s)) + 1 : 0;")
+        o.append("      uint8_t* gls_out = gls_rc.reply_space(gls_n);")
+        o.append(f"      if (!gls_out) return reply_too_big(\"{c.name}\", gls_n);")
+        o.append("      if (gls_n) std::memcpy(gls_out, gls_s, gls_n);")
+        o.append("      gls_rc.send_reply(gls_n);")
+        o.append("      return {};")
+        o.append("    }")
+        return
+    o.append("      uint8_t* gls_out = gls_rc.reply_space(gls_rep_at);")
+    o.append(f"      if (!gls_out) return reply_too_big(\"{c.name}\", gls_rep_at);")
+    for p in c.params:
+        if wire_out(w, p):
+            o.append(f"      {p.base}* {p.name} = gls_bytes_{p.name} == kNullMark ? nullptr : reinterpret_cast<{p.base}*>(gls_out + gls_off_{p.name});")
+    if ri:
+        o.append(f"      const {ri[0]} gls_ret = gls_d.{c.name}({c.args()});")
+        o.append(f"      std::memcpy(gls_out, &gls_ret, {ri[1]});")
+    else:
+        o.append(f"      gls_d.{c.name}({c.args()});")
+    o.append("      gls_rc.send_reply(gls_rep_at);")
+    o.append("      return {};")
+    o.append("    }")
+
+
+def translated_type(w, p):
+    """The NameType whose client names this scalar or input array carries and the decoder
+    translates; None for other parameters, display lists (used verbatim) and the names a
+    create record brings."""
+    if p.base != "GLuint" or (w.create and w.create[0] == "array" and p.name == w.create[2]):
+        return None
+    if p.pointer and not p.const:
+        return None
+    t = name_type(w.cmd, p)
+    return None if t == "kDisplayList" else t
+
+
+def emit_create_call(w, o):
+    """Server side of a create record: GL makes the objects; the client's names are bound
+    to GL's where they differ."""
+    c = w.cmd
+    kind = w.create[0]
+    if kind == "array":
+        arr = w.create[2]
+        # One spare element: GL gets a real array even for n = 0, as the client passed one.
+        o.append(f"      const uint64_t gls_count = {arr} ? gls_bytes_{arr} / sizeof(GLuint) : 0;")
+        o.append(f"      std::vector<GLuint> gls_server(gls_count + 1);")
+        args = ", ".join(f"({arr} ? gls_server.data() : nullptr)" if p.name == arr else p.name for p in c.params)
+        o.append(f"      gls_d.{c.name}({args});")
+        o.append(f"      if ({arr}) gls_rc.created(NameType::{w.create[1]}, {arr}, gls_server.data(), gls_count);")
+    elif kind == "ret":
+        o.append(f"      const GLuint gls_server = gls_d.{c.name}({c.args()});")
+        if c.name == "glGenLists":
+            o.append("      gls_rc.lists_created(gls_d, gls_name, gls_server, range);")
+        else:
+            o.append(f"      gls_rc.created(NameType::{w.create[1]}, &gls_name, &gls_server, 1);")
+    else:
+        o.append(f"      gls_rc.sync_created(gls_sync, gls_d.{c.name}({c.args()}));")
+
+
 def emit_unpack(wires):
     o = ["/* Generated by glapi/gen_wire.py. Do not edit.",
          " * One case per packable opcode: check the record's length against the fixed part,",
          " * recompute every array's size from the decoded scalars with the shared size function",
-         " * (overflow-checked), reject any mismatch, then call the table. Never reads past len. */",
+         " * (overflow-checked), reject any mismatch, take void* arrays from blobs where a",
+         " * wire.Blob said so, then call the table; a query's outputs point into the reply,",
+         " * which is sent after the call. Never reads past len. */",
          '#include "glstream/wire_unpack.h"', '#include "glstream/wire_sizes.h"', '#include "unpack_helpers.h"',
-         "#include <cstring>", "", "namespace gls::wire {", "",
-         "DecodeStatus decode_record(uint32_t gls_op, const uint8_t* gls_r, uint32_t gls_len, const GlsDispatch& gls_d) {",
+         "#include <cstring>", "#include <vector>", "", "namespace gls::wire {", "",
+         "DecodeStatus decode_record(uint32_t gls_op, const uint8_t* gls_r, uint32_t gls_len, const GlsDispatch& gls_d,",
+         "                           RecordContext& gls_rc) {",
          "  switch (gls_op) {"]
     for w in wires:
-        if not w.packable:
-            continue
-        c = w.cmd
-        fields, fixed = layout(w)
-        o.append(f"    case OP_{c.name}: {{")
-        o.append(f"      if (gls_len < {fixed}) return short_record(\"{c.name}\", gls_len, {fixed});")
-        for p, off, size in fields:
-            if p.pointer:
-                o.append(f"      const uint32_t gls_bytes_{p.name} = get_u32(gls_r + {off});")
-            else:
-                o.append(f"      {p.base} {p.name}; std::memcpy(&{p.name}, gls_r + {off}, {size});")
-        o.append(f"      uint64_t gls_at = {fixed};")
-        for p, off, _ in fields:
-            if not p.pointer:
-                continue
-            s = w.sizes[p.name]
-            cptr = f"const {p.base}*"
-            o.append(f"      {cptr} {p.name} = nullptr;")
-            o.append(f"      if (gls_bytes_{p.name} != kNullMark) {{")
-            o.append(f"        gls_at = align8(gls_at);")
-            o.append(f"        if (gls_bytes_{p.name} > gls_len - gls_at) return overrun(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name}, gls_len - gls_at);")
-            if s.kind in ("const", "param", "table"):
-                o.append(f"        int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
-                o.append(f"        if (gls_n < 0) return bad_size_enum(\"{c.name}\", \"{p.name}\", \"{s.key}\", (uint32_t){s.key or 0});")
-                o.append(f"        uint64_t gls_want;")
-                o.append(f"        if (!checked_bytes(gls_n, {elem_size_expr(p)}, &gls_want)) return size_overflow(\"{c.name}\", \"{p.name}\");")
-                o.append(f"        if (gls_want != gls_bytes_{p.name}) return size_mismatch(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name}, gls_want);")
-            elif s.kind == "strlen":
-                o.append(f"        if (!is_c_string(gls_r + gls_at, gls_bytes_{p.name})) return bad_string(\"{c.name}\", \"{p.name}\");")
-            elif s.kind == "label":
-                o.append(f"        if ({s.param} >= 0 ? gls_bytes_{p.name} != (uint64_t){s.param} : !is_c_string(gls_r + gls_at, gls_bytes_{p.name}))")
-                o.append(f"          return bad_string(\"{c.name}\", \"{p.name}\");")
-            elif s.kind == "attribs":
-                o.append(f"        if (!is_attrib_list(gls_r + gls_at, gls_bytes_{p.name})) return bad_attribs(\"{c.name}\", \"{p.name}\");")
-            o.append(f"        {p.name} = reinterpret_cast<{cptr}>(gls_r + gls_at);")
-            o.append(f"        gls_at += gls_bytes_{p.name};")
-            o.append("      }")
-        o.append(f"      if (align8(gls_at) != gls_len) return trailing(\"{c.name}\", gls_len, align8(gls_at));")
-        o.append(f"      gls_d.{c.name}({c.args()});")
-        o.append("      return {};")
-        o.append("    }")
+        if w.packable:
+            emit_decode_case(w, o)
     o.append("    default: return not_decodable(gls_op);")
     o.append("  }")
     o.append("}")
@@ -500,8 +909,10 @@ def emit_model(wires, opcode_names, table_hash):
 
 
 def emit_tests(wires, tables, enum_values):
-    """Recorder entries (record every scalar and every array byte the size functions name)
-    and random-argument calls, for the round-trip test and the fuzzer."""
+    """Recorder entries (record every scalar and every array byte the size functions name;
+    a query fills its outputs and return value from a hash of the call) and random-argument
+    calls (a query's outputs and return values must come back equal), for the round-trip
+    test and the fuzzer."""
     o = ["/* Generated by glapi/gen_wire.py. Do not edit. Included by tests/wire. Needs",
          " * wire_test_support.h (Recorder, Rng) and glstream/wire_sizes.h. */"]
     for tname, entries in tables.items():
@@ -513,11 +924,21 @@ def emit_tests(wires, tables, enum_values):
             continue
         c = w.cmd
         decl = ", ".join(f"{p.ctype} {p.name}" for p in c.params) or "void"
-        o.append(f"void GLAPIENTRY rec_{c.name}({decl}) {{")
+        o.append(f"{c.ret} GLAPIENTRY rec_{c.name}({decl}) {{")
         o.append(f"  Recorder& gls_rec = recorder(); gls_rec.begin(gls::wire::OP_{c.name});")
+        string_lengths = {sz.lengths for sz in w.sizes.values() if sz.kind == "strings" and sz.lengths}
         for p in c.params:
             if not p.pointer:
                 o.append(f"  gls_rec.scalar({p.name});")
+                continue
+            if p.name in string_lengths:
+                continue  # recorded as the strings' lengths (GL reads them that way)
+            if w.sizes[p.name].kind == "strings":
+                sz = w.sizes[p.name]
+                o.append(f"  gls_rec.strings({p.name}, {sz.param}, {sz.lengths or 'nullptr'});")
+                continue
+            if is_output(p):
+                o.append(f"  gls_rec.scalar(static_cast<uint8_t>({p.name} != nullptr));")
                 continue
             s = w.sizes[p.name]
             if s.kind in ("const", "param", "table"):
@@ -528,7 +949,20 @@ def emit_tests(wires, tables, enum_values):
                 o.append(f"  gls_rec.array({p.name}, !{p.name} ? 0 : {s.param} < 0 ? (int64_t)std::strlen((const char*){p.name}) + 1 : (int64_t){s.param});")
             elif s.kind == "attribs":
                 o.append(f"  gls_rec.array({p.name}, {p.name} ? gls::wire::attrib_list_count({p.name}) * 4 : 0);")
-        o.append("  gls_rec.end();")
+        if w.cls not in QUERY_CLASSES and c.ret == "void":
+            o.append("  gls_rec.end();")
+            o.append("}")
+            continue
+        o.append("  const uint64_t gls_seed = gls_rec.end();")
+        o.append("  (void)gls_seed;")
+        for k, p in enumerate(c.params):
+            if is_output(p) and w.cls in QUERY_CLASSES:
+                o.append(f"  if ({p.name}) {{ int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});"
+                         f" gls_rec.fill({p.name}, gls_n < 0 ? 0 : gls_n * (int64_t){elem_size_expr(p)}, gls_seed + {k + 1}); }}")
+        if c.name in RETURNED_STRINGS:
+            o.append("  return gls_rec.answer_string(gls_seed);")
+        elif c.ret != "void":
+            o.append(f"  {c.ret} gls_ret; gls_rec.fill(&gls_ret, sizeof gls_ret, gls_seed); return gls_ret;")
         o.append("}")
     o.append("}  // namespace")
     o.append("inline void fill_recorder(GlsDispatch* d) {")
@@ -536,7 +970,7 @@ def emit_tests(wires, tables, enum_values):
         if w.packable:
             o.append(f"  d->{w.cmd.name} = rec_{w.cmd.name};")
     o.append("}")
-    # Random calls: the same arguments go to a and b.
+    # Random calls: the same arguments go to a and b (each with its own output buffers).
     o.append("inline bool random_call(int fn, Rng& gls_rng, const GlsDispatch& gls_a, const GlsDispatch& gls_b) {")
     o.append("  switch (fn) {")
     for i, w in enumerate(wires):
@@ -561,11 +995,28 @@ def emit_tests(wires, tables, enum_values):
                 o.append(f"      {p.base} {p.name} = ({p.base})gls_rng.small_count(std::is_signed_v<{p.base}>);")
             else:
                 o.append(f"      {p.base} {p.name} = gls_rng.scalar<{p.base}>();")
+        string_lengths = {sz.lengths: pn for pn, sz in w.sizes.items() if sz.kind == "strings" and sz.lengths}
         for p in c.params:
             if not p.pointer:
                 continue
             s = w.sizes[p.name]
-            if s.kind in ("const", "param", "table"):
+            if s.kind == "strings":
+                o.append(f"      auto gls_sv_{p.name} = gls_rng.strings({s.param});")
+                o.append(f"      const {p.base}* const* {p.name} = gls_rng.chance(5) ? nullptr : gls_sv_{p.name}.pointers.data();")
+                continue
+            if p.name in string_lengths:
+                o.append(f"      auto gls_lv_{p.name} = gls_sv_{string_lengths[p.name]}.lengths(gls_rng);")
+                o.append(f"      const GLint* {p.name} = gls_rng.chance(30) ? nullptr : gls_lv_{p.name}.data();")
+                continue
+            if is_output(p):
+                o.append(f"      int64_t gls_n_{p.name} = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
+                o.append(f"      const int64_t gls_size_{p.name} = gls_n_{p.name} < 0 ? 0 : gls_n_{p.name} * (int64_t){elem_size_expr(p)};")
+                o.append(f"      auto gls_abuf_{p.name} = gls_rng.bytes(gls_size_{p.name});")
+                o.append(f"      auto gls_bbuf_{p.name} = gls_abuf_{p.name};")
+                o.append(f"      const bool gls_null_{p.name} = gls_rng.chance(5);")
+                for side in "ab":
+                    o.append(f"      {p.base}* gls_{side}_{p.name} = gls_null_{p.name} ? nullptr : reinterpret_cast<{p.base}*>(gls_{side}buf_{p.name}.data());")
+            elif s.kind in ("const", "param", "table"):
                 o.append(f"      int64_t gls_n_{p.name} = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
                 o.append(f"      auto gls_buf_{p.name} = gls_rng.bytes(gls_n_{p.name} < 0 ? 0 : gls_n_{p.name} * (int64_t){elem_size_expr(p)});")
                 o.append(f"      const {p.base}* {p.name} = gls_rng.chance(5) ? nullptr : reinterpret_cast<const {p.base}*>(gls_buf_{p.name}.data());")
@@ -577,14 +1028,62 @@ def emit_tests(wires, tables, enum_values):
             elif s.kind == "attribs":
                 o.append(f"      auto gls_buf_{p.name} = gls_rng.attrib_list();")
                 o.append(f"      const GLint* {p.name} = gls_rng.chance(5) ? nullptr : reinterpret_cast<const GLint*>(gls_buf_{p.name}.data());")
-        o.append(f"      gls_a.{c.name}({c.args()});")
-        o.append(f"      gls_b.{c.name}({c.args()});")
+        if w.cls not in QUERY_CLASSES and w.cls != "create":
+            o.append(f"      gls_a.{c.name}({c.args()});")
+            o.append(f"      gls_b.{c.name}({c.args()});")
+        elif w.cls == "create":
+            # The client chooses the names (b) where the recorder made some up (a): only
+            # the recorded arguments are compared.
+            def side_args(side):
+                return ", ".join(f"gls_{side}_{p.name}" if is_output(p) else p.name for p in c.params)
+            for side in "ab":
+                o.append(f"      {'(void)' if c.ret != 'void' else ''}gls_{side}.{c.name}({side_args(side)});")
+        else:
+            def side_args(side):
+                return ", ".join(f"gls_{side}_{p.name}" if is_output(p) else p.name for p in c.params)
+            if c.ret == "void":
+                o.append(f"      gls_a.{c.name}({side_args('a')});")
+                o.append(f"      gls_b.{c.name}({side_args('b')});")
+            else:
+                o.append(f"      const auto gls_ra = gls_a.{c.name}({side_args('a')});")
+                o.append(f"      const auto gls_rb = gls_b.{c.name}({side_args('b')});")
+                if c.name in RETURNED_STRINGS:
+                    o.append("      recorder().compare_strings(\"the returned string\", gls_ra, gls_rb);")
+                else:
+                    o.append("      recorder().compare(\"the return value\", &gls_ra, &gls_rb, sizeof gls_ra);")
+            for p in c.params:
+                if is_output(p):
+                    o.append(f"      if (!gls_null_{p.name}) recorder().compare(\"output {p.name}\", gls_a_{p.name}, gls_b_{p.name}, gls_size_{p.name});")
         o.append("      return true;")
         o.append("    }")
     o.append("    default: return false;")
     o.append("  }")
     o.append("}")
     return "\n".join(o) + "\n"
+
+
+def add_group_defaults(table, tname, d, enum_values, enum_groups):
+    """[table_defaults.T] group = G, count = N, except = [...]: every enum of gl.xml group G
+    that T does not list (by value) has N elements, except those named (left out, so the
+    packer refuses them: their size is not a constant)."""
+    where = f"wire.toml [table_defaults.{tname}]"
+    if set(d) - {"group", "count", "except"} or "group" not in d or "count" not in d:
+        fail(f"{where}: needs group and count (and optionally except), has {sorted(d)}")
+    excluded = set(d.get("except", []))
+    for e in excluded:
+        if e not in enum_values:
+            fail(f"{where}: except names unknown enum {e}")
+    listed = {enum_values[e] for e in table if e in enum_values}
+    members = [e for e, groups in enum_groups.items() if d["group"] in groups]
+    if not members:
+        fail(f"{where}: gl.xml has no enum in group {d['group']!r}")
+    excluded_values = {enum_values[e] for e in excluded}
+    for e in sorted(members):
+        v = enum_values[e]
+        if v in listed or v in excluded_values:
+            continue
+        table[e] = d["count"]
+        listed.add(v)
 
 
 def main():
@@ -602,6 +1101,10 @@ def main():
     by_name = {}
     for elem in gl.find("commands").findall("command"):
         c = model.Command(elem)
+        # gl.xml's class= attributes say which parameters hold object names (by position:
+        # the model renames C++ keywords).
+        c.param_classes = {p.name: e.get("class") for p, e in zip(c.params, elem.findall("param")) if e.get("class")}
+        c.ret_class = elem.find("proto").get("class")
         by_name[c.name] = c
     names, core_count = model.gl_command_names(gl)
     commands = [by_name[n] for n in names] + [model.Command(e) for e in own.find("commands").findall("command")]
@@ -612,13 +1115,16 @@ def main():
 
     with open(args.annotations, "rb") as f:
         ann = tomllib.load(f)
+    enum_values, enum_groups = {}, {}
+    for name, v, groups, bitmask, origin, suffix in model.enum_entries([(gl, "gl"), (own, "gls")]):
+        enum_values[name] = v
+        enum_groups[name] = groups
     tables = ann.get("tables", {})
+    for tname, d in ann.get("table_defaults", {}).items():
+        add_group_defaults(tables.setdefault(tname, {}), tname, d, enum_values, enum_groups)
     for cname in ann.get("class", {}):
         if cname not in by_name and not any(c.name == cname for c in commands):
             fail(f"wire.toml [class]: {cname} is not a command of the API model")
-    enum_values = {}
-    for name, v, groups, bitmask, origin, suffix in model.enum_entries([(gl, "gl"), (own, "gls")]):
-        enum_values[name] = v
 
     wires = []
     for i, cmd in enumerate(commands):
@@ -639,6 +1145,7 @@ def main():
     model.write(os.path.join(out, "wire_model.cpp"), c)
     model.write(os.path.join(out, "glstream", "wire_sizes.h"), emit_sizes(wires, tables, enum_values))
     model.write(os.path.join(out, "wire_pack.cpp"), emit_pack(wires))
+    model.write(os.path.join(out, "glstream", "wire_pack_records.h"), emit_pack_declarations(wires))
     model.write(os.path.join(out, "wire_unpack.cpp"), emit_unpack(wires))
     model.write(os.path.join(out, "wire_test_cases.inc"), emit_tests(wires, tables, enum_values))
 

@@ -30,6 +30,14 @@
     <enum value="0x7021" name="GLS_WINDOW_HEIGHT"/>
     <enum value="0x7022" name="GLS_WINDOW_IS_PBUFFER"/>
   </enums>
+  <!-- Which array a glsClientArray* record sets: the fixed-function arrays use their GL
+       enums (GL_VERTEX_ARRAY, GL_TEXTURE_COORD_ARRAY, ...); generic attributes use these,
+       one per glVertexAttrib*Pointer flavour. -->
+  <enums namespace="GLS" group="GlsClientArray">
+    <enum value="0x7100" name="GLS_GENERIC_ARRAY"/>
+    <enum value="0x7101" name="GLS_GENERIC_INTEGER_ARRAY"/>
+    <enum value="0x7102" name="GLS_GENERIC_LONG_ARRAY"/>
+  </enums>
   <commands namespace="GL">
     <command>
       <proto>void <name>glBarrierCreateCR</name></proto>
@@ -113,6 +121,107 @@
       <proto>void <name>glsSwapInterval</name></proto>
       <param><ptype>GLuint</ptype> <name>window</name></param>
       <param><ptype>GLint</ptype> <name>interval</name></param>
+    </command>
+    <!-- Client-side memory (packer/client_memory, unpacker/client_memory): the client
+         resolves its arrays, indices and pixels into these records; the server's
+         client-memory layer turns them back into the GL calls the application made,
+         pointing at the record's bytes. `opcode` names the application's command (a
+         stable opcode, so the layer calls exactly that command). -->
+    <command>
+      <proto>void <name>glsClientArrayData</name></proto>
+      <param group="GlsClientArray"><ptype>GLenum</ptype> <name>array</name></param>
+      <param><ptype>GLuint</ptype> <name>index</name></param>
+      <param><ptype>GLint</ptype> <name>size</name></param>
+      <param><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLboolean</ptype> <name>normalized</name></param>
+      <param><ptype>GLsizei</ptype> <name>stride</name></param>
+      <param><ptype>GLuint64</ptype> <name>firstByte</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="bytes">const void *<name>data</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsClientArrayOffset</name></proto>
+      <param group="GlsClientArray"><ptype>GLenum</ptype> <name>array</name></param>
+      <param><ptype>GLuint</ptype> <name>index</name></param>
+      <param><ptype>GLint</ptype> <name>size</name></param>
+      <param><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLboolean</ptype> <name>normalized</name></param>
+      <param><ptype>GLsizei</ptype> <name>stride</name></param>
+      <param><ptype>GLuint64</ptype> <name>offset</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsDrawElements</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param group="PrimitiveType"><ptype>GLenum</ptype> <name>mode</name></param>
+      <param><ptype>GLsizei</ptype> <name>count</name></param>
+      <param group="DrawElementsType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLuint</ptype> <name>start</name></param>
+      <param><ptype>GLuint</ptype> <name>end</name></param>
+      <param><ptype>GLsizei</ptype> <name>instancecount</name></param>
+      <param><ptype>GLint</ptype> <name>basevertex</name></param>
+      <param><ptype>GLuint</ptype> <name>baseinstance</name></param>
+      <param><ptype>GLuint64</ptype> <name>offset</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="bytes">const void *<name>indices</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsPixelUpload</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param><ptype>GLenum</ptype> <name>target</name></param>
+      <param><ptype>GLint</ptype> <name>level</name></param>
+      <param><ptype>GLint</ptype> <name>internalformat</name></param>
+      <param><ptype>GLint</ptype> <name>xoffset</name></param>
+      <param><ptype>GLint</ptype> <name>yoffset</name></param>
+      <param><ptype>GLint</ptype> <name>zoffset</name></param>
+      <param><ptype>GLsizei</ptype> <name>width</name></param>
+      <param><ptype>GLsizei</ptype> <name>height</name></param>
+      <param><ptype>GLsizei</ptype> <name>depth</name></param>
+      <param><ptype>GLint</ptype> <name>border</name></param>
+      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
+      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLsizei</ptype> <name>imageSize</name></param>
+      <param><ptype>GLfloat</ptype> <name>xorig</name></param>
+      <param><ptype>GLfloat</ptype> <name>yorig</name></param>
+      <param><ptype>GLfloat</ptype> <name>xmove</name></param>
+      <param><ptype>GLfloat</ptype> <name>ymove</name></param>
+      <param><ptype>GLuint64</ptype> <name>offset</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="bytes">const void *<name>pixels</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsPixelPackOffset</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param><ptype>GLenum</ptype> <name>target</name></param>
+      <param><ptype>GLint</ptype> <name>level</name></param>
+      <param><ptype>GLint</ptype> <name>x</name></param>
+      <param><ptype>GLint</ptype> <name>y</name></param>
+      <param><ptype>GLsizei</ptype> <name>width</name></param>
+      <param><ptype>GLsizei</ptype> <name>height</name></param>
+      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
+      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLuint64</ptype> <name>offset</name></param>
+    </command>
+    <!-- Readbacks into client memory: the server reads with the default pack state and
+         replies with `bytes` tightly packed bytes; the client applies its pack state. -->
+    <command>
+      <proto>void <name>glsReadPixels</name></proto>
+      <param><ptype>GLint</ptype> <name>x</name></param>
+      <param><ptype>GLint</ptype> <name>y</name></param>
+      <param><ptype>GLsizei</ptype> <name>width</name></param>
+      <param><ptype>GLsizei</ptype> <name>height</name></param>
+      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
+      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="bytes">void *<name>pixels</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsGetTexImage</name></proto>
+      <param><ptype>GLenum</ptype> <name>target</name></param>
+      <param><ptype>GLint</ptype> <name>level</name></param>
+      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
+      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="bytes">void *<name>pixels</name></param>
     </command>
   </commands>
 </registry>

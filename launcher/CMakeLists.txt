@@ -11,8 +11,14 @@ add_executable(glstream
   child_process.cpp
   xvfb.cpp
   layout.cpp
-  messages.cpp)
-target_link_libraries(glstream PRIVATE glstream_config glstream_spu_loader glstream_wire_model glstream_state glstream_glapi CLI11::CLI11 fmt::fmt)
+  messages.cpp
+  keygen_command.cpp
+  server_nodes.cpp
+  remote_command.cpp
+  process_start.cpp
+  app_ranks.cpp
+  replay_command.cpp)
+target_link_libraries(glstream PRIVATE glstream_wire_file glstream_client_memory_layer glstream_client_memory glstream_server_command glstream_net glstream_config glstream_spu_loader glstream_wire_model glstream_state glstream_glapi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(glstream PRIVATE GLSTREAM_VERSION="${PROJECT_VERSION}")
 install(TARGETS glstream RUNTIME DESTINATION bin)
 

@@ -1,5 +1,6 @@
 // glstream api coverage: what the wire protocol handles, per command class, from the
-// generated wire model (glapi/gen_wire.py over gl.xml + glapi/annotations).
+// generated wire model (glapi/gen_wire.py over gl.xml + glapi/annotations) and the
+// client-memory entries (client arrays, pixels, maps: packer/client_memory).
 // Other `api` subcommands/flags may be added here beside add_api_coverage().
 #include <cstdio>
 #include <memory>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "glstream/client_memory.h"
 #include "glstream/gl_api_info.h"
 #include "glstream/wire_model.h"
 
@@ -25,6 +27,11 @@ const char* origin_name(GlsOrigin o) {
   return "?";
 }
 
+// Packed by the generated packer, or by the client-memory entries installed after it.
+bool packed_at_all(int fn) {
+  return gls_wire_function_info[fn].packable || client_memory::handles_function(GlsFunctionId(fn));
+}
+
 int coverage(bool summary_only) {
   // [class][origin]: commands, packed
   int total[GLS_WIRE_CLASS_COUNT][3] = {};
@@ -34,7 +41,7 @@ int coverage(bool summary_only) {
     int o = gls_function_table[fn].origin;
     if (o > 2) continue;
     ++total[w.wire_class][o];
-    if (w.packable) ++packed[w.wire_class][o];
+    if (packed_at_all(fn)) ++packed[w.wire_class][o];
   }
   std::printf("wire protocol coverage (opcode table %s): packed / commands\n\n", gls_wire_opcode_table_hash_text);
   std::printf("%-12s %17s %17s %17s %17s\n", "class", "GL 1.0-4.6", "extensions", "glstream", "all");
@@ -58,7 +65,7 @@ int coverage(bool summary_only) {
               all_total - all_packed);
   for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn) {
     const GlsWireFunctionInfo& w = gls_wire_function_info[fn];
-    if (w.packable || gls_function_table[fn].origin > GLS_ORIGIN_GLSTREAM) continue;
+    if (packed_at_all(fn) || gls_function_table[fn].origin > GLS_ORIGIN_GLSTREAM) continue;
     std::printf("  %-48s %-10s %s\n", gls_function_table[fn].name, origin_name(gls_function_table[fn].origin),
                 w.reason);
   }

@@ -1,5 +1,7 @@
-// glstream api coverage --state: which glGet pnames the state tracker answers, against
-// the pnames gl.xml lists for glGet (enums in its "GetPName" group).
+// glstream api coverage --state: which glGet pnames the state tracker answers (by glGet*v
+// or, for per-index state, glGet*i_v), against the pnames gl.xml lists for glGet (enums
+// in its "GetPName" group).
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -33,18 +35,36 @@ int state_coverage(bool summary_only) {
     const GlsEnumInfo& e = gls_enum_table[i];
     if (!in_group(e.groups, "GetPName") || e.value == last) continue;
     last = e.value;
-    (state::field_for_pname(GLenum(e.value)) >= 0 ? covered : missing).push_back(&e);
+    const bool answered =
+        state::field_for_pname(GLenum(e.value)) >= 0 || state::field_for_indexed_pname(GLenum(e.value)) >= 0;
+    (answered ? covered : missing).push_back(&e);
   }
   // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).
+  // (A pname answered both ways, GL_UNIFORM_BUFFER_BINDING, has two fields: listed once.)
   std::vector<const state::FieldInfo*> extra;
   for (const state::FieldInfo& f : state::kFields) {
+    if (f.pname == 0) continue;  // storage only (a matrix stack's lower levels)
     bool listed = false;
     for (const GlsEnumInfo* e : covered) listed = listed || e->value == f.pname;
+    for (const state::FieldInfo* x : extra) listed = listed || x->pname == f.pname;
     if (!listed) extra.push_back(&f);
   }
+  unsigned indexed = 0;
+  for (const state::FieldInfo& f : state::kFields) indexed += f.indexed != 0;
+  // Answered from other state (the current matrix, transposed matrices) or constants.
+  for (size_t i = 0; i < state::Context::kDerivedPnameCount; ++i) {
+    const state::DerivedPname& d = state::Context::kDerivedPnames[i];
+    if (state::field_for_pname(d.pname) >= 0) continue;
+    auto found = std::find_if(missing.begin(), missing.end(), [&](const GlsEnumInfo* e) { return e->value == d.pname; });
+    if (found != missing.end()) {
+      covered.push_back(*found);
+      missing.erase(found);
+    }
+  }
   std::printf("state tracker: %zu of %zu glGet pnames (gl.xml group GetPName) answered locally; "
-              "%zu more outside that group\n",
-              covered.size(), covered.size() + missing.size(), extra.size());
+              "%zu more outside that group; %u fields per index (glGet*i_v, glIsEnabledi); "
+              "glGetString/glGetStringi once a server gives its strings\n",
+              covered.size(), covered.size() + missing.size(), extra.size(), indexed);
   if (summary_only) return kExitOk;
   std::printf("\ncovered (%zu):\n", covered.size());
   for (const GlsEnumInfo* e : covered) std::printf("  %s\n", e->name);

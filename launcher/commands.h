@@ -27,6 +27,8 @@ void add_run_command(CLI::App& app, Action& action);
 void add_spu_command(CLI::App& app, Action& action);
 void add_config_command(CLI::App& app, Action& action);
 void add_api_command(CLI::App& app, Action& action);
+void add_replay_command(CLI::App& app, Action& action);  // replay_command.cpp
+void add_keygen_command(CLI::App& app, Action& action);  // keygen_command.cpp
 // `api coverage --state` (api_state_coverage.cpp).
 int state_coverage(bool summary_only);
 

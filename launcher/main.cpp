@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "glstream/server_command.h"
 
 #ifndef GLSTREAM_VERSION
 #define GLSTREAM_VERSION "unknown"
@@ -37,6 +38,9 @@ int main(int argc, char** argv) {
   add_spu_command(app, action);
   add_config_command(app, action);
   add_api_command(app, action);
+  add_replay_command(app, action);
+  add_keygen_command(app, action);
+  gls::server::add_server_command(app, action);
   try {
     app.parse(with_default_config(argc, argv));
   } catch (const CLI::CallForHelp& e) {

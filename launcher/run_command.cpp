@@ -10,7 +10,9 @@
 
 #include <fmt/format.h>
 
+#include "app_ranks.h"
 #include "child_process.h"
+#include "server_nodes.h"
 #include "commands.h"
 #include "xvfb.h"
 
@@ -32,23 +34,23 @@ std::string joined(const std::vector<std::string>& parts, const char* sep) {
   return out;
 }
 
-// The node the app process runs; the whole graph must be runnable today (apps only).
+// The app node the program runs as: --node, else the first app node. Server nodes are
+// started by ServerNodes (server_nodes.h).
 Result<const config::NodeSpec*> choose_node(const config::Config& cfg, const std::string& wanted) {
-  for (const auto& n : cfg.nodes) {
-    if (n.kind == config::NodeKind::Server)
-      return Error{fmt::format("servers are not supported yet (node {} at {})", n.name, n.where.describe())};
-    if (n.count > 1)
-      return Error{fmt::format("count > 1 (parallel app ranks) is not supported yet (node {} at {})", n.name,
-                               n.where.describe())};
-  }
   if (!wanted.empty()) {
-    if (const config::NodeSpec* n = cfg.find_node(wanted)) return n;
+    if (const config::NodeSpec* n = cfg.find_node(wanted)) {
+      if (n->kind == config::NodeKind::Server)
+        return Error{fmt::format("--node {}: that is a server node ({}); name an app node", wanted, n->where.describe())};
+      return n;
+    }
     std::vector<std::string> names;
     for (const auto& n : cfg.nodes) names.push_back(n.name);
     return Error{fmt::format("--node {}: {} has no node of that name (its nodes: {})", wanted, cfg.file.string(),
                              joined(names, ", "))};
   }
-  return &cfg.nodes.front();  // every node is an app node here; the first one runs
+  for (const auto& n : cfg.nodes)
+    if (n.kind == config::NodeKind::App) return &n;
+  return Error{fmt::format("{} has no app node (kind = \"app\") for the program", cfg.file.string())};
 }
 
 // In a sanitizer build the interposer needs ASan's runtime loaded before anything else
@@ -112,10 +114,33 @@ int run(const RunArgs& args) {
     env["DISPLAY"] = xserver->display();
   }
 
+  // Servers first (with the display, so a server's render can open it); declared after
+  // the X server, so they stop before it.
+  std::unique_ptr<ServerNodes> servers;
+  if (args.config != kEmbeddedDefaultConfig) {
+    ServerLaunch launch;
+    launch.config_file = std::filesystem::absolute(args.config).lexically_normal();
+    launch.sets = args.sets;
+    launch.env = {{"GLSTREAM_SPU_PATH", env["GLSTREAM_SPU_PATH"]}};
+    if (xserver) launch.env["DISPLAY"] = xserver->display();
+    launch.signal_mask = &signals.previous_mask();
+    launch.glstream_binary = where.bin_dir / "glstream";
+    auto started = ServerNodes::start(checked->config, launch);
+    if (!started) {
+      print_error(started.error().message);
+      return kExitCannotRun;
+    }
+    servers = std::move(started.value());
+    std::vector<std::string> sets = args.sets;
+    for (auto& a : servers->app_assignments(checked->config)) sets.push_back(a);
+    env["GLSTREAM_SET"] = joined(sets, "\n");
+  }
+
   if (args.verbose)
     for (const auto& [k, v] : env) print_note(fmt::format("{}={}", k, k == "GLSTREAM_SET" ? joined(args.sets, "\\n") : v));
 
-  auto end = run_program(args.program, env, signals);
+  auto end = node.value()->count > 1 ? run_ranks(args.program, env, node.value()->count, signals)
+                                     : run_program(args.program, env, signals);
   if (!end) {
     print_error(end.error().message);
     return kExitCannotRun;

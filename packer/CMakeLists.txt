@@ -1,5 +1,5 @@
 # The wire protocol's generated code (glapi/gen_wire.py) and the packer.
-#   glstream_wire_model  opcodes, classes, size functions (shared by packer and unpacker)
+#   glstream_wire_model  opcodes, classes, size functions, name scopes (shared by packer and unpacker)
 #   glstream_packer      records into a growable buffer; the packing dispatch entries
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # libFuzzer targets (tests/wire); clang only. The wire libraries get coverage
@@ -14,6 +14,7 @@ set(wire_gen_args
 set(wire_outputs
   ${wire_gen_dir}/glstream/wire_model.h
   ${wire_gen_dir}/glstream/wire_sizes.h
+  ${wire_gen_dir}/glstream/wire_pack_records.h
   ${wire_gen_dir}/wire_model.cpp
   ${wire_gen_dir}/wire_pack.cpp
   ${wire_gen_dir}/wire_unpack.cpp
@@ -30,16 +31,18 @@ add_custom_target(update-opcodes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --update
   COMMENT "Appending new commands to glapi/annotations/opcodes.txt")
 
-add_library(glstream_wire_model STATIC ${wire_gen_dir}/wire_model.cpp)
+add_library(glstream_wire_model STATIC names.cpp ${wire_gen_dir}/wire_model.cpp)
 add_dependencies(glstream_wire_model glstream_wire_generated)
 target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)
 
 add_library(glstream_packer STATIC writer.cpp ${wire_gen_dir}/wire_pack.cpp)
-target_link_libraries(glstream_packer PUBLIC glstream_wire_model)
+target_link_libraries(glstream_packer PUBLIC glstream_wire_model glstream_common)
 # Thousands of small generated functions: -O1 builds them in a fraction of -O2's time
 # and they are memcpy sequences either way.
 set_source_files_properties(${wire_gen_dir}/wire_pack.cpp PROPERTIES COMPILE_OPTIONS "-O1")
 if(GLS_BUILD_FUZZERS)
   target_compile_options(glstream_wire_model PUBLIC -fsanitize=fuzzer-no-link)
 endif()
+# Client-side memory: arrays, pixels, maps (packer/client_memory/CMakeLists.txt).
+add_subdirectory(client_memory)

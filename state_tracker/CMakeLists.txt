@@ -18,6 +18,8 @@ add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
 add_library(glstream_state STATIC
   bits.cpp
   context.cpp
+  matrix_stacks.cpp
+  server_strings.cpp
   tracking_queries.cpp
   ${state_gen_dir}/glstream/state/generated.cpp)
 add_dependencies(glstream_state glstream_state_generated)

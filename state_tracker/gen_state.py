@@ -13,10 +13,11 @@ import re
 import sys
 
 CTYPE = {'bool': 'GLboolean', 'int': 'GLint', 'uint': 'GLuint', 'enum': 'GLenum', 'float': 'GLfloat',
-         'double': 'GLdouble'}
+         'double': 'GLdouble', 'int64': 'GLint64'}
 TYPE_ENUM = {'bool': 'Type::Bool', 'int': 'Type::Int', 'uint': 'Type::Uint', 'enum': 'Type::Enum',
-             'float': 'Type::Float', 'double': 'Type::Double'}
-UNIT_COUNTS = {'texture': 'kMaxTextureUnits'}
+             'float': 'Type::Float', 'double': 'Type::Double', 'int64': 'Type::Int64'}
+UNIT_COUNTS = {}  # unit kind -> storage constant (filled from state_items.UNIT_KINDS)
+ACTIVE_UNIT_KINDS = set()  # kinds selected by glActiveTexture (emitters select the unit)
 
 
 def load(path):
@@ -49,6 +50,12 @@ def default_literal(f, d):
 
 def generate(m, out_dir):
     items, commands, groups = m.items, m.commands, m.group_order
+    kinds = m.UNIT_KINDS
+    for k in kinds:
+        UNIT_COUNTS[k.name] = k.constant
+        if k.selects_active:
+            ACTIVE_UNIT_KINDS.add(k.name)
+    kind_index = {k.name: i + 1 for i, k in enumerate(kinds)}  # 0: not per unit
     d = os.path.join(out_dir, 'glstream', 'state')
     os.makedirs(d, exist_ok=True)
 
@@ -56,9 +63,25 @@ def generate(m, out_dir):
     seen_pnames = {}
     for it in items:
         for f in it.fields:
+            if f.pname is None:  # storage only (a matrix stack's lower levels)
+                continue
+            assert f.plain or f.indexed or f.query, '%s: answers no query' % f.pname
+            assert not f.indexed or (it.units and it.units not in ACTIVE_UNIT_KINDS), \
+                '%s: indexed queries need a per-index item' % f.pname
             for p in [f.pname] + f.aliases:
-                assert p not in seen_pnames, 'pname %s twice' % p
-                seen_pnames[p] = it.name
+                for form, on in (('plain', f.plain), ('indexed', f.indexed)):
+                    if not on:
+                        continue
+                    assert (form, p) not in seen_pnames, '%s pname %s twice' % (form, p)
+                    seen_pnames[(form, p)] = it.name
+    item_by_name = {it.name: it for it in items}
+    for it in items:
+        if it.invalidates:
+            other = item_by_name.get(it.invalidates)
+            assert other, '%s invalidates unknown item %s' % (it.name, it.invalidates)
+            # Diff restores the invalidated item in the same walk: its group comes later.
+            assert groups.index(other.group) > groups.index(it.group), \
+                '%s invalidates %s, whose group must come after %s' % (it.name, other.name, it.group)
     group_units = {}
     for it in items:
         u = group_units.setdefault(it.group, it.units)
@@ -78,9 +101,15 @@ def generate(m, out_dir):
     h.append('#pragma once')
     h.append('#include <cstddef>\n#include <cstdint>\n#include "glstream/gl_api.h"\n')
     h.append('namespace gls::state {\n')
-    h.append('// Storage bound for per-texture-unit state (Mesa llvmpipe has 192 combined units).')
-    h.append('inline constexpr unsigned kMaxTextureUnits = 192;\n')
-    h.append('enum class Type : uint8_t { Bool, Int, Uint, Enum, Float, Double };\n')
+    h.append('// Storage bounds of per-unit and per-index state (Limits holds the run-time counts).')
+    for k in kinds:
+        h.append('inline constexpr unsigned %s = %d;  // %s' % (k.constant, k.bound, k.comment))
+    h.append('// Kinds of per-unit/per-index state; 0 is single state.')
+    h.append('enum UnitKind : uint8_t {\n  kUnits_none,')
+    for k in kinds:
+        h.append('  kUnits_%s,' % k.name)
+    h.append('  kUnitKindCount\n};\n')
+    h.append('enum class Type : uint8_t { Bool, Int, Uint, Enum, Float, Double, Int64 };\n')
     h.append('// Every state value, typed as GL stores it. Per-unit fields are [unit][component].')
     h.append('struct Values {')
     for it, f in fields:
@@ -105,30 +134,42 @@ def generate(m, out_dir):
   const char* pname_name;
   GLenum pname;
   Type type;
-  uint8_t count;
+  uint16_t count;
   bool normalized;      // integer queries map [-1,1] onto the integer range
   bool clamped_color;   // clamped to [0,1] on query while fragment color clamping applies
   uint16_t item;
   uint32_t offset;      // in Values
   uint32_t unit_stride; // bytes between units; 0 for a single value
   // Only units below Limits::max_texture_units have it; others read as zero (1) or
-  // raise GL_INVALID_VALUE (2). 0: every unit.
+  // raise GL_INVALID_VALUE (2) or GL_INVALID_OPERATION (3). 0: every unit.
   uint8_t fixed_function_unit;
+  uint8_t unit_kind;    // UnitKind of its item
+  bool plain;           // answered by glGet*v (per-index state: index 0)
+  uint8_t indexed;      // 0: not indexed; 1: glGet*i_v and glIsEnabledi; 2: glIsEnabledi only
+  bool approximate;     // float math the tracker redoes (matrices): equal to GL's within rounding
 };
 struct ItemInfo {
   const char* name;
   uint16_t group;
   uint16_t first_field, field_count;
   uint32_t first_instance; // index of unit 0's dirty bit
-  uint32_t units;          // 1, or kMaxTextureUnits
+  uint32_t units;          // 1, or the storage bound of its unit kind
   uint32_t wire_bytes;     // the emitted call(s) as a packer would encode them: 4-byte
                            // opcode per call, each argument at its size
+  uint8_t unit_kind;       // UnitKind
+  // Emitting this item changes another item in the destination (all its units), which
+  // Diff/Switch then restore: -1 for none. The other item's group comes later.
+  int16_t invalidates;
+  // A call that sets every unit at once (glBlendFunc for all draw buffers): used when
+  // all units are to be equal; its wire bytes, 0 if none.
+  uint32_t broadcast_wire_bytes;
 };
 struct GroupInfo {
   const char* name;
   uint16_t first_item, item_count;
   uint32_t first_instance;
   uint32_t units;
+  uint8_t unit_kind;
 };
 extern const FieldInfo kFields[kFieldCount];
 extern const ItemInfo kItems[kItemCount];
@@ -137,9 +178,21 @@ extern const uint32_t kItemInstanceCount;
 extern const uint32_t kGroupInstanceCount;
 // The field answering a glGet pname (aliases included), or -1.
 int field_for_pname(GLenum pname);
+// The field answering a glGet*i_v pname (aliases included), or -1.
+int field_for_indexed_pname(GLenum pname);
+// The field answering glGetLight{f,i}v's pname, or -1.
+int field_for_light_pname(GLenum pname);
 // The names of the GL commands the tracker implements as setters (nullptr-terminated).
 extern const char* const kSetterCommands[];
 void init_defaults(Values& v);
+struct Limits;
+// Limits' run-time count of units for each kind (max_draw_buffers, ...); nullptr for 0.
+extern int Limits::*const kUnitLimits[kUnitKindCount];
+// The storage bound of each kind (1 for single state).
+extern const unsigned kUnitBounds[kUnitKindCount];
+// Emits the broadcast form of `item`: every unit set to unit `unit` of `v`. False if the
+// item has none or the value cannot take it (a viewport with fractions).
+bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDispatch* d);
 ''')
     h.append('}  // namespace gls::state')
     write(d, 'values.h', '\n'.join(h) + '\n')
@@ -156,6 +209,9 @@ void init_defaults(Values& v);
         c.append('  void %s(%s);' % (cmd.name, cmd.params))
     c.append(' private:')
     for it in items:
+        if it.manual:
+            c.append('  void mark_%s(%s);' % (it.name, 'unsigned unit' if it.units else ''))
+            continue
         args = (['unsigned unit'] if it.units else []) + \
             ['%s a%d' % (CTYPE[f.type], k) for k, f in enumerate(comp for f in it.fields for comp in [f] * f.count)]
         c.append('  void set_%s(%s);' % (it.name, ', '.join(args)))
@@ -173,10 +229,12 @@ void init_defaults(Values& v);
             stride = 'sizeof(Values::%s[0])' % f.id
         else:
             stride = '0'
-        g.append('  {"%s", %s, %s, %d, %s, %s, kItem_%s, offsetof(Values, %s), %s, %s},' % (
-            f.pname, f.pname, TYPE_ENUM[f.type], f.count, 'true' if f.norm else 'false',
+        g.append('  {"%s", %s, %s, %d, %s, %s, kItem_%s, offsetof(Values, %s), %s, %s, %d, %s, %s, %s},' % (
+            f.pname or '(%s)' % f.id, f.pname or '0', TYPE_ENUM[f.type], f.count, 'true' if f.norm else 'false',
             'true' if f.clamp else 'false', it.name, f.id, stride,
-            {False: 0, 'zero': 1, 'invalid_value': 2}[f.fixed_function_unit]))
+            {False: 0, 'zero': 1, 'invalid_value': 2, 'invalid_operation': 3}[f.fixed_function_unit],
+            kind_index.get(it.units, 0), 'true' if f.plain and f.pname else 'false',
+            {False: 0, True: 1, 'isenabled': 2}[f.indexed], 'true' if f.approx else 'false'))
     g.append('};\n')
     g.append('const ItemInfo kItems[kItemCount] = {')
     first_field = 0
@@ -184,8 +242,10 @@ void init_defaults(Values& v);
     inst_exprs = {}
     for it in items:
         inst_exprs[it.name] = inst
-        g.append('  {"%s", kGroup_%s, %d, %d, %s, %s, %d},' % (it.name, it.group, first_field, len(it.fields), inst,
-                                                              count_expr(it.units), wire_bytes(it)))
+        g.append('  {"%s", kGroup_%s, %d, %d, %s, %s, %d, %d, %s, %d},' % (
+            it.name, it.group, first_field, len(it.fields), inst, count_expr(it.units), wire_bytes(it),
+            kind_index.get(it.units, 0), 'kItem_' + it.invalidates if it.invalidates else '-1',
+            broadcast_wire_bytes(it)))
         first_field += len(it.fields)
         inst = '%s + %s' % (inst, count_expr(it.units)) if inst != '0' else count_expr(it.units)
     g.append('};')
@@ -197,15 +257,22 @@ void init_defaults(Values& v);
         members = [i for i, it in enumerate(items) if it.group == gname]
         units = items[members[0]].units
         gexprs[gname] = ginst
-        g.append('  {"%s", %d, %d, %s, %s},' % (gname, members[0], len(members), ginst, count_expr(units)))
+        g.append('  {"%s", %d, %d, %s, %s, %d},' % (gname, members[0], len(members), ginst, count_expr(units),
+                                                  kind_index.get(units, 0)))
         ginst = '%s + %s' % (ginst, count_expr(units)) if ginst != '0' else count_expr(units)
     g.append('};')
     g.append('const uint32_t kGroupInstanceCount = %s;\n' % ginst)
-    g.append('int field_for_pname(GLenum pname) {\n  switch (pname) {')
-    for it, f in fields:
-        for p in [f.pname] + f.aliases:
-            g.append('    case %s: return kField_%s;' % (p, f.id))
-    g.append('    default: return -1;\n  }\n}\n')
+    for fn, form in (('field_for_pname', 'plain'), ('field_for_indexed_pname', 'indexed'),
+                     ('field_for_light_pname', 'light')):
+        g.append('int %s(GLenum pname) {\n  switch (pname) {' % fn)
+        for it, f in fields:
+            if (f.query == form if form == 'light' else getattr(f, form)) and f.pname:
+                for p in [f.pname] + f.aliases:
+                    g.append('    case %s: return kField_%s;' % (p, f.id))
+        g.append('    default: return -1;\n  }\n}\n')
+    g.append('int Limits::*const kUnitLimits[kUnitKindCount] = {nullptr, %s};' %
+             ', '.join('&Limits::%s' % k.limit for k in kinds))
+    g.append('const unsigned kUnitBounds[kUnitKindCount] = {1, %s};\n' % ', '.join(k.constant for k in kinds))
     g.append('const char* const kSetterCommands[] = {%s, nullptr};\n' %
              ', '.join('"%s"' % cmd.name for cmd in commands))
     g.append('void init_defaults(Values& v) {')
@@ -227,6 +294,12 @@ void init_defaults(Values& v);
         g.append('      return true;\n    default:\n      return false;\n  }\n}\n')
     # Item setters: compare, store, mark dirty.
     for it in items:
+        if it.manual:  # changed in place by hand-written code, which then marks it
+            u = 'unit' if it.units else '0'
+            g.append('void Context::mark_%s(%s) {' % (it.name, 'unsigned unit' if it.units else ''))
+            g.append('  mark(%s + %s, %s + %s, kGroup_%s);\n}\n' % (inst_exprs[it.name], u, gexprs[it.group], u,
+                                                                    it.group))
+            continue
         comps = [(f, k) for f in it.fields for k in range(f.count)]
         args = (['unsigned unit'] if it.units else []) + \
             ['%s a%d' % (CTYPE[f.type], n) for n, (f, k) in enumerate(comps)]
@@ -241,13 +314,23 @@ void init_defaults(Values& v);
     for cmd in commands:
         g.append('void Context::%s(%s) {%s\n}\n' % (cmd.name, cmd.params, cmd.body))
     # Emitters.
-    g.append('void emit_item(unsigned item, unsigned unit, const Values& v, const GlsDispatch* d, UnitCursor& cursor) {')
+    g.append('void emit_item(unsigned item, unsigned unit, const Values& v, const Values* from, const GlsDispatch* d,')
+    g.append('               UnitCursor& cursor) {')
+    g.append('  (void)from;')
     g.append('  switch (item) {')
     for it in items:
         g.append('    case kItem_%s:' % it.name)
         g.append('      %s' % emit_code(it))
         g.append('      return;')
     g.append('  }\n}\n')
+    g.append('bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDispatch* d) {')
+    g.append('  switch (item) {')
+    for it in items:
+        if it.broadcast:
+            g.append('    case kItem_%s: {' % it.name)
+            g.append('      %s' % broadcast_code(it))
+            g.append('      return true;\n    }')
+    g.append('    default: (void)unit; (void)v; (void)d; return false;\n  }\n}\n')
     # Tracking dispatch.
     g.append('namespace {\nthread_local Tracking t_tracking;\n}')
     g.append('Tracking& current_tracking() { return t_tracking; }\n')
@@ -272,13 +355,18 @@ void init_defaults(Values& v);
     for cmd in randomized:
         ps = params_of(cmd.params)
         gens = cmd.gen.split()
+        guard = gens[:1] == ['matrix_guard']  # RandomArgs keeps matrix operations on stacks Mesa has
+        gens = gens[1:] if guard else gens
         assert len(gens) == len(ps), '%s: %d params, %d gen specs' % (cmd.name, len(ps), len(gens))
         r.append('static void random_%s(RandomArgs& rnd_, const GlsDispatch* out_) {' % cmd.name)
+        if guard:
+            r.append('  rnd_.before_matrix_operation(out_);')
         prev = '0'
         for (ctype, name), spec in zip(ps, gens):
             r.append('  %s' % gen_arg(ctype, name, spec, m.ENUM_LISTS, prev))
             prev = name
-        r.append('  rnd_.log("%s", {%s});' % (cmd.name, ', '.join('rnd_.show(%s)' % n for _, n in ps)))
+        r.append('  rnd_.log("%s", {%s});' % (cmd.name, ', '.join('rnd_.show(%s)' % n for _, n in ps)) if ps else
+                 '  rnd_.log("%s", {});' % cmd.name)
         r.append('  out_->%s(%s);\n}' % (cmd.name, ', '.join(n for _, n in ps)))
     r.append('static void (*const kRandomCalls[])(RandomArgs&, const GlsDispatch*) = {')
     for cmd in randomized:
@@ -287,29 +375,58 @@ void init_defaults(Values& v);
     write(d, 'random_calls.inc', '\n'.join(r) + '\n')
 
 
+def broadcast_code(it):
+    """The broadcast template with unit 0's values: `*` and `&f` as in emit templates."""
+    b = it.broadcast
+    if b.startswith('code:'):
+        return b[len('code:'):]
+    if b.startswith('enable:'):
+        cap = b[len('enable:'):]
+        return 'if (v.%s[unit][0]) d->glEnable(%s); else d->glDisable(%s);' % (it.fields[0].id, cap, cap)
+    comps = ', '.join('v.%s[unit][%d]' % (f.id, k) for f in it.fields for k in range(f.count))
+    text = b.replace('*', comps)
+    text = re.sub(r'&(\w+)', lambda mm: 'v.%s[unit]' % mm.group(1), text)
+    return 'd->' + text + ';'
+
+
+def broadcast_wire_bytes(it):
+    if not it.broadcast:
+        return 0
+    values = sum(SIZES[f.type] * f.count for f in it.fields)
+    b = it.broadcast
+    if b.startswith('enable:'):
+        return 8
+    if b.startswith('code:'):
+        return 4 + values  # the common path: one call
+    return 4 * (b.count(';') + 1) + 4 * len(re.findall(r'\bGL_\w+', b)) + values
+
+
 def emit_code(it):
     if it.emit == '':
         return '(void)v; (void)d; (void)cursor;  // restored by diff itself'
     if it.emit.startswith('code:'):
-        return it.emit[len('code:'):]
+        return '{ %s }' % it.emit[len('code:'):]
     if it.emit.startswith('enable:'):
         cap = it.emit[len('enable:'):]
         f = it.fields[0]
-        if it.units:
+        if it.units in ACTIVE_UNIT_KINDS:
             return 'cursor.select(d, unit); if (v.%s[unit][0]) d->glEnable(%s); else d->glDisable(%s);' % (
+                f.id, cap, cap)
+        if it.units:
+            return '(void)cursor; if (v.%s[unit][0]) d->glEnablei(%s, unit); else d->glDisablei(%s, unit);' % (
                 f.id, cap, cap)
         return 'if (v.%s[0]) d->glEnable(%s); else d->glDisable(%s);' % (f.id, cap, cap)
     idx = '[unit]' if it.units else ''
     comps = ', '.join('v.%s%s[%d]' % (f.id, idx, k) for f in it.fields for k in range(f.count))
     text = it.emit.replace('*', comps).replace('%unit', 'unit')
     text = re.sub(r'&(\w+)', lambda mm: 'v.%s%s' % (mm.group(1), idx), text)
-    prefix = ''
-    if it.units and '%unit' not in it.emit:
+    prefix = '(void)cursor; '
+    if it.units in ACTIVE_UNIT_KINDS and '%unit' not in it.emit:
         prefix = 'cursor.select(d, unit); '
     return prefix + 'd->' + text + ';'
 
 
-SIZES = {'bool': 1, 'int': 4, 'uint': 4, 'enum': 4, 'float': 4, 'double': 8}
+SIZES = {'bool': 1, 'int': 4, 'uint': 4, 'enum': 4, 'float': 4, 'double': 8, 'int64': 8}
 
 
 def wire_bytes(it):
@@ -318,7 +435,7 @@ def wire_bytes(it):
     if it.emit == '':
         return 0
     if it.emit.startswith('enable:'):
-        return 4 + 4
+        return 4 + 4 + (4 if it.units and it.units not in ACTIVE_UNIT_KINDS else 0)
     if it.emit.startswith('code:'):  # the longest path
         calls = it.emit.count('d->')
         return 4 * calls + values + 4 * len(re.findall(r'\(0\)', it.emit))
@@ -338,6 +455,8 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
         return '%s %s = rnd_.enum_of({%s});' % (base, name, ', '.join(lists[rest[0]]))
     if kind in ('int', 'uint'):
         return '%s %s = %s(rnd_.integer(%sLL, %sLL));' % (base, name, base, rest[0], rest[1])
+    if kind == 'aligned':  # aligned:A:lo:hi  A times an integer in [lo, hi]
+        return '%s %s = %s(%sLL * rnd_.integer(%sLL, %sLL));' % (base, name, base, rest[0], rest[1], rest[2])
     if kind in ('float', 'double'):
         return '%s %s = %s(rnd_.real(%s, %s));' % (base, name, base, rest[0], rest[1])
     if kind == 'bool':
@@ -347,10 +466,10 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
         return '%s %s = rnd_.name("%s", GLenum(%s));' % (base, name, rest[0], prev)
     if kind == 'texture_unit':
         return '%s %s = rnd_.texture_unit();' % (base, name)
-    if kind in ('fv', 'iv'):
+    if kind in ('fv', 'iv', 'dv'):
         n, lo, hi = rest
-        elem = 'GLfloat' if kind == 'fv' else 'GLint'
-        fill = 'rnd_.real(%s, %s)' % (lo, hi) if kind == 'fv' else 'rnd_.integer(%s, %s)' % (lo, hi)
+        elem = {'fv': 'GLfloat', 'iv': 'GLint', 'dv': 'GLdouble'}[kind]
+        fill = 'rnd_.integer(%s, %s)' % (lo, hi) if kind == 'iv' else 'rnd_.real(%s, %s)' % (lo, hi)
         return ('%s %s_store[%s]; for (auto& e : %s_store) e = %s(%s); const %s* %s = %s_store;'
                 % (elem, name, n, name, elem, fill, elem, name, name))
     raise SystemExit('gen_state.py: unknown gen spec %r for %s' % (spec, name))

@@ -7,7 +7,7 @@
 # A GROUP collects items so that Diff can skip whole groups. Items marked units="texture"
 # exist once per texture image unit and their fields answer for the active unit.
 #
-# Field types: bool int uint enum float double. `norm` marks normalized values (colors,
+# Field types: bool int uint enum float double int64. `norm` marks normalized values (colors,
 # depth values): glGetIntegerv maps [-1,1] onto the integer range instead of rounding.
 # `clamp` marks colors glGet clamps to [0,1] while color clamping is in effect.
 #
@@ -23,8 +23,16 @@
 #   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi  a pointer to N values.
 
 class F:
+    # plain: glGet*v answers it (a per-index field: for index 0); indexed: glGet*i_v and
+    # glIsEnabledi answer it per index (only for per-index items, not texture units).
     def __init__(self, pname, type, count=1, default=0, norm=False, clamp=False, id=None, aliases=(),
-                 fixed_function_unit=False):
+                 fixed_function_unit=False, plain=True, indexed=False, approx=False, query=None):
+        # query: the per-unit query family answering it instead of glGet ('light':
+        # glGetLight{f,i}v, the unit being the light).
+        self.query = query
+        # pname None: storage only, answering no query (a matrix stack's lower levels).
+        # approx: float math the tracker redoes as GL does (matrices), equal within rounding.
+        self.plain, self.indexed, self.approx = plain, indexed, approx
         # fixed_function_unit: a per-unit field that exists only for the fixed-function
         # texture units (GL_MAX_TEXTURE_UNITS); on other units Mesa reads it as 'zero' or
         # raises GL_INVALID_VALUE ('invalid_value').
@@ -34,11 +42,51 @@ class F:
         assert len(self.default) == count, pname
         self.norm, self.clamp, self.aliases = norm, clamp, list(aliases)
         self.id = id or pname[3:].lower()
+        assert pname or (id and not indexed), 'a storage-only field needs an id'
 
 
 class Item:
-    def __init__(self, name, group, fields, emit, units=None):
+    def __init__(self, name, group, fields, emit, units=None, invalidates=None, broadcast=None, manual=False):
         self.name, self.group, self.fields, self.emit, self.units = name, group, fields, emit, units
+        # manual: changed in place by hand-written Context code, which calls mark_<name>().
+        self.manual = manual
+        # invalidates: the item (all units) whose destination value emitting this one changes.
+        # broadcast: a template setting every unit from unit 0 (glBlendFunc for all buffers).
+        self.invalidates, self.broadcast = invalidates, broadcast
+
+
+class UnitKind:
+    # selects_active: glActiveTexture selects the unit that glGet*v answers for and that
+    # emitters select; otherwise glGet*i_v takes the index and glGet*v reads index 0.
+    def __init__(self, name, constant, bound, limit, comment, selects_active=False):
+        self.name, self.constant, self.bound, self.limit, self.comment = name, constant, bound, limit, comment
+        self.selects_active = selects_active
+
+
+# Per-unit and per-index state: storage bound (at least Mesa llvmpipe's count) and the
+# Limits member holding the run-time count. Texture-unit fields answer glGet*v for the
+# active unit; the others answer glGet*i_v per index and glGet*v for index 0.
+UNIT_KINDS = [
+    UnitKind('texture', 'kMaxTextureUnits', 192, 'max_combined_texture_image_units', 'llvmpipe: 192 combined units',
+             selects_active=True),
+    # Texture matrix stacks: one per texture coordinate set.
+    UnitKind('texture_coord', 'kMaxTextureCoords', 8, 'max_texture_coords', 'GL_MAX_TEXTURE_COORDS, llvmpipe: 8',
+             selects_active=True),
+    UnitKind('program_matrix', 'kMaxProgramMatrices', 8, 'max_program_matrices',
+             'GL_MAX_PROGRAM_MATRICES_ARB, llvmpipe: 8'),
+    UnitKind('light', 'kMaxLights', 8, 'max_lights', 'GL_MAX_LIGHTS, llvmpipe: 8'),
+    UnitKind('draw_buffer', 'kMaxDrawBuffers', 8, 'max_draw_buffers', 'GL_MAX_DRAW_BUFFERS, llvmpipe: 8'),
+    UnitKind('viewport', 'kMaxViewports', 16, 'max_viewports', 'GL_MAX_VIEWPORTS, llvmpipe: 16'),
+    UnitKind('uniform_buffer', 'kMaxUniformBufferBindings', 96, 'max_uniform_buffer_bindings',
+             'GL_MAX_UNIFORM_BUFFER_BINDINGS, llvmpipe: 90'),
+    UnitKind('shader_storage_buffer', 'kMaxShaderStorageBufferBindings', 96, 'max_shader_storage_buffer_bindings',
+             'GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, llvmpipe: 80'),
+    UnitKind('atomic_counter_buffer', 'kMaxAtomicCounterBufferBindings', 16, 'max_atomic_counter_buffer_bindings',
+             'GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, llvmpipe: 16'),
+    UnitKind('transform_feedback_buffer', 'kMaxTransformFeedbackBuffers', 4, 'max_transform_feedback_buffers',
+             'GL_MAX_TRANSFORM_FEEDBACK_BUFFERS, llvmpipe: 4'),
+    UnitKind('sample_mask', 'kMaxSampleMaskWords', 4, 'max_sample_mask_words', 'GL_MAX_SAMPLE_MASK_WORDS, llvmpipe: 1'),
+]
 
 
 class Cmd:
@@ -84,10 +132,10 @@ commands = []
 group_order = []
 
 
-def item(name, group, fields, emit, units=None):
+def item(name, group, fields, emit, units=None, invalidates=None, broadcast=None, manual=False):
     if group not in group_order:
         group_order.append(group)
-    items.append(Item(name, group, fields, emit, units))
+    items.append(Item(name, group, fields, emit, units, invalidates, broadcast, manual))
 
 
 def cmd(name, params, gen, body):
@@ -95,7 +143,7 @@ def cmd(name, params, gen, body):
 
 
 # --- Enables (glEnable/glDisable/glIsEnabled) -----------------------------------------
-ENABLES_OFF = '''ALPHA_TEST AUTO_NORMAL BLEND COLOR_LOGIC_OP COLOR_MATERIAL COLOR_SUM CULL_FACE
+ENABLES_OFF = '''ALPHA_TEST AUTO_NORMAL COLOR_LOGIC_OP COLOR_MATERIAL COLOR_SUM CULL_FACE
   DEPTH_CLAMP DEPTH_TEST FOG FRAMEBUFFER_SRGB LIGHTING LINE_SMOOTH LINE_STIPPLE
   MAP1_COLOR_4 MAP1_INDEX MAP1_NORMAL MAP1_TEXTURE_COORD_1 MAP1_TEXTURE_COORD_2 MAP1_TEXTURE_COORD_3
   MAP1_TEXTURE_COORD_4 MAP1_VERTEX_3 MAP1_VERTEX_4 MAP2_COLOR_4 MAP2_INDEX MAP2_NORMAL
@@ -103,7 +151,7 @@ ENABLES_OFF = '''ALPHA_TEST AUTO_NORMAL BLEND COLOR_LOGIC_OP COLOR_MATERIAL COLO
   MAP2_VERTEX_4 NORMALIZE POINT_SMOOTH POINT_SPRITE POLYGON_OFFSET_FILL POLYGON_OFFSET_LINE
   POLYGON_OFFSET_POINT POLYGON_SMOOTH POLYGON_STIPPLE PRIMITIVE_RESTART PRIMITIVE_RESTART_FIXED_INDEX
   PROGRAM_POINT_SIZE VERTEX_PROGRAM_TWO_SIDE RASTERIZER_DISCARD RESCALE_NORMAL SAMPLE_ALPHA_TO_COVERAGE
-  SAMPLE_ALPHA_TO_ONE SAMPLE_COVERAGE SAMPLE_SHADING SAMPLE_MASK SCISSOR_TEST STENCIL_TEST
+  SAMPLE_ALPHA_TO_ONE SAMPLE_COVERAGE SAMPLE_SHADING SAMPLE_MASK STENCIL_TEST
   TEXTURE_CUBE_MAP_SEAMLESS DEBUG_OUTPUT DEBUG_OUTPUT_SYNCHRONOUS INDEX_LOGIC_OP
   STENCIL_TEST_TWO_SIDE_EXT VERTEX_PROGRAM_ARB FRAGMENT_PROGRAM_ARB FRAGMENT_SHADER_ATI RASTER_POSITION_UNCLIPPED_IBM
   LIGHT0 LIGHT1 LIGHT2 LIGHT3 LIGHT4 LIGHT5 LIGHT6 LIGHT7
@@ -111,7 +159,7 @@ ENABLES_OFF = '''ALPHA_TEST AUTO_NORMAL BLEND COLOR_LOGIC_OP COLOR_MATERIAL COLO
   CLIP_DISTANCE6 CLIP_DISTANCE7'''.split()
 ENABLES_ON = 'DITHER MULTISAMPLE BLEND_ADVANCED_COHERENT_KHR'.split()
 # The list is what glIsEnabled accepts on a fresh Mesa 22 llvmpipe compatibility context
-# (every gl.xml enum tried), less the per-unit and client-array caps below.
+# (every gl.xml enum tried), less the per-unit, per-index and client-array caps below.
 # (GL_PRIMITIVE_RESTART_NV: glIsEnabled takes it, glEnable does not: not covered.)
 ENABLE_ALIASES = {}
 ENABLE_CAPS = []
@@ -134,27 +182,94 @@ ENUM_LISTS['texture_enable_cap'] = ['GL_' + c for c in TEXTURE_ENABLES]
 # Client arrays are vertex array object state, not tracked yet: valid caps, no error.
 ENUM_LISTS['untracked_cap'] = ['GL_' + c for c in '''VERTEX_ARRAY NORMAL_ARRAY COLOR_ARRAY INDEX_ARRAY
   TEXTURE_COORD_ARRAY EDGE_FLAG_ARRAY FOG_COORD_ARRAY SECONDARY_COLOR_ARRAY'''.split()]
+# Per-index caps (glEnablei/glIsEnabledi): blending per draw buffer, the scissor test per
+# viewport; glEnable/glDisable set every index, glIsEnabled reads index 0. Their items
+# are in the draw_buffer and viewport groups.
+INDEXED_ENABLES = [('GL_BLEND', 'blend', 'max_draw_buffers'), ('GL_SCISSOR_TEST', 'scissor_test', 'max_viewports')]
+ENUM_LISTS['indexed_cap'] = [c for c, _, _ in INDEXED_ENABLES]
 ENUM_LISTS['enable_cap'] = (ENABLE_CAPS + [a for a, _ in ENABLE_ALIAS_CASES] + ENUM_LISTS['texture_enable_cap'] +
-                            ENUM_LISTS['untracked_cap'])
+                            ENUM_LISTS['untracked_cap'] + ENUM_LISTS['indexed_cap'])
 
-# --- Viewport, scissor, depth range ---------------------------------------------------
+# --- Viewport arrays: viewport, scissor box and test, depth range per viewport -----------
 # Defaults are the drawable's size at the first MakeCurrent: Context::set_initial_drawable.
-item('viewport', 'viewport', [F('GL_VIEWPORT', 'int', 4)], 'glViewport(*)')
-item('scissor_box', 'viewport', [F('GL_SCISSOR_BOX', 'int', 4)], 'glScissor(*)')
-# Mesa keeps the depth range as floats.
-item('depth_range', 'viewport', [F('GL_DEPTH_RANGE', 'float', 2, [0, 1], norm=True)], 'glDepthRange(*)')
+# Mesa keeps viewports as floats (glGetIntegerv rounds them) and depth ranges as floats.
+# The non-indexed setters set every viewport; the non-indexed queries read viewport 0.
+item('viewport', 'viewport', [F('GL_VIEWPORT', 'float', 4, indexed=True)], 'glViewportIndexedf(%unit, *)',
+     units='viewport',
+     broadcast='code:const GLfloat* b = v.viewport[unit]; '
+               'if (b[0] != GLfloat(GLint(b[0])) || b[1] != GLfloat(GLint(b[1])) || b[2] != GLfloat(GLint(b[2])) || '
+               'b[3] != GLfloat(GLint(b[3]))) return false; '
+               'd->glViewport(GLint(b[0]), GLint(b[1]), GLsizei(b[2]), GLsizei(b[3]));')
+item('scissor_box', 'viewport', [F('GL_SCISSOR_BOX', 'int', 4, indexed=True)], 'glScissorIndexed(%unit, *)',
+     units='viewport', broadcast='glScissor(*)')
+item('depth_range', 'viewport', [F('GL_DEPTH_RANGE', 'float', 2, [0, 1], norm=True, indexed=True)],
+     'glDepthRangeIndexed(%unit, *)', units='viewport', broadcast='glDepthRange(*)')
+# Mesa answers glIsEnabledi(GL_SCISSOR_TEST, i) but refuses glGet*i_v(GL_SCISSOR_TEST, i).
+item('enable_scissor_test', 'viewport', [F('GL_SCISSOR_TEST', 'bool', indexed='isenabled')],
+     'enable:GL_SCISSOR_TEST', units='viewport', broadcast='enable:GL_SCISSOR_TEST')
+# As Mesa's set_viewport_no_notify: sizes clamped to GL_MAX_VIEWPORT_DIMS, the origin to
+# GL_VIEWPORT_BOUNDS_RANGE.
+VIEWPORT_STORE = ('set_viewport(VP, std::clamp<GLfloat>(X, limits_.viewport_bounds[0], limits_.viewport_bounds[1]),\n'
+                  '    std::clamp<GLfloat>(Y, limits_.viewport_bounds[0], limits_.viewport_bounds[1]),\n'
+                  '    std::min<GLfloat>(W, GLfloat(limits_.max_viewport_dims[0])),\n'
+                  '    std::min<GLfloat>(H, GLfloat(limits_.max_viewport_dims[1])));')
+
+
+def viewport_store(vp, x='x', y='y', w='width', h='height'):
+    return VIEWPORT_STORE.replace('VP', vp).replace('X', x).replace('Y', y).replace('W', w).replace('H', h)
+
+
 cmd('glViewport', 'GLint x, GLint y, GLsizei width, GLsizei height',
-    'int:-100:100 int:-100:100 int:-3:5000 int:-3:5000', '''
-  if (width < 0 || height < 0) return error(GL_INVALID_VALUE);
-  set_viewport(x, y, std::min<GLint>(width, limits_.max_viewport_dims[0]), std::min<GLint>(height, limits_.max_viewport_dims[1]));''')
+    'int:-100:100 int:-100:100 int:-3:5000 int:-3:5000',
+    '\n  if (width < 0 || height < 0) return error(GL_INVALID_VALUE);\n'
+    '  for (unsigned vp = 0; vp < unsigned(limits_.max_viewports); ++vp)\n    ' +
+    viewport_store('vp', 'GLfloat(x)', 'GLfloat(y)', 'GLfloat(width)', 'GLfloat(height)'))
+cmd('glViewportIndexedf', 'GLuint index, GLfloat x, GLfloat y, GLfloat width, GLfloat height',
+    'uint:0:17 float:-100:100 float:-100:100 float:-3:5000 float:-3:5000',
+    '\n  if (index >= unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);\n'
+    '  if (width < 0 || height < 0) return error(GL_INVALID_VALUE);\n  ' + viewport_store('index'))
+cmd('glViewportIndexedfv', 'GLuint index, const GLfloat * v_', 'uint:0:17 fv:4:-3:100',
+    '\n  if (index >= unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);\n'
+    '  if (v_[2] < 0 || v_[3] < 0) return error(GL_INVALID_VALUE);\n  ' +
+    viewport_store('index', 'v_[0]', 'v_[1]', 'v_[2]', 'v_[3]'))
+# Mesa checks the range, then every size, before it sets any viewport. Like Mesa 22 the
+# array forms compute first + count in unsigned arithmetic and have no check of count
+# < 0 (a negative count that does not wrap past the limit sets nothing, no error).
+cmd('glViewportArrayv', 'GLuint first, GLsizei count, const GLfloat * v_', 'uint:0:17 int:-1:4 fv:16:-1:100',
+    '\n  if (first + GLuint(count) > unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);\n'
+    '  for (GLsizei i = 0; i < count; ++i)\n'
+    '    if (v_[4 * i + 2] < 0 || v_[4 * i + 3] < 0) return error(GL_INVALID_VALUE);\n'
+    '  for (GLsizei i = 0; i < count; ++i) {\n    const GLfloat* p = v_ + 4 * i;\n    ' +
+    viewport_store('first + GLuint(i)', 'p[0]', 'p[1]', 'p[2]', 'p[3]') + '\n  }')
 cmd('glScissor', 'GLint x, GLint y, GLsizei width, GLsizei height',
     'int:-100:100 int:-100:100 int:-3:5000 int:-3:5000', '''
   if (width < 0 || height < 0) return error(GL_INVALID_VALUE);
-  set_scissor_box(x, y, width, height);''')
-cmd('glDepthRange', 'GLdouble n, GLdouble f', 'double:-0.5:1.5 double:-0.5:1.5',
-    'set_depth_range(clamp01(n), clamp01(f));')
-cmd('glDepthRangef', 'GLfloat n, GLfloat f', 'float:-0.5:1.5 float:-0.5:1.5',
-    'set_depth_range(clamp01(n), clamp01(f));')
+  for (unsigned vp = 0; vp < unsigned(limits_.max_viewports); ++vp) set_scissor_box(vp, x, y, width, height);''')
+cmd('glScissorIndexed', 'GLuint index, GLint left, GLint bottom, GLsizei width, GLsizei height',
+    'uint:0:17 int:-100:100 int:-100:100 int:-3:5000 int:-3:5000', '''
+  if (index >= unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);
+  if (width < 0 || height < 0) return error(GL_INVALID_VALUE);
+  set_scissor_box(index, left, bottom, width, height);''')
+cmd('glScissorIndexedv', 'GLuint index, const GLint * v_', 'uint:0:17 iv:4:-3:100', '''
+  if (index >= unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);
+  if (v_[2] < 0 || v_[3] < 0) return error(GL_INVALID_VALUE);
+  set_scissor_box(index, v_[0], v_[1], v_[2], v_[3]);''')
+cmd('glScissorArrayv', 'GLuint first, GLsizei count, const GLint * v_', 'uint:0:17 int:-1:4 iv:16:-1:100', '''
+  if (first + GLuint(count) > unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);
+  for (GLsizei i = 0; i < count; ++i)
+    if (v_[4 * i + 2] < 0 || v_[4 * i + 3] < 0) return error(GL_INVALID_VALUE);
+  for (GLsizei i = 0; i < count; ++i)
+    set_scissor_box(first + GLuint(i), v_[4 * i], v_[4 * i + 1], v_[4 * i + 2], v_[4 * i + 3]);''')
+cmd('glDepthRange', 'GLdouble n, GLdouble f', 'double:-0.5:1.5 double:-0.5:1.5', '''
+  for (unsigned vp = 0; vp < unsigned(limits_.max_viewports); ++vp) set_depth_range(vp, clamp01(n), clamp01(f));''')
+cmd('glDepthRangef', 'GLfloat n, GLfloat f', 'float:-0.5:1.5 float:-0.5:1.5', '''
+  for (unsigned vp = 0; vp < unsigned(limits_.max_viewports); ++vp) set_depth_range(vp, clamp01(n), clamp01(f));''')
+cmd('glDepthRangeIndexed', 'GLuint index, GLdouble n, GLdouble f', 'uint:0:17 double:-0.5:1.5 double:-0.5:1.5', '''
+  if (index >= unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);
+  set_depth_range(index, clamp01(n), clamp01(f));''')
+cmd('glDepthRangeArrayv', 'GLuint first, GLsizei count, const GLdouble * v_', 'uint:0:17 int:-1:4 dv:8:-0.5:1.5', '''
+  if (first + GLuint(count) > unsigned(limits_.max_viewports)) return error(GL_INVALID_VALUE);
+  for (GLsizei i = 0; i < count; ++i) set_depth_range(first + GLuint(i), clamp01(v_[2 * i]), clamp01(v_[2 * i + 1]));''')
 
 # --- Clear values ---------------------------------------------------------------------
 item('color_clear_value', 'clear', [F('GL_COLOR_CLEAR_VALUE', 'float', 4, norm=True, clamp=True)], 'glClearColor(*)')
@@ -175,14 +290,11 @@ cmd('glClearIndex', 'GLfloat c', 'float:0:300', 'set_index_clear_value(to_enum(c
 # Stencil masks start as Mesa has them for an 8-bit stencil buffer (all ones, 0xFF);
 # values set later are returned as given.
 # --- Write masks ----------------------------------------------------------------------
-item('color_writemask', 'masks', [F('GL_COLOR_WRITEMASK', 'bool', 4, 1)], 'glColorMask(*)')
 item('depth_writemask', 'masks', [F('GL_DEPTH_WRITEMASK', 'bool', 1, 1)], 'glDepthMask(*)')
 item('stencil_writemask', 'masks', [F('GL_STENCIL_WRITEMASK', 'uint', 1, 0xFF)],
      'glStencilMaskSeparate(GL_FRONT, *)')
 item('stencil_back_writemask', 'masks', [F('GL_STENCIL_BACK_WRITEMASK', 'uint', 1, 0xFF)],
      'glStencilMaskSeparate(GL_BACK, *)')
-cmd('glColorMask', 'GLboolean r, GLboolean g, GLboolean b, GLboolean a', 'bool bool bool bool',
-    'set_color_writemask(r != 0, g != 0, b != 0, a != 0);')  # unlike glDepthMask, normalized by Mesa
 cmd('glDepthMask', 'GLboolean flag', 'bool', 'set_depth_writemask(flag);')
 cmd('glStencilMask', 'GLuint mask', 'uint:0:4294967295',
     'set_stencil_writemask(mask); set_stencil_back_writemask(mask);')
@@ -191,32 +303,68 @@ cmd('glStencilMaskSeparate', 'GLenum face, GLuint mask', 'enum:face uint:0:42949
   if (face != GL_BACK) set_stencil_writemask(mask);
   if (face != GL_FRONT) set_stencil_back_writemask(mask);''')
 
-# --- Blending -------------------------------------------------------------------------
-item('blend_func', 'blend', [F('GL_BLEND_SRC_RGB', 'enum', 1, 'GL_ONE', aliases=['GL_BLEND_SRC']),
-                             F('GL_BLEND_DST_RGB', 'enum', 1, 'GL_ZERO', aliases=['GL_BLEND_DST']),
-                             F('GL_BLEND_SRC_ALPHA', 'enum', 1, 'GL_ONE'),
-                             F('GL_BLEND_DST_ALPHA', 'enum', 1, 'GL_ZERO')], 'glBlendFuncSeparate(*)')
-# Advanced equations exist only for glBlendEquation (both parts equal).
-item('blend_equation', 'blend', [F('GL_BLEND_EQUATION_RGB', 'enum', 1, 'GL_FUNC_ADD'),
-                                 F('GL_BLEND_EQUATION_ALPHA', 'enum', 1, 'GL_FUNC_ADD')],
-     'code:if (v.blend_equation_rgb[0] == v.blend_equation_alpha[0]) d->glBlendEquation(v.blend_equation_rgb[0]); '
-     'else d->glBlendEquationSeparate(v.blend_equation_rgb[0], v.blend_equation_alpha[0]);')
+# --- Blending: per draw buffer (enable, factors, equations, color mask); one color -------
+# The non-indexed setters set every draw buffer, the non-indexed queries read buffer 0.
+item('enable_blend', 'draw_buffer', [F('GL_BLEND', 'bool', indexed=True)], 'enable:GL_BLEND', units='draw_buffer',
+     broadcast='enable:GL_BLEND')
+item('blend_func', 'draw_buffer', [F('GL_BLEND_SRC_RGB', 'enum', 1, 'GL_ONE', aliases=['GL_BLEND_SRC'], indexed=True),
+                                   F('GL_BLEND_DST_RGB', 'enum', 1, 'GL_ZERO', aliases=['GL_BLEND_DST'], indexed=True),
+                                   F('GL_BLEND_SRC_ALPHA', 'enum', 1, 'GL_ONE', indexed=True),
+                                   F('GL_BLEND_DST_ALPHA', 'enum', 1, 'GL_ZERO', indexed=True)],
+     'glBlendFuncSeparatei(%unit, *)', units='draw_buffer', broadcast='glBlendFuncSeparate(*)')
+# Advanced equations exist only for glBlendEquation(i) (both parts equal).
+item('blend_equation', 'draw_buffer', [F('GL_BLEND_EQUATION_RGB', 'enum', 1, 'GL_FUNC_ADD', indexed=True),
+                                       F('GL_BLEND_EQUATION_ALPHA', 'enum', 1, 'GL_FUNC_ADD', indexed=True)],
+     'code:(void)cursor; if (v.blend_equation_rgb[unit][0] == v.blend_equation_alpha[unit][0]) '
+     'd->glBlendEquationi(unit, v.blend_equation_rgb[unit][0]); '
+     'else d->glBlendEquationSeparatei(unit, v.blend_equation_rgb[unit][0], v.blend_equation_alpha[unit][0]);',
+     units='draw_buffer',
+     broadcast='code:if (v.blend_equation_rgb[unit][0] == v.blend_equation_alpha[unit][0]) '
+               'd->glBlendEquation(v.blend_equation_rgb[unit][0]); '
+               'else d->glBlendEquationSeparate(v.blend_equation_rgb[unit][0], v.blend_equation_alpha[unit][0]);')
+item('color_writemask', 'draw_buffer', [F('GL_COLOR_WRITEMASK', 'bool', 4, 1, indexed=True)],
+     'glColorMaski(%unit, *)', units='draw_buffer', broadcast='glColorMask(*)')
 item('blend_color', 'blend', [F('GL_BLEND_COLOR', 'float', 4, norm=True, clamp=True)], 'glBlendColor(*)')
+ALL_BUFFERS = 'for (unsigned buf = 0; buf < unsigned(limits_.max_draw_buffers); ++buf) '
+BUFFER_INDEX_CHECK = '\n  if (buf >= GLuint(limits_.max_draw_buffers)) return error(GL_INVALID_VALUE);'
 cmd('glBlendFunc', 'GLenum sfactor, GLenum dfactor', 'enum:blend_factor enum:blend_factor', '''
   if (!is_blend_factor(sfactor) || !is_blend_factor(dfactor)) return error(GL_INVALID_ENUM);
-  set_blend_func(sfactor, dfactor, sfactor, dfactor);''')
+  ''' + ALL_BUFFERS + 'set_blend_func(buf, sfactor, dfactor, sfactor, dfactor);')
 cmd('glBlendFuncSeparate', 'GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha',
     'enum:blend_factor enum:blend_factor enum:blend_factor enum:blend_factor', '''
   if (!is_blend_factor(sfactorRGB) || !is_blend_factor(dfactorRGB) || !is_blend_factor(sfactorAlpha) ||
       !is_blend_factor(dfactorAlpha))
     return error(GL_INVALID_ENUM);
-  set_blend_func(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha);''')
+  ''' + ALL_BUFFERS + 'set_blend_func(buf, sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha);')
+cmd('glBlendFunci', 'GLuint buf, GLenum src, GLenum dst', 'uint:0:9 enum:blend_factor enum:blend_factor',
+    BUFFER_INDEX_CHECK + '''
+  if (!is_blend_factor(src) || !is_blend_factor(dst)) return error(GL_INVALID_ENUM);
+  set_blend_func(buf, src, dst, src, dst);''')
+cmd('glBlendFuncSeparatei', 'GLuint buf, GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha',
+    'uint:0:9 enum:blend_factor enum:blend_factor enum:blend_factor enum:blend_factor', BUFFER_INDEX_CHECK + '''
+  if (!is_blend_factor(srcRGB) || !is_blend_factor(dstRGB) || !is_blend_factor(srcAlpha) ||
+      !is_blend_factor(dstAlpha))
+    return error(GL_INVALID_ENUM);
+  set_blend_func(buf, srcRGB, dstRGB, srcAlpha, dstAlpha);''')
 cmd('glBlendEquation', 'GLenum mode', 'enum:blend_equation|enum:blend_equation_advanced', '''
   if (!is_blend_equation(mode) && !is_blend_equation_advanced(mode)) return error(GL_INVALID_ENUM);
-  set_blend_equation(mode, mode);''')
+  ''' + ALL_BUFFERS + 'set_blend_equation(buf, mode, mode);')
 cmd('glBlendEquationSeparate', 'GLenum modeRGB, GLenum modeAlpha', 'enum:blend_equation enum:blend_equation', '''
   if (!is_blend_equation(modeRGB) || !is_blend_equation(modeAlpha)) return error(GL_INVALID_ENUM);
-  set_blend_equation(modeRGB, modeAlpha);''')
+  ''' + ALL_BUFFERS + 'set_blend_equation(buf, modeRGB, modeAlpha);')
+cmd('glBlendEquationi', 'GLuint buf, GLenum mode', 'uint:0:9 enum:blend_equation|enum:blend_equation_advanced',
+    BUFFER_INDEX_CHECK + '''
+  if (!is_blend_equation(mode) && !is_blend_equation_advanced(mode)) return error(GL_INVALID_ENUM);
+  set_blend_equation(buf, mode, mode);''')
+cmd('glBlendEquationSeparatei', 'GLuint buf, GLenum modeRGB, GLenum modeAlpha',
+    'uint:0:9 enum:blend_equation enum:blend_equation', BUFFER_INDEX_CHECK + '''
+  if (!is_blend_equation(modeRGB) || !is_blend_equation(modeAlpha)) return error(GL_INVALID_ENUM);
+  set_blend_equation(buf, modeRGB, modeAlpha);''')
+# Unlike glDepthMask, normalized by Mesa.
+cmd('glColorMask', 'GLboolean r, GLboolean g, GLboolean b, GLboolean a', 'bool bool bool bool',
+    ALL_BUFFERS + 'set_color_writemask(buf, r != 0, g != 0, b != 0, a != 0);')
+cmd('glColorMaski', 'GLuint buf, GLboolean r, GLboolean g, GLboolean b, GLboolean a', 'uint:0:9 bool bool bool bool',
+    BUFFER_INDEX_CHECK + '\n  set_color_writemask(buf, r != 0, g != 0, b != 0, a != 0);')
 cmd('glBlendColor', 'GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha',
     'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_blend_color(red, green, blue, alpha);')
 
@@ -332,6 +480,13 @@ item('min_sample_shading', 'multisample', [F('GL_MIN_SAMPLE_SHADING_VALUE', 'flo
 cmd('glSampleCoverage', 'GLfloat value, GLboolean invert', 'float:-1:2 bool',
     'set_sample_coverage(clamp01(value), invert);  // Mesa keeps the GLboolean as given')
 cmd('glMinSampleShading', 'GLfloat value', 'float:-1:2', 'set_min_sample_shading(clamp01(value));')
+# Per mask word; Mesa answers it indexed only (glGetIntegerv: GL_INVALID_ENUM) and as a
+# signed int (all ones: -1).
+item('sample_mask_value', 'sample_mask', [F('GL_SAMPLE_MASK_VALUE', 'uint', 1, 0xFFFFFFFF, plain=False, indexed=True)],
+     'glSampleMaski(%unit, *)', units='sample_mask')
+cmd('glSampleMaski', 'GLuint maskNumber, GLbitfield mask', 'uint:0:2 uint:0:4294967295', '''
+  if (maskNumber >= GLuint(limits_.max_sample_mask_words)) return error(GL_INVALID_VALUE);
+  set_sample_mask_value(maskNumber, mask);''')
 
 # --- Fragment: alpha test, logic op, color clamping ------------------------------------
 item('alpha_func', 'fragment', [F('GL_ALPHA_TEST_FUNC', 'enum', 1, 'GL_ALWAYS'),
@@ -542,6 +697,159 @@ cmd('glColorMaterial', 'GLenum face, GLenum mode', 'enum:face enum:color_materia
   if (!is_face(face) || !is_color_material_mode(mode)) return error(GL_INVALID_ENUM);
   set_color_material(face, mode);''')
 
+# --- Lights (GL_LIGHT0..7): answered by glGetLightfv/glGetLightiv ---------------------
+# Positions and spot directions are stored in eye coordinates: transformed by the
+# modelview when set (direction by its upper 3x3, as Mesa does). Their emitters set them
+# under an identity modelview, then put back the destination's (`from`'s) top.
+# Light 0's diffuse and specular start at 1 (Context's constructor).
+LIGHT_FIELDS = [  # (item, pname, count, default, normalized in glGetLightiv, approximate)
+    ('ambient', 'GL_AMBIENT', 4, [0, 0, 0, 1], True, False),
+    ('diffuse', 'GL_DIFFUSE', 4, [0, 0, 0, 1], True, False),
+    ('specular', 'GL_SPECULAR', 4, [0, 0, 0, 1], True, False),
+    ('position', 'GL_POSITION', 4, [0, 0, 1, 0], False, True),
+    ('spot_direction', 'GL_SPOT_DIRECTION', 3, [0, 0, -1], False, True),
+    ('spot_exponent', 'GL_SPOT_EXPONENT', 1, 0, False, False),
+    ('spot_cutoff', 'GL_SPOT_CUTOFF', 1, 180, False, False),
+    ('constant_attenuation', 'GL_CONSTANT_ATTENUATION', 1, 1, False, False),
+    ('linear_attenuation', 'GL_LINEAR_ATTENUATION', 1, 0, False, False),
+    ('quadratic_attenuation', 'GL_QUADRATIC_ATTENUATION', 1, 0, False, False),
+]
+for name, pname, count, default, norm, approx in LIGHT_FIELDS:
+    fid = 'light_' + name
+    call = 'd->glLightfv(GL_LIGHT0 + unit, %s, v.%s[unit]);' % (pname, fid)
+    if approx:
+        emit = ('code:(void)cursor; d->glMatrixMode(GL_MODELVIEW); d->glLoadIdentity(); ' + call +
+                ' d->glLoadMatrixf(from ? from->modelview_top : Context::kIdentityMatrix);')
+    else:
+        emit = 'code:(void)cursor; ' + call
+    item(fid, 'light', [F(pname, 'float', count, default, norm=norm, approx=approx, id=fid, plain=False,
+                          query='light')],
+         emit, units='light', invalidates='matrix_mode' if approx else None)
+ENUM_LISTS['light'] = ['GL_LIGHT%d' % i for i in range(8)]
+ENUM_LISTS['light_parameter'] = [p for _, p, _, _, _, _ in LIGHT_FIELDS]
+LIGHT_BODY = '''
+  const GLuint l = light - GL_LIGHT0;
+  if (light < GL_LIGHT0 || l >= GLuint(limits_.max_lights)) return error(GL_INVALID_ENUM);
+  const GLfloat* m = v.modelview_top;
+  switch (pname) {
+    case GL_AMBIENT: set_light_ambient(l, p[0], p[1], p[2], p[3]); return;
+    case GL_DIFFUSE: set_light_diffuse(l, p[0], p[1], p[2], p[3]); return;
+    case GL_SPECULAR: set_light_specular(l, p[0], p[1], p[2], p[3]); return;
+    case GL_POSITION:
+      set_light_position(l, m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12] * p[3],
+                         m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13] * p[3],
+                         m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14] * p[3],
+                         m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15] * p[3]);
+      return;
+    case GL_SPOT_DIRECTION:
+      set_light_spot_direction(l, m[0] * p[0] + m[4] * p[1] + m[8] * p[2], m[1] * p[0] + m[5] * p[1] + m[9] * p[2],
+                               m[2] * p[0] + m[6] * p[1] + m[10] * p[2]);
+      return;
+    case GL_SPOT_EXPONENT:
+      if (p[0] < 0 || p[0] > 128) return error(GL_INVALID_VALUE);
+      set_light_spot_exponent(l, p[0]);
+      return;
+    case GL_SPOT_CUTOFF:
+      if ((p[0] < 0 || p[0] > 90) && p[0] != 180) return error(GL_INVALID_VALUE);
+      set_light_spot_cutoff(l, p[0]);
+      return;
+    case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION:
+      if (p[0] < 0) return error(GL_INVALID_VALUE);
+      if (pname == GL_CONSTANT_ATTENUATION) set_light_constant_attenuation(l, p[0]);
+      else if (pname == GL_LINEAR_ATTENUATION) set_light_linear_attenuation(l, p[0]);
+      else set_light_quadratic_attenuation(l, p[0]);
+      return;
+    default: return error(GL_INVALID_ENUM);
+  }'''
+LIGHT_ARGS = 'float:-2:2|float:0:130|float:0:95|float:180:180'
+# Mesa's scalar forms pass {param, 0, 0, 0} to the vector form, for the vector pnames too;
+# glLightiv maps colors from the integer range (INT_TO_FLOAT) and converts the rest.
+cmd('glLightf', 'GLenum light, GLenum pname, GLfloat param', 'enum:light enum:light_parameter ' + LIGHT_ARGS,
+    'const GLfloat p[4] = {param, 0, 0, 0};' + LIGHT_BODY)
+cmd('glLighti', 'GLenum light, GLenum pname, GLint param', 'enum:light enum:light_parameter int:-2:200', '''
+  GLfloat p[4] = {GLfloat(param), 0, 0, 0};
+  if (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR)
+    for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(i ? 0 : param);''' + LIGHT_BODY)
+cmd('glLightfv', 'GLenum light, GLenum pname, const GLfloat * params', 'enum:light enum:light_parameter fv:4:-2:2', '''
+  const GLfloat p[4] = {params[0], params[1], params[2], params[3]};''' + LIGHT_BODY)
+cmd('glLightiv', 'GLenum light, GLenum pname, const GLint * params', 'enum:light enum:light_parameter iv:4:-3:100', '''
+  GLfloat p[4];
+  const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
+  for (int i = 0; i < 4; ++i) p[i] = color ? int_to_float_norm(params[i]) : GLfloat(params[i]);''' + LIGHT_BODY)
+
+# --- Matrix stacks: modelview, projection, texture (per coordinate set), program -------
+# Each stack is one item: the top (what glGet answers), the depth, and the levels below
+# the top (storage only; levels at or above the depth are kept zero so that equal stacks
+# compare equal). The operations are hand-written (matrix_stacks.cpp, float math in
+# Mesa's order) and mark the item. Depths are Mesa's; GL_CURRENT_MATRIX_ARB, its depth
+# and the transposed matrices are derived queries (Context::derived_query).
+# The emitter restores the lower levels only when they or the depth differ from the
+# destination's (`from`), popping to depth 1 and pushing each level; then loads the top.
+# It changes the destination's matrix mode, which the matrix_mode item then restores.
+IDENTITY = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+MATRIX_STACKS = [  # (name, unit kind, GL mode expression, depth, top pname, depth pname)
+    ('modelview', None, 'GL_MODELVIEW', 32, 'GL_MODELVIEW_MATRIX', 'GL_MODELVIEW_STACK_DEPTH'),
+    ('projection', None, 'GL_PROJECTION', 32, 'GL_PROJECTION_MATRIX', 'GL_PROJECTION_STACK_DEPTH'),
+    ('texture', 'texture_coord', 'GL_TEXTURE', 10, 'GL_TEXTURE_MATRIX', 'GL_TEXTURE_STACK_DEPTH'),
+    ('program', 'program_matrix', 'GL_MATRIX0_ARB + unit', 4, None, None),
+]
+for name, units, mode, depth, top_pname, depth_pname in MATRIX_STACKS:
+    u = '[unit]' if units else ''
+    top, dep, saved = 'v.%s_top%s' % (name, u), 'v.%s_depth%s[0]' % (name, u), 'v.%s_saved%s' % (name, u)
+    ftop, fdep, fsaved = 'from->%s_top%s' % (name, u), 'from->%s_depth%s[0]' % (name, u), 'from->%s_saved%s' % (name, u)
+    select = 'cursor.select(d, unit); ' if units == 'texture_coord' else '(void)cursor; '
+    # The texture stacks answer only for units below GL_MAX_TEXTURE_COORDS.
+    beyond = 'invalid_operation' if units == 'texture_coord' else False
+    emit = ('code:' + select + 'd->glMatrixMode(%s); ' % mode +
+            'const GLint have = from ? %s : 1; ' % fdep +
+            'if (!from || have != %s || std::memcmp(%s, %s, sizeof %s) != 0) { ' % (dep, fsaved, saved, saved) +
+            'for (GLint k = have; k > 1; --k) d->glPopMatrix(); ' +
+            'for (GLint k = 0; k + 1 < %s; ++k) { d->glLoadMatrixf(%s + 16 * k); d->glPushMatrix(); } } ' % (dep, saved) +
+            'd->glLoadMatrixf(%s);' % top)
+    item(name + '_matrix_stack', 'matrix_' + name,
+         [F(top_pname, 'float', 16, IDENTITY, norm=True, approx=True, id=name + '_top', fixed_function_unit=beyond),
+          F(depth_pname, 'int', 1, 1, id=name + '_depth', fixed_function_unit=beyond),
+          F(None, 'float', 16 * (depth - 1), 0, id=name + '_saved')],
+         emit, units=units, invalidates='matrix_mode', manual=True)
+MATRIX_DEPTHS = dict((name, depth) for name, _, _, depth, _, _ in MATRIX_STACKS)
+
+# Matrix operations apply to the stack glMatrixMode selected (texture: the active unit's).
+# The random tests keep the active unit below GL_MAX_TEXTURE_COORDS while the mode is
+# GL_TEXTURE ('matrix_guard'): Mesa 22 has 32 texture stacks and indexes past them for
+# units 32 and up (unit 191 crashes it); the tracker refuses, as the spec says.
+cmd('glLoadIdentity', '', 'matrix_guard', 'matrix_load(kIdentityMatrix);')
+cmd('glLoadMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_load(m);')
+cmd('glLoadMatrixd', 'const GLdouble * m', 'matrix_guard dv:16:-2:2', 'matrix_load(to_float_matrix(m).data());')
+cmd('glMultMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_multiply(m);')
+cmd('glMultMatrixd', 'const GLdouble * m', 'matrix_guard dv:16:-2:2', 'matrix_multiply(to_float_matrix(m).data());')
+cmd('glLoadTransposeMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_load(transposed(m).data());')
+cmd('glMultTransposeMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_multiply(transposed(m).data());')
+cmd('glTranslatef', 'GLfloat x, GLfloat y, GLfloat z', 'matrix_guard float:-3:3 float:-3:3 float:-3:3',
+    'matrix_translate(x, y, z);')
+cmd('glTranslated', 'GLdouble x, GLdouble y, GLdouble z', 'matrix_guard double:-3:3 double:-3:3 double:-3:3',
+    'matrix_translate(GLfloat(x), GLfloat(y), GLfloat(z));')
+cmd('glScalef', 'GLfloat x, GLfloat y, GLfloat z', 'matrix_guard float:-2:2 float:-2:2 float:-2:2',
+    'matrix_scale(x, y, z);')
+cmd('glScaled', 'GLdouble x, GLdouble y, GLdouble z', 'matrix_guard double:-2:2 double:-2:2 double:-2:2',
+    'matrix_scale(GLfloat(x), GLfloat(y), GLfloat(z));')
+cmd('glRotatef', 'GLfloat angle, GLfloat x, GLfloat y, GLfloat z',
+    'matrix_guard float:-360:360 float:-1:1 float:-1:1 float:-1:1', 'matrix_rotate(angle, x, y, z);')
+cmd('glRotated', 'GLdouble angle, GLdouble x, GLdouble y, GLdouble z',
+    'matrix_guard double:-360:360 double:-1:1 double:-1:1 double:-1:1',
+    'matrix_rotate(GLfloat(angle), GLfloat(x), GLfloat(y), GLfloat(z));')
+cmd('glFrustum', 'GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar',
+    'matrix_guard double:-2:0 double:0:2 double:-2:0 double:0:2 double:-0.5:2 double:0:20', '''
+  if (zNear <= 0 || zFar <= 0 || zNear == zFar || left == right || top == bottom) return error(GL_INVALID_VALUE);
+  matrix_frustum(GLfloat(left), GLfloat(right), GLfloat(bottom), GLfloat(top), GLfloat(zNear), GLfloat(zFar));''')
+cmd('glOrtho', 'GLdouble left, GLdouble right, GLdouble bottom, GLdouble top, GLdouble zNear, GLdouble zFar',
+    'matrix_guard double:-2:0 double:0:2 double:-2:0 double:0:2 double:-2:2 double:-2:2', '''
+  if (left == right || bottom == top || zNear == zFar) return error(GL_INVALID_VALUE);
+  matrix_ortho(GLfloat(left), GLfloat(right), GLfloat(bottom), GLfloat(top), GLfloat(zNear), GLfloat(zFar));''')
+cmd('glPushMatrix', '', 'matrix_guard', 'matrix_push();')
+cmd('glPopMatrix', '', 'matrix_guard', 'matrix_pop();')
+
 # --- Transform ------------------------------------------------------------------------
 item('matrix_mode', 'transform', [F('GL_MATRIX_MODE', 'enum', 1, 'GL_MODELVIEW')], 'glMatrixMode(*)')
 item('clip_control', 'transform', [F('GL_CLIP_ORIGIN', 'enum', 1, 'GL_LOWER_LEFT'),
@@ -602,6 +910,25 @@ item('edge_flag', 'current', [F('GL_EDGE_FLAG', 'bool', 1, 1)], 'glEdgeFlag(*)')
 cmd('glIndexf', 'GLfloat c', 'float:-3:300', 'set_current_index(c);')
 # Mesa keeps the flag as a float attribute and reads it back as (value == 1.0).
 cmd('glEdgeFlag', 'GLboolean flag', 'bool', 'set_edge_flag(flag == 1);')
+# Texture coordinates per coordinate set, answered for the active unit (past
+# GL_MAX_TEXTURE_COORDS: GL_INVALID_OPERATION). Mesa 22 takes the set from the target's
+# low three bits (`target & 7`), so any target is accepted.
+item('current_texture_coords', 'current_texture', [F('GL_CURRENT_TEXTURE_COORDS', 'float', 4, [0, 0, 0, 1],
+                                                     fixed_function_unit='invalid_operation')],
+     'glMultiTexCoord4fv(GL_TEXTURE0 + %unit, &current_texture_coords)', units='texture_coord')
+cmd('glTexCoord4f', 'GLfloat s_, GLfloat t_, GLfloat r_, GLfloat q_', 'float:-3:3 float:-3:3 float:-3:3 float:-3:3',
+    'set_current_texture_coords(0, s_, t_, r_, q_);')
+# Not in the random tests, like glColor3f: the spec (and the tracker) fill r, q with 0, 1;
+# Mesa 22 does that only until its vertex state is flushed, then keeps the old r, q.
+cmd('glTexCoord2f', 'GLfloat s_, GLfloat t_', 'none', 'set_current_texture_coords(0, s_, t_, 0, 1);')
+cmd('glMultiTexCoord4f', 'GLenum target, GLfloat s_, GLfloat t_, GLfloat r_, GLfloat q_',
+    'texture_unit float:-3:3 float:-3:3 float:-3:3 float:-3:3',
+    'set_current_texture_coords(target & 7u, s_, t_, r_, q_);')
+cmd('glMultiTexCoord2f', 'GLenum target, GLfloat s_, GLfloat t_', 'none',
+    'set_current_texture_coords(target & 7u, s_, t_, 0, 1);')
+cmd('glMultiTexCoord4fv', 'GLenum target, const GLfloat * v_', 'texture_unit fv:4:-3:3',
+    'set_current_texture_coords(target & 7u, v_[0], v_[1], v_[2], v_[3]);')
+
 item('list_base', 'lists', [F('GL_LIST_BASE', 'int')], 'glListBase(*)')  # Mesa reads it as a signed int
 cmd('glListBase', 'GLuint base', 'uint:0:4294967295', 'set_list_base(GLint(base));')
 item('client_active_texture', 'client', [F('GL_CLIENT_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')],
@@ -612,6 +939,76 @@ cmd('glClientActiveTexture', 'GLenum texture', 'texture_unit', '''
   set_client_active_texture(texture);''')
 
 # --- Bindings -------------------------------------------------------------------------
+# --- Transform feedback object and indexed buffer bindings ------------------------------
+# The indexed transform feedback bindings belong to the bound transform feedback object:
+# Context keeps those of unbound objects (switch_transform_feedback_object) and loads
+# them on glBindTransformFeedback. Binding another object changes every indexed binding
+# in the destination, so emitting it invalidates them (Diff/Switch then restore all).
+item('transform_feedback_binding', 'transform_feedback_object', [F('GL_TRANSFORM_FEEDBACK_BINDING', 'uint')],
+     'glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, *)', invalidates='transform_feedback_buffer_slot')
+ENUM_LISTS['transform_feedback_target'] = ['GL_TRANSFORM_FEEDBACK']
+cmd('glBindTransformFeedback', 'GLenum target, GLuint id', 'enum:transform_feedback_target name:transform_feedback', '''
+  if (target != GL_TRANSFORM_FEEDBACK) return error(GL_INVALID_ENUM);
+  switch_transform_feedback_object(id);''')
+
+# (unit kind, target, binding count, offset alignment, size alignment) of the indexed
+# binding points. Their items come before the generic bindings': glBindBufferBase/Range
+# set the generic binding too, so emitting one invalidates it.
+BUFFER_SLOTS = [
+    ('uniform_buffer', 'GL_UNIFORM_BUFFER', 'limits_.max_uniform_buffer_bindings',
+     'limits_.uniform_buffer_offset_alignment', '1'),
+    ('shader_storage_buffer', 'GL_SHADER_STORAGE_BUFFER', 'limits_.max_shader_storage_buffer_bindings',
+     'limits_.shader_storage_buffer_offset_alignment', '1'),
+    ('atomic_counter_buffer', 'GL_ATOMIC_COUNTER_BUFFER', 'limits_.max_atomic_counter_buffer_bindings', '4', '1'),
+    ('transform_feedback_buffer', 'GL_TRANSFORM_FEEDBACK_BUFFER', 'limits_.max_transform_feedback_buffers', '4', '4'),
+]
+ENUM_LISTS['indexed_buffer_target'] = [t for _, t, _, _, _ in BUFFER_SLOTS]
+base_cases, range_cases = [], []
+for kind, target, limit, offset_align, size_align in BUFFER_SLOTS:
+    slot = kind + '_slot'
+    b, o, z = 'v.%s_slot_binding[unit][0]' % kind, 'v.%s_slot_start[unit][0]' % kind, 'v.%s_slot_size[unit][0]' % kind
+    item(slot, kind + '_slots',
+         [F(target + '_BINDING', 'uint', id=kind + '_slot_binding', plain=False, indexed=True),
+          F(target + '_START', 'int64', id=kind + '_slot_start', plain=False, indexed=True),
+          F(target + '_SIZE', 'int64', id=kind + '_slot_size', plain=False, indexed=True)],
+         'code:(void)cursor; if (%s == 0 && %s == 0) d->glBindBufferBase(%s, unit, %s); '
+         'else d->glBindBufferRange(%s, unit, %s, GLintptr(%s), GLsizeiptr(%s));' % (o, z, target, b, target, b, o, z),
+         units=kind, invalidates=target[3:].lower() + '_binding')
+    generic = 'set_%s_binding(buffer);' % target[3:].lower()
+    base_cases.append('''    case %s:
+      if (index >= GLuint(%s)) return error(GL_INVALID_VALUE);
+      set_%s(index, buffer, 0, 0);
+      %s
+      return;''' % (target, limit, slot, generic))
+    # Offsets (and transform feedback sizes) must be aligned even for buffer 0. Mesa
+    # reads a zero buffer's range back as 0, 0, and a negative offset (which it does not
+    # refuse when aligned) as 0, except for transform feedback, whose object keeps the
+    # range as given (and refuses a negative offset).
+    kept = 'GLint64(offset), GLint64(size)' if kind == 'transform_feedback_buffer' else \
+        'buffer ? std::max<GLint64>(offset, 0) : 0, buffer ? GLint64(size) : 0'
+    range_cases.append('''    case %s:
+      if (index >= GLuint(%s)) return error(GL_INVALID_VALUE);
+      if (offset %% (%s) != 0 || size %% (%s) != 0%s) return error(GL_INVALID_VALUE);
+      set_%s(index, buffer, %s);
+      %s
+      return;''' % (target, limit, offset_align, size_align,
+                    ' || offset < 0' if kind == 'transform_feedback_buffer' else '', slot, kept, generic))
+cmd('glBindBufferBase', 'GLenum target, GLuint index, GLuint buffer', 'enum:indexed_buffer_target uint:0:20 name:buffer', '''
+  switch (target) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % '\n'.join(base_cases))
+# Mesa 22's order: a buffer's size, the target, then index and alignment. Only transform
+# feedback refuses a negative offset.
+cmd('glBindBufferRange', 'GLenum target, GLuint index, GLuint buffer, GLintptr offset, GLsizeiptr size',
+    'enum:indexed_buffer_target uint:0:20 name:buffer int:-8:70|aligned:16:-1:6 int:-4:100|aligned:16:0:8', '''
+  if (buffer != 0 && size <= 0) return error(GL_INVALID_VALUE);
+  if (!is_indexed_buffer_target(target)) return error(GL_INVALID_ENUM);
+  switch (target) {
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % '\n'.join(range_cases))
+
 BUFFER_TARGETS = [  # (target, binding pname)
     ('GL_ARRAY_BUFFER', 'GL_ARRAY_BUFFER_BINDING'),
     ('GL_COPY_READ_BUFFER', 'GL_COPY_READ_BUFFER_BINDING'),
@@ -686,11 +1083,8 @@ item('draw_framebuffer_binding', 'object_binding', [F('GL_DRAW_FRAMEBUFFER_BINDI
      'glBindFramebuffer(GL_DRAW_FRAMEBUFFER, *)')
 item('read_framebuffer_binding', 'object_binding', [F('GL_READ_FRAMEBUFFER_BINDING', 'uint')],
      'glBindFramebuffer(GL_READ_FRAMEBUFFER, *)')
-item('transform_feedback_binding', 'object_binding', [F('GL_TRANSFORM_FEEDBACK_BINDING', 'uint')],
-     'glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, *)')
 ENUM_LISTS['framebuffer_target'] = ['GL_FRAMEBUFFER', 'GL_DRAW_FRAMEBUFFER', 'GL_READ_FRAMEBUFFER']
 ENUM_LISTS['renderbuffer_target'] = ['GL_RENDERBUFFER']
-ENUM_LISTS['transform_feedback_target'] = ['GL_TRANSFORM_FEEDBACK']
 # Object names are not validated yet (no object tracking): the tests bind names they made.
 cmd('glBindVertexArray', 'GLuint array', 'name:vertex_array', 'set_vertex_array_binding(array);')
 cmd('glUseProgram', 'GLuint program', 'name:program', 'set_program_binding(program, v.program_pipeline_binding[0]);')
@@ -708,9 +1102,6 @@ cmd('glBindFramebuffer', 'GLenum target, GLuint framebuffer', 'enum:framebuffer_
   if (!is_framebuffer_target(target)) return error(GL_INVALID_ENUM);
   if (target != GL_READ_FRAMEBUFFER) set_draw_framebuffer_binding(framebuffer);
   if (target != GL_DRAW_FRAMEBUFFER) set_read_framebuffer_binding(framebuffer);''')
-cmd('glBindTransformFeedback', 'GLenum target, GLuint id', 'enum:transform_feedback_target name:transform_feedback', '''
-  if (target != GL_TRANSFORM_FEEDBACK) return error(GL_INVALID_ENUM);
-  set_transform_feedback_binding(id);''')
 
 # Enables last: they refer to every enable item above.
 ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE); return;' % (c, c[3:].lower()) for c in ENABLE_CAPS] +
@@ -720,6 +1111,8 @@ ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE); return;' % (c, c[
                            % (c, ' error(GL_INVALID_OPERATION)' if 'GEN' in c else '', c[3:].lower())
                            for c in ENUM_LISTS['texture_enable_cap']] +
                           ['    case %s: return;' % c for c in ENUM_LISTS['untracked_cap']] +
+                          ['    case %s: for (unsigned i = 0; i < unsigned(limits_.%s); ++i) set_enable_%s(i, VALUE); '
+                           'return;' % (c, limit, name) for c, name, limit in INDEXED_ENABLES] +
                           # Mesa takes the sample coverage invert flag as a cap too.
                           ['    case GL_SAMPLE_COVERAGE_INVERT: set_sample_coverage(v.sample_coverage_value[0], VALUE); return;'])
 cmd('glEnable', 'GLenum cap', 'enum:enable_cap', '''
@@ -732,3 +1125,24 @@ cmd('glDisable', 'GLenum cap', 'enum:enable_cap', '''
 %s
     default: return error(GL_INVALID_ENUM);
   }''' % ENABLE_SWITCH.replace('VALUE', 'false'))
+
+# glEnablei/glDisablei: the per-index caps (Mesa checks the cap before the index).
+INDEXED_ENABLE_SWITCH = '\n'.join(
+    '    case %s:\n      if (index >= GLuint(limits_.%s)) return error(GL_INVALID_VALUE);\n'
+    '      set_enable_%s(index, ON);\n      return;' % (c, limit, name) for c, name, limit in INDEXED_ENABLES)
+# Mesa also takes the texture unit caps, the index naming the unit (as glActiveTexture,
+# glEnable, then the old unit again).
+TEXTURE_UNIT_ENABLEI_SWITCH = '\n'.join(
+    '    case %s:\n      if (index >= GLuint(limits_.max_combined_texture_image_units)) return error(GL_INVALID_VALUE);\n'
+    '      if (index >= GLuint(limits_.max_texture_units)) return%s;\n'
+    '      set_enable_%s(index, STATE);\n      return;' % (c, ' error(GL_INVALID_OPERATION)' if 'GEN' in c else '',
+                                                         c[3:].lower())
+    for c in ENUM_LISTS['texture_enable_cap'])
+ENUM_LISTS['indexed_enable_cap'] = ENUM_LISTS['indexed_cap'] + ENUM_LISTS['texture_enable_cap']
+for name, value in (('glEnablei', 'true'), ('glDisablei', 'false')):
+    cmd(name, 'GLenum target, GLuint index', 'enum:indexed_enable_cap uint:0:17', '''
+  switch (target) {
+%s
+%s
+    default: return error(GL_INVALID_ENUM);
+  }''' % (INDEXED_ENABLE_SWITCH.replace('ON', value), TEXTURE_UNIT_ENABLEI_SWITCH.replace('STATE', value)))

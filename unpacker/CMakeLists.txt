@@ -1,8 +1,15 @@
 # The unpacker: decodes wire record buffers into any GlsDispatch, bounds-checked.
 set(wire_gen_dir ${PROJECT_BINARY_DIR}/generated/wire)
-add_library(glstream_unpacker STATIC decode_buffer.cpp ${wire_gen_dir}/wire_unpack.cpp)
+add_library(glstream_unpacker STATIC decoder.cpp names.cpp decode_buffer.cpp ${wire_gen_dir}/wire_unpack.cpp)
 add_dependencies(glstream_unpacker glstream_wire_generated)
 target_include_directories(glstream_unpacker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glstream_unpacker PUBLIC glstream_wire_model glstream_common PRIVATE fmt::fmt)
 set_source_files_properties(${wire_gen_dir}/wire_unpack.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+# The server side of client-side memory (unpacker/client_memory/CMakeLists.txt).
+add_subdirectory(client_memory)
+
+# .glst recordings (glstream/wire_file.h): written by loopback's `record` option, read by
+# `glstream replay`. Its header is the handshake's wire.Hello (net/).
+add_library(glstream_wire_file STATIC wire_file.cpp)
+target_link_libraries(glstream_wire_file PUBLIC glstream_unpacker glstream_net PRIVATE fmt::fmt)

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -36,7 +37,43 @@ namespace gls::wire {
 [[gnu::cold]] inline DecodeStatus trailing(const char* fn, uint32_t len, uint64_t used) {
   return {fmt::format("{}: record of {} bytes, its arguments use {}", fn, len, used)};
 }
+[[gnu::cold]] inline DecodeStatus blob_size(const char* fn, const char* param, uint64_t blob, uint64_t bytes) {
+  return {fmt::format("{}: the wire.Blob for {} has {} bytes but the record says {}", fn, param, blob, bytes)};
+}
+[[gnu::cold]] inline DecodeStatus stray_blob(const char* fn, uint32_t mask) {
+  return {fmt::format("{}: a wire.Blob names parameter {}, which is not an array of this call that may be a blob", fn,
+                      __builtin_ctz(mask))};
+}
+[[gnu::cold]] inline DecodeStatus reply_too_big(const char* fn, uint64_t bytes) {
+  return {fmt::format("{}: its reply would need {} bytes, over the reply limit", fn, bytes)};
+}
 [[gnu::cold]] DecodeStatus not_decodable(uint32_t opcode);
+
+[[gnu::cold]] inline DecodeStatus bad_strings(const char* fn, const char* param, uint32_t bytes) {
+  return {fmt::format("{}: {} ({} bytes) is not its count of u32 lengths followed by that many bytes", fn, param,
+                      bytes)};
+}
+
+// The wire form of an array of strings (wire_format.h put_strings): exactly `bytes`
+// bytes of `count` lengths and the NUL-terminated strings; pointers and lengths for GL.
+inline bool take_strings(const uint8_t* src, uint32_t bytes, int64_t count, std::vector<const char*>* strings,
+                         std::vector<GLint>* lengths) {
+  if (count < 0) count = 0;
+  if (static_cast<uint64_t>(count) > bytes / 4) return false;
+  uint64_t at = 4 * static_cast<uint64_t>(count);
+  // One spare element each: GL gets real arrays even for count 0, as the client passed.
+  strings->assign(static_cast<size_t>(count) + 1, nullptr);
+  lengths->assign(static_cast<size_t>(count) + 1, 0);
+  for (int64_t i = 0; i < count; ++i) {
+    uint32_t n;
+    std::memcpy(&n, src + 4 * i, 4);
+    if (n > 0x7FFFFFFFu || n >= bytes - at || src[at + n] != 0) return false;
+    (*strings)[i] = reinterpret_cast<const char*>(src + at);
+    (*lengths)[i] = static_cast<GLint>(n);
+    at += n + 1;
+  }
+  return at == bytes;
+}
 
 // A string of exactly `bytes` bytes: the only NUL is the last byte.
 inline bool is_c_string(const uint8_t* p, uint32_t bytes) {

@@ -12,6 +12,10 @@ if(NOT TARGET pngdiff OR NOT GLS_TEST_APPS)
 endif()
 
 set(harness ${CMAKE_CURRENT_SOURCE_DIR}/../harness)
+# The apps whose every call the packer handles today, so that a recording holds the whole
+# run (calls passed straight through are not recorded). two_threads is left out: it
+# saves one image per window, which the replay check does not split yet.
+set(GLS_RECORD_REPLAY_APPS display_lists immediate_lighting textures vertex_arrays core33)
 set(configs ${PROJECT_SOURCE_DIR}/configs)
 
 foreach(app ${GLS_TEST_APPS})
@@ -46,6 +50,22 @@ foreach(app ${GLS_TEST_APPS})
     PROPERTIES LABELS "integration" TIMEOUT 180)
 endforeach()
 
+# Recorded (configs/record.toml: loopback's `record` option) and replayed with
+# `glstream replay`: the replay's last frame equals the native image (wire issue 3).
+foreach(app ${GLS_RECORD_REPLAY_APPS})
+  add_test(NAME integration.record_replay.${app}
+    COMMAND ${harness}/with-xvfb ${harness}/record-replay
+            --glstream $<TARGET_FILE:glstream> --configs ${configs} --pngdiff $<TARGET_FILE:pngdiff>
+            -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
+  set_tests_properties(integration.record_replay.${app} PROPERTIES LABELS "integration" TIMEOUT 180)
+endforeach()
+# A recording whose header names another opcode table is refused, not misread.
+add_test(NAME integration.replay_refuses_other_opcode_table
+  COMMAND ${harness}/with-xvfb ${harness}/record-replay --doctor-header
+          --glstream $<TARGET_FILE:glstream> --configs ${configs} --pngdiff $<TARGET_FILE:pngdiff>
+          -- $<TARGET_FILE:display_lists> --frames 2 --size ${GLS_TEST_APP_SIZE})
+set_tests_properties(integration.replay_refuses_other_opcode_table PROPERTIES LABELS "integration" TIMEOUT 120)
+
 # What print prints: decoded enums, return values, glstream's window/context calls.
 add_test(NAME integration.print_decodes_calls
   COMMAND ${harness}/with-xvfb ${harness}/check-print
@@ -75,6 +95,15 @@ if(GLXGEARS)
             -- ${GLXGEARS})
   set_tests_properties(integration.glxgears_save_frames PROPERTIES
     LABELS "integration" TIMEOUT 180)
+  # Through the wire protocol (loopback), the same frames must come out.
+  add_test(NAME integration.loopback.glxgears_save_frames
+    COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/loopback.toml
+            --set render.exit_after_frames=30 --pngstat $<TARGET_FILE:pngstat>
+            --min-frames 30 --nonblack all --timeout 60
+            -- ${GLXGEARS})
+  set_tests_properties(integration.loopback.glxgears_save_frames PROPERTIES
+    LABELS "integration" TIMEOUT 180)
 endif()
 if(GLMARK2)
   add_test(NAME integration.glmark2_save_frames
@@ -84,6 +113,14 @@ if(GLMARK2)
             --expect-stdout "Score: [0-9]+"
             -- ${GLMARK2} -s 300x300 -b build:duration=0.5)
   set_tests_properties(integration.glmark2_save_frames PROPERTIES
+    LABELS "integration" TIMEOUT 180)
+  add_test(NAME integration.loopback.glmark2_save_frames
+    COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
+            --glstream $<TARGET_FILE:glstream> --config ${configs}/loopback.toml
+            --pngstat $<TARGET_FILE:pngstat> --min-frames 1 --nonblack any --timeout 90
+            --expect-stdout "Score: [0-9]+"
+            -- ${GLMARK2} -s 300x300 -b build:duration=0.5 -b texture:duration=0.5 -b shading:duration=0.5)
+  set_tests_properties(integration.loopback.glmark2_save_frames PROPERTIES
     LABELS "integration" TIMEOUT 180)
 endif()
 

@@ -72,7 +72,12 @@ TEST(StateSwitch, RandomPairsReadAsTheTargetAfterSwitch) {
     const EmitStats stats = switch_context(a, b, &gl);
     ASSERT_EQ(gl.glGetError(), GLenum(GL_NO_ERROR)) << context_text("Switch(A -> B)", pair);
     ASSERT_EQ(compare_state(gl, b), "") << context_text("after Switch(A -> B)", pair);
-    ASSERT_LE(stats.calls, uint64_t(ra.calls.size() + rb.calls.size() + 2)) << "Switch emitted more than changed";
+    // At most a call per setter call (broadcasts cover what glBlendFunc & co. set for
+    // every unit), the active unit, and what a change of transform feedback object
+    // invalidates (its indexed bindings, then the generic binding).
+    const uint64_t invalidated = kMaxTransformFeedbackBuffers + 1;
+    ASSERT_LE(stats.calls, uint64_t(ra.calls.size() + rb.calls.size() + 2 + invalidated))
+        << "Switch emitted more than changed";
     switch_context(b, defaults, &gl);
   }
 }

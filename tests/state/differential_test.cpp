@@ -39,6 +39,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(i);
     // Back to defaults: the real context gets Switch(previous -> defaults).
     switch_context(previous, defaults, &gl);
+    clear_unbound_object_state(gl, real.pools);
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     if (i % 64 == 0) {

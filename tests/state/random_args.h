@@ -12,6 +12,7 @@
 
 #include "glstream/gl_api.h"
 #include "glstream/gl_api_info.h"
+#include "glstream/state/context.h"
 
 namespace gls::state::test {
 
@@ -59,8 +60,20 @@ class RandomArgs {
   }
   int below(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
 
+  // Before a matrix operation: with GL_TEXTURE the matrix mode, the active unit of the
+  // tracked context goes below GL_MAX_TEXTURE_COORDS (8), logged as a call. Mesa 22 has
+  // stacks for 32 units and corrupts memory for the others (see state_items.py).
+  void before_matrix_operation(const GlsDispatch* out) {
+    const Context* c = current_tracking().context;
+    if (!c || c->values().matrix_mode[0] != GL_TEXTURE || c->active_unit() < 8) return;
+    const GLenum unit = GL_TEXTURE0 + GLenum(below(8));
+    log("glActiveTexture", {show(unit)});
+    out->glActiveTexture(unit);
+  }
+
   std::string show(double x) { return std::to_string(x); }
   std::string show(long long x) { return std::to_string(x); }
+  std::string show(long x) { return std::to_string(x); }
   std::string show(GLenum x) {
     const char* n = gls_enum_name(x, nullptr);
     return n ? std::string(n) + "/" + std::to_string(x) : std::to_string(x);

@@ -38,20 +38,132 @@ std::string show_values(const T* v, int n) {
   return s;
 }
 
-template <typename T, typename Real, typename Mine>
-void compare_one(const char* getter, const FieldInfo& f, Real real, Mine mine, std::string& out) {
+// `what()` names the query for a failure: "glGetIntegerv(GL_X" or "glGetIntegeri_v(GL_X, 2".
+template <typename T, typename What, typename Real, typename Mine>
+void compare_one(What what, const FieldInfo& f, Real real, Mine mine, std::string& out) {
   T r[16], m[16];
-  for (int i = 0; i < 16; ++i) r[i] = m[i] = T(99);
+  for (int i = 0; i < 16; ++i) r[i] = m[i] = T(99);  // both must write, or neither (Mesa 22's i_v gaps)
   real(f.pname, r);
   if (!mine(f.pname, m)) {
-    out += std::string(getter) + "(" + f.pname_name + "): tracker does not answer\n";
+    out += what() + "): tracker does not answer\n";
     return;
   }
   for (int i = 0; i < f.count; ++i) {
     if (!same(r[i], m[i])) {
-      out += std::string(getter) + "(" + f.pname_name + "): mesa [" + show_values(r, f.count) + "] tracker [" +
-             show_values(m, f.count) + "]\n";
+      out += what() + "): mesa [" + show_values(r, f.count) + "] tracker [" + show_values(m, f.count) + "]\n";
       return;
+    }
+  }
+}
+
+// Matrices: the tracker redoes GL's float math, in Mesa's order but not always with its
+// rounding (its SSE paths, x*x precomputed), so values agree within a tolerance scaled
+// by the matrix's largest element (long products grow, cancellation leaves small
+// elements with the big ones' absolute error). glGetIntegerv maps matrices as
+// normalized values (Mesa's FLOAT_TO_INT): compared through the same tolerance, and
+// where an element lies at +-1 or 0 (its integer or boolean form jumps) either side is
+// accepted.
+template <typename T, typename What, typename Real>
+void compare_approx(What what, const FieldInfo& f, const double* mine_exact, Real real, const T* mine,
+                    std::string& out) {
+  T r[16];
+  for (int i = 0; i < 16; ++i) r[i] = T(99);
+  real(f.pname, r);
+  double scale = 1.0;
+  for (int i = 0; i < f.count; ++i) scale = std::max(scale, std::fabs(mine_exact[i]));
+  const double tolerance = 1e-4 * scale;
+  for (int i = 0; i < f.count; ++i) {
+    const double x = mine_exact[i];
+    bool close;
+    if constexpr (std::is_same_v<T, GLboolean>) {
+      close = r[i] == mine[i] || std::fabs(x) <= tolerance;
+    } else if constexpr (std::is_integral_v<T>) {
+      const double unit = std::is_same_v<T, GLint64> ? 9223372036854775807.0 : 2147483647.0;
+      close = std::fabs(double(r[i]) / unit - double(mine[i]) / unit) <= tolerance ||
+              std::fabs(std::fabs(x) - 1.0) <= tolerance;
+    } else {
+      close = std::fabs(double(r[i]) - double(mine[i])) <= tolerance;
+    }
+    if (!close) {
+      out += what() + "): mesa [" + show_values(r, f.count) + "] tracker [" + show_values(mine, f.count) +
+             "] beyond the tolerance " + std::to_string(tolerance) + "\n";
+      return;
+    }
+  }
+}
+
+template <typename T, typename Get>
+void mine_values(Get get, GLenum pname, T* out) {
+  for (int i = 0; i < 16; ++i) out[i] = T(99);
+  get(pname, out);
+}
+
+void compare_matrix(const GlsDispatch& gl, const Context& t, const FieldInfo& f, std::string& out) {
+  double exact[16];
+  if (!t.get_doublev(f.pname, exact)) {
+    out += std::string(f.pname_name) + ": tracker does not answer\n";
+    return;
+  }
+  const auto name = [&f](const char* getter) { return [&f, getter] { return getter + std::string(f.pname_name); }; };
+  GLboolean b[16];
+  GLint i[16];
+  GLint64 l[16];
+  GLfloat fl[16];
+  GLdouble db[16];
+  mine_values<GLboolean>([&](GLenum p, GLboolean* v) { t.get_booleanv(p, v); }, f.pname, b);
+  mine_values<GLint>([&](GLenum p, GLint* v) { t.get_integerv(p, v); }, f.pname, i);
+  mine_values<GLint64>([&](GLenum p, GLint64* v) { t.get_integer64v(p, v); }, f.pname, l);
+  mine_values<GLfloat>([&](GLenum p, GLfloat* v) { t.get_floatv(p, v); }, f.pname, fl);
+  mine_values<GLdouble>([&](GLenum p, GLdouble* v) { t.get_doublev(p, v); }, f.pname, db);
+  compare_approx<GLboolean>(name("glGetBooleanv("), f, exact, gl.glGetBooleanv, b, out);
+  compare_approx<GLint>(name("glGetIntegerv("), f, exact, gl.glGetIntegerv, i, out);
+  compare_approx<GLint64>(name("glGetInteger64v("), f, exact, gl.glGetInteger64v, l, out);
+  compare_approx<GLfloat>(name("glGetFloatv("), f, exact, gl.glGetFloatv, fl, out);
+  compare_approx<GLdouble>(name("glGetDoublev("), f, exact, gl.glGetDoublev, db, out);
+}
+
+template <typename What>
+void compare_errors(const GlsDispatch& gl, const Context& t, What what, std::string& out) {
+  const GLenum e = gl.glGetError(), mine_error = t.get_error();
+  if (e != mine_error)
+    out += "reading " + what() + ": mesa raised " + std::to_string(e) + ", tracker " + std::to_string(mine_error) +
+           "\n";
+}
+
+// The indices of a per-index field that the random calls reach (they draw indices up to
+// 20), the last one, and the first past the implementation's count (GL_INVALID_VALUE),
+// through the five glGet*i_v and glIsEnabledi.
+void compare_indexed(const GlsDispatch& gl, const Context& t, const FieldInfo& f, std::string& out) {
+  constexpr GLuint kIndicesReached = 24;
+  const GLuint count = t.unit_limit(f.unit_kind);
+  const auto next = [&](GLuint i) { return i + 1 == kIndicesReached && count > i + 2 ? count - 1 : i + 1; };
+  for (GLuint i = 0; i <= count && out.size() < 2000; i = next(i)) {
+    const auto at = [&] { return std::string(f.pname_name) + ", " + std::to_string(i); };
+    const auto named = [&](const char* getter) { return [&, getter] { return getter + at(); }; };
+    if (f.indexed == 1) {
+      compare_one<GLboolean>(named("glGetBooleani_v("), f, [&](GLenum p, GLboolean* v) { gl.glGetBooleani_v(p, i, v); },
+                             [&](GLenum p, GLboolean* v) { return t.get_booleani_v(p, i, v); }, out);
+      compare_one<GLint>(named("glGetIntegeri_v("), f, [&](GLenum p, GLint* v) { gl.glGetIntegeri_v(p, i, v); },
+                         [&](GLenum p, GLint* v) { return t.get_integeri_v(p, i, v); }, out);
+      compare_one<GLint64>(named("glGetInteger64i_v("), f, [&](GLenum p, GLint64* v) { gl.glGetInteger64i_v(p, i, v); },
+                           [&](GLenum p, GLint64* v) { return t.get_integer64i_v(p, i, v); }, out);
+      compare_one<GLfloat>(named("glGetFloati_v("), f, [&](GLenum p, GLfloat* v) { gl.glGetFloati_v(p, i, v); },
+                           [&](GLenum p, GLfloat* v) { return t.get_floati_v(p, i, v); }, out);
+      compare_one<GLdouble>(named("glGetDoublei_v("), f, [&](GLenum p, GLdouble* v) { gl.glGetDoublei_v(p, i, v); },
+                            [&](GLenum p, GLdouble* v) { return t.get_doublei_v(p, i, v); }, out);
+    } else {  // glIsEnabledi only: the tracker refuses glGet*i_v as Mesa does
+      GLint real[4] = {99}, mine[4] = {99};
+      gl.glGetIntegeri_v(f.pname, i, real);
+      if (!t.get_integeri_v(f.pname, i, mine) || real[0] != mine[0])
+        out += "glGetIntegeri_v(" + at() + "): mesa and tracker differ\n";
+    }
+    compare_errors(gl, t, at, out);
+    GLboolean mine = GL_FALSE;
+    if (t.is_enabledi(f.pname, i, &mine)) {
+      const GLboolean real = gl.glIsEnabledi(f.pname, i);
+      if (real != mine)
+        out += "glIsEnabledi(" + at() + "): mesa " + std::to_string(real) + " tracker " + std::to_string(mine) + "\n";
+      compare_errors(gl, t, [&] { return "glIsEnabledi(" + at() + ")"; }, out);
     }
   }
 }
@@ -107,19 +219,93 @@ bool open_real_gl(RealGl& real, int count, std::string& error) {
   return true;
 }
 
+void compare_plain(const GlsDispatch& gl, const Context& t, const FieldInfo& f, std::string& out) {
+  const auto name = [&](const char* getter) { return [&f, getter] { return getter + std::string(f.pname_name); }; };
+  compare_one<GLboolean>(name("glGetBooleanv("), f, gl.glGetBooleanv,
+                         [&](GLenum p, GLboolean* v) { return t.get_booleanv(p, v); }, out);
+  compare_one<GLint>(name("glGetIntegerv("), f, gl.glGetIntegerv,
+                     [&](GLenum p, GLint* v) { return t.get_integerv(p, v); }, out);
+  compare_one<GLint64>(name("glGetInteger64v("), f, gl.glGetInteger64v,
+                       [&](GLenum p, GLint64* v) { return t.get_integer64v(p, v); }, out);
+  compare_one<GLfloat>(name("glGetFloatv("), f, gl.glGetFloatv,
+                       [&](GLenum p, GLfloat* v) { return t.get_floatv(p, v); }, out);
+  compare_one<GLdouble>(name("glGetDoublev("), f, gl.glGetDoublev,
+                        [&](GLenum p, GLdouble* v) { return t.get_doublev(p, v); }, out);
+}
+
+// The pnames answered from other state (Context::kDerivedPnames), where the tracker
+// answers them now (GL_NUM_EXTENSIONS only with server strings).
+void compare_derived(const GlsDispatch& gl, const Context& t, std::string& out) {
+  for (size_t k = 0; k < Context::kDerivedPnameCount; ++k) {
+    const DerivedPname& d = Context::kDerivedPnames[k];
+    FieldInfo f{};
+    f.pname_name = d.name;
+    f.pname = d.pname;
+    f.count = uint16_t(d.count);
+    double probe[16];
+    if (!t.get_doublev(d.pname, probe)) continue;
+    // The current matrix of a texture unit past GL_MAX_TEXTURE_COORDS: Mesa 22 reads
+    // past its 32 texture stacks (and crashes for high units); not asked.
+    const bool current = d.pname == GL_CURRENT_MATRIX_ARB || d.pname == GL_TRANSPOSE_CURRENT_MATRIX_ARB ||
+                         d.pname == GL_CURRENT_MATRIX_STACK_DEPTH_ARB;
+    if (current && t.values().matrix_mode[0] == GL_TEXTURE && t.active_unit() >= t.unit_limit(kUnits_texture_coord)) {
+      t.get_error();
+      continue;
+    }
+    t.get_error();  // the probe's error, if any, comes again below
+    if (d.approximate) compare_matrix(gl, t, f, out);
+    else compare_plain(gl, t, f, out);
+    compare_errors(gl, t, [&d] { return std::string(d.name); }, out);
+  }
+}
+
+// Every light parameter of every light through glGetLightfv/glGetLightiv (positions and
+// directions, transformed by the tracker, within the matrix tolerance), and the first
+// light past GL_MAX_LIGHTS (GL_INVALID_ENUM).
+void compare_lights(const GlsDispatch& gl, const Context& t, std::string& out) {
+  for (const FieldInfo& f : kFields) {
+    if (field_for_light_pname(f.pname) != int(&f - kFields)) continue;
+    for (GLuint l = 0; l <= t.unit_limit(kUnits_light) && out.size() < 2000; ++l) {
+      const GLenum light = GL_LIGHT0 + l;
+      const auto at = [&f, l](const char* getter) {
+        return [&f, l, getter] { return getter + std::string("GL_LIGHT") + std::to_string(l) + ", " + f.pname_name; };
+      };
+      GLfloat exact[16], fl[16];
+      GLint in[16];
+      mine_values<GLfloat>([&](GLenum p, GLfloat* v) { t.get_lightfv(light, p, v); }, f.pname, exact);
+      mine_values<GLfloat>([&](GLenum p, GLfloat* v) { t.get_lightfv(light, p, v); }, f.pname, fl);
+      mine_values<GLint>([&](GLenum p, GLint* v) { t.get_lightiv(light, p, v); }, f.pname, in);
+      if (f.approximate) {
+        double e[16];
+        for (int i = 0; i < 16; ++i) e[i] = exact[i];
+        compare_approx<GLfloat>(at("glGetLightfv("), f, e, [&](GLenum p, GLfloat* v) { gl.glGetLightfv(light, p, v); },
+                                fl, out);
+        compare_approx<GLint>(at("glGetLightiv("), f, e, [&](GLenum p, GLint* v) { gl.glGetLightiv(light, p, v); }, in,
+                              out);
+      } else {
+        compare_one<GLfloat>(at("glGetLightfv("), f, [&](GLenum p, GLfloat* v) { gl.glGetLightfv(light, p, v); },
+                             [&](GLenum p, GLfloat* v) { return t.get_lightfv(light, p, v); }, out);
+        compare_one<GLint>(at("glGetLightiv("), f, [&](GLenum p, GLint* v) { gl.glGetLightiv(light, p, v); },
+                           [&](GLenum p, GLint* v) { return t.get_lightiv(light, p, v); }, out);
+      }
+      compare_errors(gl, t, at("glGetLight*v("), out);
+    }
+  }
+}
+
 std::string compare_state(const GlsDispatch& gl, const Context& t) {
   std::string out;
+  compare_derived(gl, t, out);
+  compare_lights(gl, t, out);
   for (const FieldInfo& f : kFields) {
-    compare_one<GLboolean>("glGetBooleanv", f, gl.glGetBooleanv,
-                           [&](GLenum p, GLboolean* v) { return t.get_booleanv(p, v); }, out);
-    compare_one<GLint>("glGetIntegerv", f, gl.glGetIntegerv,
-                       [&](GLenum p, GLint* v) { return t.get_integerv(p, v); }, out);
-    compare_one<GLint64>("glGetInteger64v", f, gl.glGetInteger64v,
-                         [&](GLenum p, GLint64* v) { return t.get_integer64v(p, v); }, out);
-    compare_one<GLfloat>("glGetFloatv", f, gl.glGetFloatv,
-                         [&](GLenum p, GLfloat* v) { return t.get_floatv(p, v); }, out);
-    compare_one<GLdouble>("glGetDoublev", f, gl.glGetDoublev,
-                          [&](GLenum p, GLdouble* v) { return t.get_doublev(p, v); }, out);
+    if (f.indexed) compare_indexed(gl, t, f, out);
+    if (!f.plain) continue;
+    if (f.approximate) {
+      compare_matrix(gl, t, f, out);
+      compare_errors(gl, t, [&f] { return std::string(f.pname_name); }, out);
+      continue;
+    }
+    compare_plain(gl, t, f, out);
     GLboolean mine = GL_FALSE;
     if (t.is_enabled(f.pname, &mine)) {
       const GLboolean real = gl.glIsEnabled(f.pname);
@@ -127,13 +313,23 @@ std::string compare_state(const GlsDispatch& gl, const Context& t) {
         out += std::string("glIsEnabled(") + f.pname_name + "): mesa " + std::to_string(real) + " tracker " +
                std::to_string(mine) + "\n";
     }
-    const GLenum e = gl.glGetError(), mine_error = t.get_error();
-    if (e != mine_error)
-      out += std::string("reading ") + f.pname_name + ": mesa raised " + std::to_string(e) + ", tracker " +
-             std::to_string(mine_error) + "\n";
+    compare_errors(gl, t, [&f] { return std::string(f.pname_name); }, out);
     if (out.size() > 2000) break;
   }
   return out;
+}
+
+void clear_unbound_object_state(const GlsDispatch& gl, const NamePools& pools) {
+  GLint buffers = 0;
+  gl.glGetIntegerv(GL_MAX_TRANSFORM_FEEDBACK_BUFFERS, &buffers);
+  for (const auto& [key, names] : pools.at("transform_feedback")) {
+    for (GLuint name : names) {
+      gl.glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, name);
+      for (GLint i = 0; i < buffers; ++i) gl.glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, GLuint(i), 0);
+    }
+  }
+  gl.glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+  gl.glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
 }
 
 std::string compare_values(const Context& a, const Context& b) {
@@ -141,7 +337,9 @@ std::string compare_values(const Context& a, const Context& b) {
   const auto* pb = reinterpret_cast<const uint8_t*>(&b.values());
   for (const FieldInfo& f : kFields) {
     const size_t size = f.unit_stride ? size_t(f.unit_stride) * kItems[f.item].units
-                                      : f.count * (f.type == Type::Double ? 8 : f.type == Type::Bool ? 1 : 4);
+                                      : f.count * (f.type == Type::Double || f.type == Type::Int64 ? 8
+                                                   : f.type == Type::Bool                            ? 1
+                                                                                                     : 4);
     if (std::memcmp(pa + f.offset, pb + f.offset, size) != 0) return std::string("values differ in ") + f.pname_name;
   }
   return "";

@@ -24,6 +24,11 @@ bool open_real_gl(RealGl& real, int count, std::string& error);
 // Integer64v/Floatv/Doublev, glIsEnabled for caps) and from `t`; "" if all agree, else
 // a description of the first disagreements. Also fails if the real GL raises an error.
 std::string compare_state(const GlsDispatch& gl, const Context& t);
+// State of objects that are not bound outlives a sequence in the real context; a fresh
+// tracker knows them as new. This clears what the tracker keeps per object (the indexed
+// bindings of every transform feedback object in the pools), leaving the bindings as
+// they were (the defaults).
+void clear_unbound_object_state(const GlsDispatch& gl, const NamePools& pools);
 // The tracked values of two contexts, field by field (all units); "" if equal.
 std::string compare_values(const Context& a, const Context& b);
 

@@ -294,14 +294,20 @@ TEST(CliRun, RelativeConfigBecomesAbsolute) {
   EXPECT_TRUE(fs::path(o.out).is_absolute());
 }
 
-TEST(CliRun, ServersAreRefusedClearly) {
+TEST(CliRun, AServerThatCannotStartIsNamedWithItsLog) {
+  // The server's render cannot open the (fake) display: the launcher names the node, its
+  // config line and shows the end of its log; the program never runs.
   TempFile cfg(
-      "[[nodes]]\nname = 'app'\n  [[nodes.spus]]\n  spu = 'render'\n"
-      "[[nodes]]\nname = 'wall'\nkind = 'server'\n  [[nodes.spus]]\n  spu = 'render'\n"
+      "[[nodes]]\nname = 'app'\n  [[nodes.spus]]\n  spu = 'send'\n"
+      "[[nodes]]\nname = 'wall'\nkind = 'server'\n  [[nodes.spus]]\n  spu = 'render'\n  backend = 'glx'\n"
       "[[edges]]\nfrom = 'app'\nto = 'wall'\n");
-  Outcome o = run_glstream({"run", cfg.str(), "--", "true"}, kFakeDisplay);
-  EXPECT_EQ(o.exit_code, 2);
-  EXPECT_EQ(o.err, "glstream: error: servers are not supported yet (node wall at " + cfg.str() + ":5)\n");
+  Outcome o = run_glstream({"run", cfg.str(), "--", "sh", "-c", "echo ran"}, kFakeDisplay);
+  EXPECT_EQ(o.exit_code, 127);
+  EXPECT_EQ(o.out, "");
+  EXPECT_NE(o.err.find("glstream: error: server node 'wall' (" + cfg.str() + ":5) exited with status 2 before it was ready"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("cannot open X display ':4242'"), std::string::npos) << o.err;
 }
 
 TEST(CliRun, UnknownNode) {

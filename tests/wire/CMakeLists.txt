@@ -1,8 +1,9 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-# Wire protocol tests: packer -> unpacker round trip for every packable opcode, the
+# Wire protocol tests: packer -> unpacker round trip for every packable opcode (queries
+# and blobs included), messages, names, the
 # decoder on hostile input, the opcode table's append-only rule; the libFuzzer target
 # when GLS_BUILD_FUZZERS is on (clang only, see docs/wire-protocol.md §8).
-add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp)
+add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp)
 target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker GTest::gtest_main)
 # The generated recorder/random-call code for ~2000 commands: -O1 keeps its build short.
 target_compile_options(glstream_wire_tests PRIVATE -O1)
@@ -28,4 +29,32 @@ if(GLS_BUILD_FUZZERS)
   add_test(NAME wire.fuzz_unpacker_short
     COMMAND sh -c "mkdir -p '${seed_dir}' '${corpus_dir}' && '$<TARGET_FILE:glstream_wire_make_seeds>' '${seed_dir}' && '$<TARGET_FILE:fuzz_unpacker>' -max_total_time=20 -rss_limit_mb=2048 '${corpus_dir}' '${seed_dir}'")
   set_tests_properties(wire.fuzz_unpacker_short PROPERTIES LABELS fuzz TIMEOUT 120)
+endif()
+
+# Client-side memory (packer/client_memory, unpacker/client_memory) against real Mesa:
+# uploads/readbacks under random pixel stores, client arrays drawn natively and through
+# the wire, map shadows. OSMesa is opened with dlopen (tests/state/osmesa_gl.cpp).
+add_executable(glstream_client_memory_tests client_pixels_test.cpp client_arrays_test.cpp
+               ${PROJECT_SOURCE_DIR}/tests/state/osmesa_gl.cpp)
+target_link_libraries(glstream_client_memory_tests PRIVATE glstream_client_memory glstream_client_memory_layer
+                      glstream_unpacker GTest::gtest_main ${CMAKE_DL_LIBS})
+gtest_discover_tests(glstream_client_memory_tests DISCOVERY_TIMEOUT 30
+                     PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
+# The test apps through configs/loopback.toml: no client-memory command may be reported
+# as "not packed" (the pictures are compared by integration.loopback.*).
+if(TARGET glstream AND TARGET vertex_arrays AND TARGET textures AND TARGET core33)
+  foreach(app vertex_arrays textures core33)
+    add_test(NAME wire.client_memory_on_the_wire.${app}
+      COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/with-xvfb ${Python3_EXECUTABLE}
+              ${CMAKE_CURRENT_SOURCE_DIR}/client_memory_loopback_test.py
+              $<TARGET_FILE:glstream> ${PROJECT_SOURCE_DIR}/configs/loopback.toml
+              -- $<TARGET_FILE:${app}> --frames 3 --size 200x150)
+    set_tests_properties(wire.client_memory_on_the_wire.${app} PROPERTIES LABELS integration TIMEOUT 180)
+  endforeach()
+endif()
+
+if(TARGET glstream)
+  add_test(NAME wire.api_coverage_is_consistent
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/coverage_test.py $<TARGET_FILE:glstream>)
+  set_tests_properties(wire.api_coverage_is_consistent PROPERTIES LABELS quick TIMEOUT 60)
 endif()

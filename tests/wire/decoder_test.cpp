@@ -146,7 +146,7 @@ TEST(Decoder, HeadersAreChecked) {
   put(w, 4, static_cast<uint32_t>(n));
   put(w, 0, 0xFFFFFF);
   EXPECT_NE(error_of(w, n).find("unknown opcode"), std::string::npos);
-  put(w, 0, OP_glGetError);
+  put(w, 0, OP_glMapBuffer);  // class map: not packed, so not decodable
   EXPECT_NE(error_of(w, n).find("not decodable"), std::string::npos) << error_of(w, n);
   put(w, 0, OP_wire_Hello);
   EXPECT_NE(error_of(w, n).find("transport"), std::string::npos);

@@ -1,8 +1,10 @@
-// Writes a seed corpus for fuzz_unpacker: valid record streams with random arguments,
-// 64 packable commands per file. Usage: glstream_wire_make_seeds DIR
+// Writes a seed corpus for fuzz_unpacker: valid messages (fuzz_message.h) with random
+// arguments, up to 64 packable commands per file, queries and creates included; every
+// other file sends void* arrays as blobs (a tiny blob threshold) and ends at the first. Usage: glstream_wire_make_seeds DIR
 #include <cstdio>
 #include <string>
 
+#include "fuzz_message.h"
 #include "glstream/wire_pack.h"
 #include "wire_test_support.h"
 
@@ -12,6 +14,10 @@ namespace {
 PackContext& context() {
   static PackContext ctx;
   return ctx;
+}
+gls::Result<std::span<const uint8_t>> keep_record(PackContext&) {
+  // The records stay in the writer; the reply is never used (zero_ outputs follow).
+  return gls::Error{"seeds: no server"};
 }
 }  // namespace
 
@@ -26,6 +32,8 @@ int main(int argc, char** argv) {
   context().fallback = &recording;
   context().record_done = [](PackContext&) {};
   context().unpackable = [](PackContext&, GlsFunctionId) {};
+  context().round_trip = keep_record;
+  context().transport_failed = [](PackContext&, const gls::Error&) {};
   fill_pack_dispatch(&packing);
   test::Rng rng(1);
   int in_file = 0, files = 0;
@@ -33,16 +41,22 @@ int main(int argc, char** argv) {
     std::string path = std::string(argv[1]) + "/seed-" + std::to_string(files++);
     FILE* f = std::fopen(path.c_str(), "wb");
     if (!f) return false;
-    std::fwrite(context().writer.data(), 1, context().writer.size(), f);
+    auto parts = context().writer.pending_parts();
+    // The fuzz format has one blob: a file ends after the first call that made one.
+    uint32_t header[2] = {parts.size() > 1 ? static_cast<uint32_t>(parts[1].size()) : 0u, 0u};
+    std::fwrite(header, 1, sizeof header, f);
+    std::fwrite(parts[0].data(), 1, parts[0].size(), f);
+    if (parts.size() > 1) std::fwrite(parts[1].data(), 1, parts[1].size(), f);
     std::fclose(f);
     context().writer.clear();
     in_file = 0;
+    context().writer.blob_threshold = files % 2 ? 16 : kDefaultBlobThreshold;
     return true;
   };
   for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn) {
     if (!gls_wire_function_info[fn].packable) continue;
     test::random_call(fn, rng, recording, packing);
-    if (++in_file == 64 && !flush()) return 1;
+    if ((++in_file == 64 || context().writer.blob_count() > 0) && !flush()) return 1;
   }
   if (in_file && !flush()) return 1;
   std::printf("wrote %d seed files to %s\n", files, argv[1]);

@@ -1,13 +1,15 @@
 // Property test: for every packable opcode, random arguments called directly on a
-// recording table and called through pack -> decode_buffer -> the same recording table
-// must record exactly the same bytes.
+// recording table and called through pack -> Decoder -> the same recording table must
+// record exactly the same bytes; a query's outputs and return value, made by the
+// recorder from the call, must come back through the reply unchanged. Every other
+// iteration sends void* arrays as blobs (a tiny blob threshold).
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "glstream/gl_api_info.h"
 #include "glstream/wire_pack.h"
-#include "glstream/wire_unpack.h"
+#include "glstream/wire_decoder.h"
 #include "wire_test_support.h"
 
 namespace gls::wire::test {
@@ -22,12 +24,38 @@ PackContext& context() {
   return ctx;
 }
 
-void decode_into_recorder(PackContext& ctx) {
-  auto r = decode_buffer(ctx.writer.data(), ctx.writer.size(), recording);
+Decoder& decoder() {
+  static Decoder d(recording);
+  return d;
+}
+std::vector<uint8_t> reply;
+int replies = 0;
+
+void capture(void*, std::span<const uint8_t> payload) {
+  reply.assign(payload.begin(), payload.end());
+  ++replies;
+}
+
+void decode_pending(PackContext& ctx) {
+  const uint64_t before = decoder().records_decoded();
+  auto parts = ctx.writer.pending_parts();
+  auto r = decoder().decode(InMessage{parts}, 0, capture, nullptr);
   if (!r) failure = r.error().message;
-  else if (r.value() != 1) failure = "one call gave " + std::to_string(r.value()) + " records";
+  else if (decoder().records_decoded() - before != 1)
+    failure = "one call gave " + std::to_string(decoder().records_decoded() - before) + " records";
   ctx.writer.clear();
 }
+
+void decode_into_recorder(PackContext& ctx) { decode_pending(ctx); }
+
+Result<std::span<const uint8_t>> round_trip(PackContext& ctx) {
+  replies = 0;
+  decode_pending(ctx);
+  if (replies != 1) failure = "a query gave " + std::to_string(replies) + " replies";
+  return std::span<const uint8_t>(reply);
+}
+
+void transport_failed(PackContext&, const Error& e) { failure = "transport failed: " + e.message; }
 
 void refuse(PackContext&, GlsFunctionId fn) { failure = std::string("the packer refused ") + gls_function_table[fn].name; }
 
@@ -39,6 +67,8 @@ class RoundTrip : public ::testing::Test {
     context().fallback = &recording;
     context().record_done = decode_into_recorder;
     context().unpackable = refuse;
+    context().round_trip = round_trip;
+    context().transport_failed = transport_failed;
     fill_pack_dispatch(&packing);
   }
 };
@@ -53,15 +83,19 @@ TEST_F(RoundTrip, EveryPackableOpcodeRecordsTheSameCall) {
     Rng rng(0x9e3779b97f4a7c15ull * (fn + 1));
     for (int i = 0; i < kIterations; ++i) {
       recorder().calls.clear();
+      recorder().mismatch.clear();
       failure.clear();
+      context().writer.blob_threshold = i % 2 ? 1 : kDefaultBlobThreshold;
       ASSERT_TRUE(random_call(fn, rng, recording, packing)) << name << ": no generated test case";
       ASSERT_EQ(failure, "") << name << " iteration " << i;
+      ASSERT_EQ(recorder().mismatch, "") << name << " iteration " << i << ": the reply changed the answer";
       ASSERT_EQ(recorder().calls.size(), 2u) << name << " iteration " << i;
       ASSERT_EQ(recorder().calls[0], recorder().calls[1]) << name << " iteration " << i << ": the call changed on the wire";
     }
   }
+  context().writer.blob_threshold = kDefaultBlobThreshold;
   // The packer handles far more than a handful: a broken generator cannot pass quietly.
-  EXPECT_GT(functions, 1500);
+  EXPECT_GT(functions, 2200);
 }
 
 // Each record names its command: the opcode table maps back to the same function.
@@ -87,6 +121,7 @@ TEST(Layout, Vertex3fIsOneAlignedRecord) {
   context().fallback = &recording;
   context().record_done = [](PackContext&) {};
   context().unpackable = refuse;
+  context().round_trip = nullptr;
   context().writer.clear();
   fill_pack_dispatch(&packing);
   packing.glVertex3f(1.0f, 2.0f, 3.0f);

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -37,10 +38,47 @@ class Recorder {
     const auto* b = static_cast<const uint8_t*>(p);
     current_.insert(current_.end(), b, b + bytes);
   }
-  void end() { calls.push_back(std::move(current_)); }
+  // An array of strings as GL reads it (wire_format.h string_length): each string's bytes.
+  void strings(const char* const* s, int64_t count, const GLint* lengths) {
+    if (!s) return current_.push_back('N');
+    for (int64_t i = 0; i < (count < 0 ? 0 : count); ++i)
+      array(s[i], static_cast<int64_t>(gls::wire::string_length(s, i, lengths)));
+  }
+  // Ends the call; returns a hash of its bytes, from which a query's answer is made.
+  uint64_t end() {
+    uint64_t h = 1469598103934665603ull;
+    for (uint8_t b : current_) h = (h ^ b) * 1099511628211ull;
+    calls.push_back(std::move(current_));
+    return h;
+  }
+  // A query's outputs and return values: bytes that depend on the call's inputs.
+  void fill(void* p, int64_t bytes, uint64_t seed) {
+    auto* b = static_cast<uint8_t*>(p);
+    for (int64_t i = 0; i < bytes; ++i) {
+      seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+      b[i] = static_cast<uint8_t>(seed >> 56);
+    }
+  }
+  // A returned string (glGetString), kept for the program's life as GL promises; NULL
+  // for some calls, as GL answers a bad enum.
+  const GLubyte* answer_string(uint64_t seed) {
+    if (seed % 7 == 0) return nullptr;
+    strings_.push_back(std::to_string(seed));
+    return reinterpret_cast<const GLubyte*>(strings_.back().c_str());
+  }
+  // Outputs of the direct and the packed call: the first difference is kept.
+  std::string mismatch;
+  void compare(const char* what, const void* a, const void* b, size_t bytes) {
+    if (mismatch.empty() && bytes && std::memcmp(a, b, bytes) != 0) mismatch = std::string(what) + " differs";
+  }
+  void compare_strings(const char* what, const GLubyte* a, const GLubyte* b) {
+    bool same = (!a && !b) || (a && b && std::strcmp(reinterpret_cast<const char*>(a), reinterpret_cast<const char*>(b)) == 0);
+    if (mismatch.empty() && !same) mismatch = std::string(what) + " differs";
+  }
 
  private:
   std::vector<uint8_t> current_;
+  std::deque<std::string> strings_;
 };
 
 inline Recorder& recorder() {
@@ -80,6 +118,27 @@ class Rng {
     size_t n = next() % 12;
     std::vector<char> s(n + 1, 0);
     for (size_t i = 0; i < n; ++i) s[i] = static_cast<char>('a' + next() % 26);
+    return s;
+  }
+  // `count` random strings (glShaderSource), and lengths for them: -1 (NUL-terminated),
+  // the exact length or a shorter prefix.
+  struct Strings {
+    std::vector<std::vector<char>> texts;
+    std::vector<const char*> pointers;
+    std::vector<GLint> lengths(Rng& rng) const {
+      std::vector<GLint> l;
+      for (const auto& t : texts) {
+        GLint n = static_cast<GLint>(t.size() - 1);
+        l.push_back(rng.chance(30) ? -1 : static_cast<GLint>(rng.next() % (n + 1)));
+      }
+      return l;
+    }
+  };
+  Strings strings(int64_t count) {
+    Strings s;
+    for (int64_t i = 0; i < (count < 0 ? 0 : count); ++i) s.texts.push_back(c_string());
+    for (auto& t : s.texts) s.pointers.push_back(t.data());
+    s.pointers.push_back(nullptr);  // data() of an empty list is still a valid array
     return s;
   }
   std::vector<GLint> attrib_list() {

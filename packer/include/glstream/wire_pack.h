@@ -1,41 +1,128 @@
-// The packer: encodes GL calls as wire records into a growable buffer.
+// The packer: encodes GL calls as wire records (docs/wire-protocol.md §2-§3).
 //
 // The generated entries (fill_pack_dispatch) pack into the calling thread's
 // PackContext, which the user (a SPU) provides with set_pack_context_provider(). A call
-// the packer cannot encode (an enum its size tables lack, a record over the limit) goes to
-// ctx.fallback after ctx.unpackable() was told, so nothing is ever dropped silently.
+// the packer cannot encode (an enum its size tables lack, a record over the limit, a
+// query while no round_trip is set) goes to ctx.fallback after ctx.unpackable() was told,
+// so nothing is ever dropped silently.
+//
+// Pending records and blobs form one MESSAGE: part 0 is the record buffer, parts 1..n
+// are blobs (void* arrays of at least blob_threshold bytes, copied once into their own
+// heap block and referenced from part 0 by a wire.Blob record).
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "glstream/gl_api.h"
+#include "glstream/result.h"
 #include "glstream/wire_format.h"
 
 namespace gls::wire {
 
-// A growable, 8-aligned record buffer.
+// The memory of one message part: a heap block whose address never changes.
+struct PartBuffer {
+  std::unique_ptr<uint64_t[]> words;  // uint64_t storage keeps every part 8-aligned
+  size_t bytes = 0;
+  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(words.get()); }
+};
+
+// A finished message, moved out of a Writer: the transport sends it without copying.
+// Each part is (data, size, owner); a transport that keeps a part's memory beyond the
+// message's life takes it with release(i) and frees it later with
+// OutMessage::free_part(data, owner), a zmq_free_fn:
+//   zmq_msg_init_data(&m, (void*)p.data, p.size, OutMessage::free_part, msg.release(i));
+// Parts not released are freed with the message.
+class OutMessage {
+ public:
+  struct Part {
+    const uint8_t* data;
+    size_t size;
+    void* owner;  // a PartBuffer*
+  };
+  OutMessage() = default;
+  OutMessage(OutMessage&&) noexcept;
+  OutMessage& operator=(OutMessage&&) noexcept;
+  OutMessage(const OutMessage&) = delete;
+  OutMessage& operator=(const OutMessage&) = delete;
+  ~OutMessage();
+
+  size_t part_count() const { return parts_.size(); }
+  const Part& part(size_t i) const { return parts_[i]; }
+  // Every part's bytes, part 0 first (for decoding or writing to a file).
+  std::vector<std::span<const uint8_t>> spans() const;
+  // Hands part i's owner to the caller (see above); the message will not free it.
+  void* release(size_t i);
+  static void free_part(void* data, void* owner);
+
+ private:
+  friend class Writer;
+  std::vector<Part> parts_;
+};
+
+// Builds one message: records in part 0 (growable, 8-aligned), blobs in parts 1..n.
 class Writer {
  public:
   uint64_t max_record_bytes = kDefaultMaxRecordBytes;
+  uint64_t blob_threshold = kDefaultBlobThreshold;
 
-  // `bytes` (a multiple of 8) zeroed bytes at the end of the buffer; the pointer is
-  // valid until the next reserve(). Zeroing means padding never leaks memory contents.
+  Writer() = default;
+  Writer(Writer&& o) noexcept { *this = std::move(o); }
+  Writer& operator=(Writer&& o) noexcept;
+
+  // `bytes` (a multiple of 8) zeroed bytes at the end of part 0; the pointer is valid
+  // until the next reserve(). Zeroing means padding never leaks memory contents.
   uint8_t* reserve(uint64_t bytes);
-  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(words_.data()); }
+  // Part 0 so far.
+  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(words_.get()); }
   size_t size() const { return size_; }
-  void clear() { size_ = 0; }
+  // Copies `bytes` bytes into a new part; returns its part number (1..n).
+  uint32_t add_blob(const void* data, uint64_t bytes);
+  size_t blob_count() const { return blobs_.size(); }
+  // Part 0 and the blobs' bytes, pending since the last take_message()/clear().
+  size_t pending_bytes() const { return size_ + blob_bytes_; }
+  // The pending message, viewed in place (valid until the next change of the writer).
+  std::vector<std::span<const uint8_t>> pending_parts() const;
+  // Moves the pending records and blobs out; the writer is left empty.
+  OutMessage take_message();
+  // Drops everything pending.
+  void clear();
 
  private:
-  std::vector<uint64_t> words_;  // uint64_t storage keeps the buffer 8-aligned
+  std::unique_ptr<uint64_t[]> words_;
+  size_t capacity_ = 0;  // bytes
   size_t size_ = 0;
+  std::vector<std::unique_ptr<PartBuffer>> blobs_;
+  size_t blob_bytes_ = 0;
 };
 
 struct PackContext {
   Writer writer;
   const GlsDispatch* fallback = nullptr;          // receives calls that cannot be packed
-  void (*record_done)(PackContext&) = nullptr;    // after each packed record
+  void (*record_done)(PackContext&) = nullptr;    // after each packed sink record
   void (*unpackable)(PackContext&, GlsFunctionId) = nullptr;  // before a fallback call
+
+  // Queries (get/sync classes): the entry writes its record, then calls round_trip,
+  // which sends everything pending (take_message), waits WITH A TIMEOUT for the reply
+  // to this request (replies come back in request order, one outstanding request per
+  // stream) and returns its payload, valid until the next call. Without round_trip,
+  // queries go to the fallback like unpackable calls. On an error the entry writes
+  // zeros to the outputs, returns 0 and calls transport_failed (the SPU reports; it may
+  // exit).
+  Result<std::span<const uint8_t>> (*round_trip)(PackContext&) = nullptr;
+  void (*transport_failed)(PackContext&, const Error&) = nullptr;
+  void* transport = nullptr;
+
+  // The client context id of the last glsMakeCurrent packed on this thread.
+  uint32_t current_context = 0;
+  // glGetString / glGetStringi answers per (context, query): the returned pointer must
+  // stay valid (GL promises it for the context's life), so the strings are kept here.
+  std::unordered_map<std::string, std::string> returned_strings;
+
   void* user = nullptr;
 };
 
@@ -45,5 +132,22 @@ PackContext& current_pack_context();
 
 // Sets every slot the packer handles to its packing entry; returns how many.
 size_t fill_pack_dispatch(GlsDispatch* table);
+
+// For the generated pack functions: copies `bytes` of `data` into a new part and writes
+// the wire.Blob record that hands it to parameter `param` of the record that follows.
+inline void put_blob_record(Writer& w, uint32_t param, const void* data, uint64_t bytes) {
+  const uint32_t part = w.add_blob(data, bytes);
+  uint8_t* b = w.reserve(kBlobRecordBytes);
+  put_header(b, OP_wire_Blob, kBlobRecordBytes);
+  put_u32(b + 8, part);
+  put_u32(b + 12, param);
+  put_u64(b + 16, 0);
+  put_u64(b + 24, bytes);
+}
+
+// For the generated glGetString/glGetStringi entries: the cached answer for `key`, or
+// nullptr; remember_string stores a reply (a NUL-terminated string) and returns it.
+const GLubyte* cached_string(PackContext& ctx, const std::string& key);
+const GLubyte* remember_string(PackContext& ctx, const std::string& key, std::span<const uint8_t> reply);
 
 }  // namespace gls::wire

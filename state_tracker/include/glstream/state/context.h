@@ -3,20 +3,38 @@
 // context to emit only the calls a destination lacks. See state_tracker/README.md.
 #pragma once
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
+#include <memory>
 
 #include "glstream/gl_api.h"
 #include "glstream/state/bits.h"
+#include "glstream/state/server_strings.h"
 #include "glstream/state/values.h"
 
 namespace gls::state {
 
 // Implementation limits the setters validate against and the getters depend on. The
 // defaults are Mesa llvmpipe's (22.3, 4.5 compatibility profile).
+// Counts of per-index state are clamped to their storage bounds (values.h: kMax...).
 struct Limits {
   int max_combined_texture_image_units = 192;  // at most kMaxTextureUnits
   int max_texture_units = 8;                   // fixed-function units (texture enables)
+  int max_texture_coords = 8;                  // texture matrix stacks
+  int max_program_matrices = 8;                // GL_MATRIXi_ARB stacks
+  int max_lights = 8;
+  int max_draw_buffers = 8;
+  int max_viewports = 16;
+  int max_uniform_buffer_bindings = 90;
+  int max_shader_storage_buffer_bindings = 80;
+  int max_atomic_counter_buffer_bindings = 16;
+  int max_transform_feedback_buffers = 4;
+  int max_sample_mask_words = 1;
+  int uniform_buffer_offset_alignment = 16;
+  int shader_storage_buffer_offset_alignment = 16;
+  float viewport_bounds[2] = {-32768.0f, 32767.0f};  // GL_VIEWPORT_BOUNDS_RANGE
   int max_patch_vertices = 32;
   int max_viewport_dims[2] = {16384, 16384};
   int stencil_bits = 8;
@@ -53,8 +71,19 @@ class UnitCursor {
   uint64_t switches = 0;  // glActiveTexture calls emitted
 };
 
+// A pname answered from state other fields hold (the matrix of the current matrix mode,
+// transposed matrices) or from server constants; for the oracles and coverage.
+struct DerivedPname {
+  GLenum pname;
+  const char* name;
+  int count;
+  bool approximate;  // a matrix: float math redone by the tracker
+};
+
 class Context {
  public:
+  static const DerivedPname kDerivedPnames[];
+  static const size_t kDerivedPnameCount;
   static constexpr unsigned kDefaultDestinations = 256;
   explicit Context(unsigned destinations = kDefaultDestinations, const Limits& limits = {});
 
@@ -73,8 +102,37 @@ class Context {
   bool get_floatv(GLenum pname, GLfloat* out) const;
   bool get_doublev(GLenum pname, GLdouble* out) const;
   bool is_enabled(GLenum cap, GLboolean* out) const;
+  // glGet*i_v and glIsEnabledi for the per-index pnames the tracker covers (viewports,
+  // draw buffers, indexed buffer bindings, sample mask words), as Mesa converts them.
+  // False for a pname not covered; an index past the implementation's count records
+  // GL_INVALID_VALUE and writes nothing.
+  bool get_booleani_v(GLenum pname, GLuint index, GLboolean* out) const;
+  bool get_integeri_v(GLenum pname, GLuint index, GLint* out) const;
+  bool get_integer64i_v(GLenum pname, GLuint index, GLint64* out) const;
+  bool get_floati_v(GLenum pname, GLuint index, GLfloat* out) const;
+  bool get_doublei_v(GLenum pname, GLuint index, GLdouble* out) const;
+  bool is_enabledi(GLenum cap, GLuint index, GLboolean* out) const;
+  // glGetLightfv/glGetLightiv (colors normalized, the rest truncated, as Mesa): false if
+  // pname is not a light parameter the tracker covers (GL_INVALID_ENUM is GL's answer
+  // then too, left to it); a light past GL_MAX_LIGHTS records GL_INVALID_ENUM.
+  bool get_lightfv(GLenum light, GLenum pname, GLfloat* out) const;
+  bool get_lightiv(GLenum light, GLenum pname, GLint* out) const;
+  static const GLfloat kIdentityMatrix[16];
+  // The constant strings of the destination's GL (from its handshake). Until they are
+  // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
+  void set_server_strings(const ServerStrings& strings);
+  bool has_server_strings() const { return strings_ != nullptr; }
+  // glGetString / glGetStringi as GL answers them (nullptr and GL_INVALID_ENUM for an
+  // unknown name, GL_INVALID_VALUE for an index past the list). `answered` is false,
+  // and nothing recorded, when the strings are not set or the name is one the tracker
+  // leaves to the real GL (glGetStringi(GL_SHADING_LANGUAGE_VERSION, i)).
+  const GLubyte* get_string(GLenum name, bool* answered) const;
+  const GLubyte* get_stringi(GLenum name, GLuint index, bool* answered) const;
   // Components a covered pname returns, 0 if not covered.
   static int component_count(GLenum pname);
+  static int indexed_component_count(GLenum pname);
+  // How many units of a kind this implementation has (Limits, clamped to storage).
+  unsigned unit_limit(unsigned kind) const { return kind ? unsigned(limits_.*kUnitLimits[kind]) : 1u; }
   // The first error a covered setter raised since the last call, as glGetError.
   GLenum get_error() const {
     GLenum e = error_;
@@ -97,10 +155,12 @@ class Context {
  private:
   friend EmitStats diff(Context& from, Context& to, const GlsDispatch* d, unsigned dest);
   friend EmitStats switch_context(const Context& from, const Context& to, const GlsDispatch* d);
+  friend void invalidate_for(Context& from, Context& to, unsigned target, unsigned dest);
   void mark(uint32_t item_instance, uint32_t group_instance, uint32_t group) {
     dirty_.mark(item_instance, group_instance, group);
     touched_items_.set(item_instance);
     touched_groups_.set(group_instance);
+    touched_kinds_.set(group);
   }
   void error(GLenum e) const {
     if (error_ == GL_NO_ERROR) error_ = e;
@@ -110,12 +170,46 @@ class Context {
   bool color_clamping() const;
   bool draw_buffer_fixed_point() const;
   int draw_buffer_stencil_bits() const;
+  // The derived pnames (kDerivedPnames): true if answered now, `*count` components in
+  // `values` (0: refused, error recorded); `*normalized`: integer queries map [-1,1].
+  bool derived_query(GLenum pname, double* values, int* count, bool* normalized) const;
+  // The stack glMatrixMode selects (for the active unit); false if there is none.
+  struct MatrixStack {
+    GLfloat* top;
+    GLint* depth;
+    GLfloat* saved;  // levels 0 .. depth-2, then zeros
+    int max_depth;
+    int item;
+    unsigned unit;
+  };
+  bool current_matrix_stack(MatrixStack* s) const;
+  bool matrix_for_change(MatrixStack* s);  // records GL_INVALID_OPERATION if none
+  void matrix_changed(const MatrixStack& s);
+  void matrix_load(const GLfloat* m);
+  void matrix_multiply(const GLfloat* m);
+  void matrix_translate(GLfloat x, GLfloat y, GLfloat z);
+  void matrix_scale(GLfloat x, GLfloat y, GLfloat z);
+  void matrix_rotate(GLfloat angle, GLfloat x, GLfloat y, GLfloat z);
+  void matrix_frustum(GLfloat l, GLfloat r, GLfloat b, GLfloat t, GLfloat n, GLfloat f);
+  void matrix_ortho(GLfloat l, GLfloat r, GLfloat b, GLfloat t, GLfloat n, GLfloat f);
+  void matrix_push();
+  void matrix_pop();
+  static std::array<GLfloat, 16> to_float_matrix(const GLdouble* m);
+  static std::array<GLfloat, 16> transposed(const GLfloat* m);
   // Component i of a located field as a double, after query-time clamping.
   double component(const FieldInfo& f, const uint8_t* data, int i) const;
   // The shared shape of the glGet* answers: locate pname, then out[i] = convert(field,
   // component i). False when pname is not covered (defined in context.cpp).
   template <typename T, typename Convert>
   bool read_components(GLenum pname, T* out, Convert convert) const;
+  // The same for glGet*i_v. `floats_unanswered`: Mesa 22's glGetBooleani_v and
+  // glGetInteger64i_v write nothing (and raise nothing) for float-valued pnames.
+  template <typename T, typename Convert>
+  bool read_indexed_components(GLenum pname, GLuint index, T* out, Convert convert,
+                               bool floats_unanswered = false) const;
+  // glBindTransformFeedback: keeps the indexed bindings of the object unbound and loads
+  // those of `id` (zero for an object not seen before).
+  void switch_transform_feedback_object(GLuint id);
 
   template <typename T>
   static T clamp01(T x) { return std::clamp<T>(x, T(0), T(1)); }
@@ -139,6 +233,15 @@ class Context {
   mutable GLenum error_ = GL_NO_ERROR;  // queries raise errors too
   DirtyBits dirty_;
   BitVector touched_items_, touched_groups_;
+  BitVector touched_kinds_;  // per group: any of its units touched (Switch skips the rest)
+  // Indexed transform feedback bindings (buffer, start, size) of the objects not bound.
+  struct TransformFeedbackSlots {
+    std::array<GLuint, kMaxTransformFeedbackBuffers> buffer{};
+    std::array<GLint64, kMaxTransformFeedbackBuffers> start{}, size{};
+  };
+  std::map<GLuint, TransformFeedbackSlots> transform_feedback_objects_;
+  // Constant, shared by copies of the context (the same server).
+  std::shared_ptr<const ServerStrings> strings_;
 
   // The generated setters (one per GL command covered) and per-item set_ helpers.
 #include "glstream/state/context_methods.inc"
@@ -155,8 +258,11 @@ EmitStats switch_context(const Context& from, const Context& to, const GlsDispat
 // "resend everything" baseline. The destination's active unit is assumed GL_TEXTURE0.
 EmitStats emit_full(const Context& c, const GlsDispatch* d);
 
-// Emits item `item` of unit `unit` from `v` (generated).
-void emit_item(unsigned item, unsigned unit, const Values& v, const GlsDispatch* d, UnitCursor& cursor);
+// Emits item `item` of unit `unit` from `v` (generated). `from`: what the destination
+// has, if known (a matrix stack is rebuilt only when its lower levels differ); nullptr:
+// the defaults.
+void emit_item(unsigned item, unsigned unit, const Values& v, const Values* from, const GlsDispatch* d,
+               UnitCursor& cursor);
 
 // The tracking dispatch entries: each updates the calling thread's context (if any)
 // and calls on to the child table (if any, and if it has the slot).
@@ -167,8 +273,10 @@ struct Tracking {
 Tracking& current_tracking();
 // Points the setter slots of `table` at the tracking entries (other slots untouched).
 void install_tracking(GlsDispatch* table);
-// Points glGet{Boolean,Integer,Integer64,Float,Double}v and glIsEnabled at entries that
-// answer covered pnames from the tracked context and pass the others to the child.
+// Points glGet{Boolean,Integer,Integer64,Float,Double}v, their i_v forms,
+// glGetLight{f,i}v, glIsEnabled, glIsEnabledi, glGetString and glGetStringi (once the
+// context has server strings) at entries that answer covered pnames from the tracked
+// context and pass the others to the child.
 // (glGetError is not merged yet: errors of covered setters stay in Context::get_error.)
 void install_local_queries(GlsDispatch* table);
 

@@ -1,0 +1,217 @@
+#include "glstream/net/client_connection.h"
+
+#include <fmt/format.h>
+
+#include "glstream/net/envelope.h"
+#include "glstream/net/process_context.h"
+#include "monitor.h"
+#include "socket_options.h"
+#include "transport_opcodes.h"
+
+namespace gls::net {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::span<const uint8_t> bytes_of(const zmq::message_t& m) { return {m.data<uint8_t>(), m.size()}; }
+
+void send_bytes(zmq::socket_t& s, const std::vector<uint8_t>& bytes, bool more) {
+  s.send(zmq::buffer(bytes), more ? zmq::send_flags::sndmore : zmq::send_flags::none);
+}
+
+}  // namespace
+
+ClientConnection::ClientConnection(const ClientOptions& options)
+    : options_(options), socket_(options.context ? *options.context : process_context(), zmq::socket_type::dealer) {}
+
+ClientConnection::~ClientConnection() = default;
+
+std::string ClientConnection::describe_server() const {
+  return fmt::format("{} at {}", options_.server_name, options_.address);
+}
+
+Result<std::unique_ptr<ClientConnection>> ClientConnection::open(const ClientOptions& options) {
+  std::unique_ptr<ClientConnection> c(new ClientConnection(options));
+  try {
+    apply_common_options(c->socket_, options.heartbeat);
+    apply_client_curve(c->socket_, options.curve);
+    c->socket_.set(zmq::sockopt::linger, 2000);  // lets a goodbye leave at close
+    c->monitor_ = std::make_unique<SocketMonitor>(options.context ? *options.context : process_context(), c->socket_,
+                                                  ZMQ_EVENT_DISCONNECTED | ZMQ_EVENT_HANDSHAKE_FAILED_AUTH |
+                                                      ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL | ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL);
+    c->socket_.connect(options.address);
+  } catch (const zmq::error_t& e) {
+    return Error{fmt::format("cannot connect to {} at {}: {}", options.server_name, options.address, e.what())};
+  }
+  if (auto ok = c->handshake(); !ok) return ok.error();
+  return c;
+}
+
+Result<void> ClientConnection::handshake() {
+  send_bytes(socket_, encode_hello(local_hello(options_.client_name, options_.process_token), false), false);
+  auto ok = wait_until(options_.connect_timeout, "the handshake (wire.HelloReply)", [&] { return hello_received_; });
+  if (!ok) return ok;
+  auto compatible = check_compatible(local_hello(options_.client_name, options_.process_token), server_hello_, "client",
+                                     "server");
+  if (!compatible) {
+    fail(compatible.error().message);
+    return Error{fmt::format("{} refused: {}", describe_server(), compatible.error().message)};
+  }
+  return {};
+}
+
+void ClientConnection::fail(std::string reason) {
+  if (failure_.empty()) failure_ = std::move(reason);
+}
+
+bool ClientConnection::drain() {
+  while (failure_.empty()) {
+    std::vector<zmq::message_t> parts;
+    for (;;) {
+      zmq::message_t part;
+      auto got = socket_.recv(part, parts.empty() ? zmq::recv_flags::dontwait : zmq::recv_flags::none);
+      if (!got) break;
+      bool more = part.more();
+      parts.push_back(std::move(part));
+      if (!more) break;
+    }
+    if (parts.empty()) break;
+    handle(parts);
+  }
+  // Data first: a server's last wire.Error explains the disconnect that follows it.
+  MonitorEvent e;
+  while (failure_.empty() && monitor_->next(e))
+    if (hello_received_ || e.event != ZMQ_EVENT_DISCONNECTED)
+      fail(fmt::format("lost {}: {}", describe_server(), describe_event(e)));
+  // Before the HelloReply a disconnect is only a failed attempt; ZeroMQ retries until
+  // connect_timeout, which covers a server that is still starting.
+  return failure_.empty();
+}
+
+void ClientConnection::handle(std::vector<zmq::message_t>& parts) {
+  auto head = bytes_of(parts[0]);
+  if (parts.size() > 2) return fail(fmt::format("{} sent a {}-part message (at most 2)", describe_server(), parts.size()));
+  switch (envelope_opcode(head)) {
+    case kOpHelloReply: {
+      auto h = decode_hello(head, true);
+      if (!h) return fail(fmt::format("{} sent a bad handshake: {}", describe_server(), h.error().message));
+      server_hello_ = *h;
+      hello_received_ = true;
+      return;
+    }
+    case kOpToken: {
+      auto t = decode_token(head);
+      if (!t) return fail(fmt::format("{}: {}", describe_server(), t.error().message));
+      if (t->sequence < executed_ || t->sequence >= next_sequence_)
+        return fail(fmt::format("{} acknowledged message {}, but {} were sent and {} acknowledged", describe_server(),
+                                t->sequence, next_sequence_ - 1, executed_));
+      executed_ = t->sequence;
+      while (!in_flight_.empty() && in_flight_.front().first <= executed_) {
+        bytes_in_flight_ -= in_flight_.front().second;
+        in_flight_.pop_front();
+      }
+      return;
+    }
+    case kOpReply: {
+      auto r = decode_reply(head);
+      if (!r) return fail(fmt::format("{}: {}", describe_server(), r.error().message));
+      if (parts.size() != 2 || parts[1].size() != r->bytes)
+        return fail(fmt::format("{} sent a reply without its {}-byte payload", describe_server(), r->bytes));
+      stats_.replies++;
+      stats_.reply_bytes += r->bytes;
+      replies_.push_back({r->sequence, std::move(parts[1])});
+      return;
+    }
+    case kOpError: {
+      auto e = decode_error(head);
+      if (!e) return fail(fmt::format("{} sent a bad wire.Error: {}", describe_server(), e.error().message));
+      return fail(fmt::format("{} dropped this connection: {}", describe_server(), e->reason));
+    }
+    default:
+      return fail(fmt::format("{} sent a message with opcode {}, which is not a transport record", describe_server(),
+                              envelope_opcode(head)));
+  }
+}
+
+Result<void> ClientConnection::wait_until(std::chrono::milliseconds timeout, const char* waiting_for, const auto& done) {
+  const auto deadline = Clock::now() + timeout;
+  for (;;) {
+    if (!drain()) return Error{failure_};
+    if (done()) return {};
+    auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) {
+      std::string why = hello_received_
+                            ? fmt::format("no answer from {} within {} ms while waiting for {} (a stalled server?)",
+                                          describe_server(), timeout.count(), waiting_for)
+                            : fmt::format("no answer from {} within {} ms while waiting for {} (is the server running, "
+                                          "and is the address right?)",
+                                          describe_server(), timeout.count(), waiting_for);
+      fail(why);
+      return Error{why};
+    }
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {monitor_->socket().handle(), 0, ZMQ_POLLIN, 0}};
+    zmq::poll(items, 2, left);
+  }
+}
+
+Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
+  if (closed_) return Error{fmt::format("the connection to {} is closed", describe_server())};
+  if (!drain()) return Error{failure_};
+  const uint64_t bytes = message.bytes();
+  if (bytes_in_flight_ > 0 && bytes_in_flight_ + bytes > options_.max_bytes_in_flight) {
+    stats_.flow_control_waits++;
+    auto ok = wait_until(options_.reply_timeout, "acknowledgements (more bytes in flight than max_bytes_in_flight)", [&] {
+      return bytes_in_flight_ == 0 || bytes_in_flight_ + bytes <= options_.max_bytes_in_flight;
+    });
+    if (!ok) return ok.error();
+  }
+  const uint64_t sequence = next_sequence_++;
+  try {
+    send_bytes(socket_, encode_token({sequence}), !message.parts.empty());
+    for (size_t i = 0; i < message.parts.size(); ++i) {
+      OutgoingPart& p = message.parts[i];
+      zmq::message_t m(const_cast<void*>(p.data), p.size, p.release, p.owner);
+      p.release = nullptr;  // ZeroMQ owns it now
+      socket_.send(m, i + 1 < message.parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
+    }
+  } catch (const zmq::error_t& e) {
+    fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
+    return Error{failure_};
+  }
+  in_flight_.push_back({sequence, bytes});
+  bytes_in_flight_ += bytes;
+  stats_.messages++;
+  stats_.bytes += bytes;
+  return sequence;
+}
+
+Result<void> ClientConnection::wait_executed(uint64_t sequence) {
+  return wait_until(options_.reply_timeout, "the execution of earlier messages", [&] { return executed_ >= sequence; });
+}
+
+Result<std::span<const uint8_t>> ClientConnection::wait_reply(uint64_t sequence) {
+  auto ok = wait_until(options_.reply_timeout, "a reply", [&] { return !replies_.empty(); });
+  if (!ok) return ok.error();
+  if (replies_.front().sequence != sequence) {
+    fail(fmt::format("{} answered message {} where the reply to {} was due", describe_server(),
+                     replies_.front().sequence, sequence));
+    return Error{failure_};
+  }
+  current_reply_ = std::move(replies_.front().payload);
+  replies_.pop_front();
+  return std::span<const uint8_t>(current_reply_.data<uint8_t>(), current_reply_.size());
+}
+
+Result<void> ClientConnection::close() {
+  if (closed_) return failure_.empty() ? Result<void>{} : Result<void>{Error{failure_}};
+  closed_ = true;
+  if (!failure_.empty()) return Error{failure_};
+  auto ok = wait_until(options_.reply_timeout, "the execution of the last messages", [&] { return executed_ + 1 >= next_sequence_; });
+  try {
+    send_bytes(socket_, encode_error({kGoodbye, "goodbye"}), false);
+  } catch (const zmq::error_t&) {
+  }
+  return ok;
+}
+
+}  // namespace gls::net

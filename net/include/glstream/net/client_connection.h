@@ -1,0 +1,104 @@
+// The client end of a glstream connection: one ZeroMQ DEALER per application thread
+// (docs/network.md). Not thread-safe: one thread uses a connection at a time.
+//
+// open() connects, sends wire.Hello and waits (connect_timeout) for wire.HelloReply; an
+// incompatible server is refused with both sides' versions and hashes named. send()
+// numbers each message; the server acknowledges each once it has executed it, and at
+// most max_bytes_in_flight unacknowledged bytes are allowed: beyond that send() waits
+// (reply_timeout), so a slow server slows the app instead of growing memory. Every wait
+// is bounded and fails at once when the server goes away (socket monitor, heartbeats).
+// After the first failure every call returns the same error (sticky).
+#pragma once
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <zmq.hpp>
+
+#include "glstream/net/curve_keys.h"
+#include "glstream/net/handshake.h"
+#include "glstream/net/heartbeat.h"
+#include "glstream/net/message.h"
+#include "glstream/result.h"
+
+namespace gls::net {
+
+class SocketMonitor;
+
+struct ClientOptions {
+  std::string address;                 // tcp://HOST:PORT, ipc://PATH, inproc://NAME
+  std::string server_name = "server";  // how errors name the peer: "server 'render'"
+  std::string client_name;             // sent in the Hello, shown in the server's logs
+  uint64_t process_token = 0;          // groups a process's connections on the server
+  std::chrono::milliseconds connect_timeout{10000};
+  std::chrono::milliseconds reply_timeout{60000};
+  Heartbeat heartbeat;
+  uint64_t max_bytes_in_flight = 64ull << 20;
+  CurveClientKeys curve;
+  zmq::context_t* context = nullptr;  // default: process_context()
+};
+
+struct ClientStats {
+  uint64_t messages = 0, bytes = 0;        // sent
+  uint64_t replies = 0, reply_bytes = 0;   // received
+  uint64_t flow_control_waits = 0;         // send() had to wait for acknowledgements
+};
+
+class ClientConnection {
+ public:
+  static Result<std::unique_ptr<ClientConnection>> open(const ClientOptions& options);
+  ~ClientConnection();
+  ClientConnection(const ClientConnection&) = delete;
+  ClientConnection& operator=(const ClientConnection&) = delete;
+
+  // Sends one wire message; returns its sequence number (1, 2, ...).
+  Result<uint64_t> send(OutgoingMessage&& message);
+  // Waits until the server has executed every message up to `sequence`.
+  Result<void> wait_executed(uint64_t sequence);
+  // Waits for the reply to message `sequence` (replies come in request order). The
+  // payload stays valid until the next call on this connection.
+  Result<std::span<const uint8_t>> wait_reply(uint64_t sequence);
+  // Waits until everything sent was executed, then says goodbye. Idempotent.
+  Result<void> close();
+
+  uint64_t last_sent() const { return next_sequence_ - 1; }
+  uint64_t executed() const { return executed_; }
+  uint64_t bytes_in_flight() const { return bytes_in_flight_; }
+  const Hello& server_hello() const { return server_hello_; }
+  const ClientStats& stats() const { return stats_; }
+  // "server 'render' at ipc:///tmp/x"
+  std::string describe_server() const;
+
+ private:
+  explicit ClientConnection(const ClientOptions& options);
+  Result<void> handshake();
+  // Receives what is queued; returns false once the connection failed.
+  bool drain();
+  void handle(std::vector<zmq::message_t>& parts);
+  void fail(std::string reason);
+  Result<void> wait_until(std::chrono::milliseconds timeout, const char* waiting_for, const auto& done);
+
+  ClientOptions options_;
+  zmq::socket_t socket_;
+  std::unique_ptr<SocketMonitor> monitor_;
+  bool hello_received_ = false;
+  Hello server_hello_;
+  uint64_t next_sequence_ = 1;
+  uint64_t executed_ = 0;
+  uint64_t bytes_in_flight_ = 0;
+  std::deque<std::pair<uint64_t, uint64_t>> in_flight_;  // (sequence, bytes)
+  struct Reply {
+    uint64_t sequence;
+    zmq::message_t payload;
+  };
+  std::deque<Reply> replies_;
+  zmq::message_t current_reply_;
+  std::string failure_;  // sticky; empty while healthy
+  bool closed_ = false;
+  ClientStats stats_;
+};
+
+}  // namespace gls::net

@@ -1,0 +1,56 @@
+// The handshake that opens every connection (docs/wire-protocol.md §4a, docs/network.md).
+//
+// The client sends wire.Hello; the server checks it against its own and answers
+// wire.HelloReply (same layout) or wire.Error naming both sides' versions and hashes.
+// Both records are ordinary 8-aligned wire records, so a file (glstream record) can
+// start with the same Hello.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "glstream/result.h"
+
+namespace gls::net {
+
+constexpr uint32_t kHelloMagic = 0x534C4720;  // "GLS "
+// Bumped on any change to the record/message format (wire-protocol §1-§3) or to this file.
+constexpr uint32_t kProtocolVersion = 1;
+constexpr uint32_t kMaxPeerNameBytes = 1024;
+
+struct Limits {
+  uint64_t max_record_bytes = 0;
+  uint64_t max_message_bytes = 0;
+  uint64_t max_chunk_bytes = 0;
+  uint64_t max_names = 0;
+};
+
+struct Hello {
+  uint32_t magic = kHelloMagic;
+  uint32_t protocol_version = kProtocolVersion;
+  uint64_t opcode_table_hash = 0;  // GLS_WIRE_OPCODE_TABLE_HASH
+  uint32_t opcode_count = 0;       // GLS_WIRE_OPCODE_COUNT (diagnostics)
+  uint64_t api_hash = 0;           // GLS_API_HASH (informative)
+  Limits limits;
+  // Groups one client process's connections (one per app thread) on the server:
+  // they share contexts, windows and object names. 0 in a HelloReply.
+  uint64_t process_token = 0;
+  std::string peer_name;  // "glxgears[1234]@host thread 2" / "server 'render' on host"
+};
+
+// This build's Hello with the given name and token (limits from wire_format.h).
+Hello local_hello(std::string peer_name, uint64_t process_token);
+
+// Encodes as a wire.Hello (opcode 5) or wire.HelloReply (opcode 6) record.
+std::vector<uint8_t> encode_hello(const Hello& hello, bool reply);
+// Decodes a record produced by encode_hello; untrusted input, fully checked.
+Result<Hello> decode_hello(std::span<const uint8_t> record, bool reply);
+
+// Ok when `peer` may talk to `self`: same magic, protocol version and opcode-table hash.
+// Otherwise the error names both values and both sides, e.g. "opcode table fef2... (this
+// server, 3006 opcodes) differs from 9c02... (client 'app[12]@h', 3001 opcodes): rebuild
+// one of them". `self_role`/`peer_role` are "server"/"client".
+Result<void> check_compatible(const Hello& self, const Hello& peer, const char* self_role, const char* peer_role);
+
+}  // namespace gls::net

@@ -1,0 +1,69 @@
+#include "send_options.h"
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace gls::send {
+
+const GlsOptionDecl kOptions[] = {
+    {.name = "server", .type = GLS_OPTION_STRING, .default_value = "\"\"",
+     .help = "the server's address (tcp://HOST:PORT, ipc://PATH); glstream run sets it for the config's edge"},
+    {.name = "server_name", .type = GLS_OPTION_STRING, .default_value = "\"server\"",
+     .help = "how messages name the server (glstream run sets the server node's name)"},
+    {.name = "flush_bytes", .type = GLS_OPTION_INT, .default_value = "1048576",
+     .help = "send a message once this many bytes are packed (also at swaps, glFlush, glFinish and queries)",
+     .min_value = 64, .max_value = 1 << 30},
+    {.name = "max_bytes_in_flight", .type = GLS_OPTION_INT, .default_value = "67108864",
+     .help = "unexecuted bytes allowed per connection; beyond it the app waits for the server (back-pressure)",
+     .min_value = 4096, .max_value = 1e12},
+    {.name = "max_frames_in_flight", .type = GLS_OPTION_INT, .default_value = "2",
+     .help = "at a swap, wait until the server has executed the frame this many swaps back (0: never wait)",
+     .min_value = 0, .max_value = 1000},
+    {.name = "connect_timeout_ms", .type = GLS_OPTION_INT, .default_value = "10000",
+     .help = "how long the handshake may take (the server may still be starting)", .min_value = 1, .max_value = 3.6e6},
+    {.name = "reply_timeout_ms", .type = GLS_OPTION_INT, .default_value = "60000",
+     .help = "longest wait for a reply, an acknowledgement or back-pressure to ease", .min_value = 1, .max_value = 3.6e7},
+    {.name = "heartbeat_ms", .type = GLS_OPTION_INT, .default_value = "1000",
+     .help = "heartbeat interval (ZMTP PING)", .min_value = 10, .max_value = 600000},
+    {.name = "heartbeat_timeout_ms", .type = GLS_OPTION_INT, .default_value = "3000",
+     .help = "a server silent for this long is taken for dead", .min_value = 10, .max_value = 3.6e6},
+    {.name = "curve_server_key", .type = GLS_OPTION_STRING, .default_value = "\"\"",
+     .help = "CURVE: the server's public key file (NAME.pub from glstream keygen); \"\" is off"},
+    {.name = "curve_client_key", .type = GLS_OPTION_STRING, .default_value = "\"\"",
+     .help = "CURVE: this client's key file (NAME.key from glstream keygen)"},
+    {.name = "exit_after_frames", .type = GLS_OPTION_INT, .default_value = "0",
+     .help = "end the app with exit(0) after this many frames, once the server has executed them (0: never)",
+     .min_value = 0, .max_value = 1e12},
+    {.name = "statistics", .type = GLS_OPTION_BOOL, .default_value = "true",
+     .help = "print calls, bytes, messages and round trips per frame at exit (and on SIGUSR1)"},
+};
+const size_t kOptionCount = sizeof kOptions / sizeof kOptions[0];
+
+Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const char* node) {
+  Settings s;
+  auto& c = s.connection;
+  c.address = host.option_string(o, "server");
+  if (c.address.empty())
+    return Error{"option server is empty: name the server's address (tcp://HOST:PORT or ipc://PATH), or run through "
+                 "glstream run with an edge from this node to a server node"};
+  c.server_name = host.option_string(o, "server_name");
+  char hostname[256] = "?";
+  gethostname(hostname, sizeof hostname - 1);
+  c.client_name = fmt::format("{}[{}]@{}", node && *node ? node : "app", getpid(), hostname);
+  c.connect_timeout = std::chrono::milliseconds(host.option_int(o, "connect_timeout_ms"));
+  c.reply_timeout = std::chrono::milliseconds(host.option_int(o, "reply_timeout_ms"));
+  c.heartbeat.interval = std::chrono::milliseconds(host.option_int(o, "heartbeat_ms"));
+  c.heartbeat.timeout = std::chrono::milliseconds(host.option_int(o, "heartbeat_timeout_ms"));
+  c.max_bytes_in_flight = static_cast<uint64_t>(host.option_int(o, "max_bytes_in_flight"));
+  auto keys = net::load_client_keys(host.option_string(o, "curve_server_key"), host.option_string(o, "curve_client_key"));
+  if (!keys) return Error{fmt::format("option curve_server_key/curve_client_key: {}", keys.error().message)};
+  c.curve = *keys;
+  s.flush_bytes = static_cast<uint64_t>(host.option_int(o, "flush_bytes"));
+  s.max_frames_in_flight = static_cast<int>(host.option_int(o, "max_frames_in_flight"));
+  s.statistics = host.option_bool(o, "statistics");
+  s.exit_after_frames = static_cast<uint64_t>(host.option_int(o, "exit_after_frames"));
+  return s;
+}
+
+}  // namespace gls::send

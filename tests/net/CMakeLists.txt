@@ -1,0 +1,80 @@
+# Network tests (docs/network.md): unit tests of net/ and the server's serializer over
+# inproc/ipc, and integration tests with real processes, sockets and a private Xvfb.
+set(harness ${PROJECT_SOURCE_DIR}/tests/harness)
+if(TARGET gls_test_app_common)
+  add_executable(parallel_parts ${PROJECT_SOURCE_DIR}/tests/apps/parallel_parts.cpp)
+  target_link_libraries(parallel_parts PRIVATE gls_test_app_common)
+  set_target_properties(parallel_parts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+endif()
+
+add_executable(net_probe net_probe.cpp)
+target_link_libraries(net_probe PRIVATE glstream_net)
+set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+
+# Integration scenarios (net-scenario documents each). They need the launcher, the
+# interposer, the send and render SPUs and pngdiff.
+if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts)
+  set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
+               --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
+  add_test(NAME net.send_equals_native
+    COMMAND ${harness}/with-xvfb ${scenario} frames send.toml --app-args "--all-ranks --ranks 4 --frames 5")
+  add_test(NAME net.parallel_2_semaphores_equal_reference
+    COMMAND ${harness}/with-xvfb ${scenario} frames parallel-2.toml --app-args "--frames 5"
+            --reference-args "--all-ranks --ranks 2 --frames 5")
+  add_test(NAME net.parallel_4_semaphores_equal_reference
+    COMMAND ${harness}/with-xvfb ${scenario} frames parallel-4.toml --app-args "--frames 5"
+            --reference-args "--all-ranks --ranks 4 --frames 5")
+  add_test(NAME net.parallel_4_barriers_equal_reference
+    COMMAND ${harness}/with-xvfb ${scenario} frames parallel-4.toml --app-args "--sync barriers --frames 5"
+            --reference-args "--all-ranks --ranks 4 --sync barriers --frames 5")
+  add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
+  add_test(NAME net.remote_server_through_ssh
+    COMMAND ${harness}/with-xvfb ${scenario} remote-ssh
+            ${CMAKE_CURRENT_SOURCE_DIR}/configs/remote-send.toml --app-args "--all-ranks --ranks 3 --frames 3")
+  foreach(s kill-server kill-client garbage mismatch curve)
+    add_test(NAME net.${s} COMMAND ${harness}/with-xvfb ${scenario} ${s})
+  endforeach()
+  get_property(net_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${net_tests} PROPERTIES LABELS "integration;net" TIMEOUT 180)
+endif()
+
+add_executable(glstream_net_tests net_unit_test.cpp remote_command_test.cpp ${PROJECT_SOURCE_DIR}/launcher/remote_command.cpp)
+target_include_directories(glstream_net_tests PRIVATE ${PROJECT_SOURCE_DIR}/launcher)
+target_link_libraries(glstream_net_tests PRIVATE glstream_server glstream_packer fmt::fmt GTest::gtest_main)
+gtest_discover_tests(glstream_net_tests TEST_PREFIX net.unit. PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)
+
+# Every test app through configs/send.toml against native (compare-native: the app reads
+# its own picture back, a glReadPixels round trip), and glxgears/glmark2 through it.
+# They need the wire work's queries, names and client memory (issue 3): enable with
+# -DGLS_NET_APP_TESTS=ON once it has landed.
+option(GLS_NET_APP_TESTS "Run tests/apps, glxgears and glmark2 through configs/send.toml" OFF)
+if(GLS_NET_APP_TESTS AND TARGET glstream AND GLS_TEST_APPS)
+  foreach(app ${GLS_TEST_APPS})
+    add_test(NAME net.send.${app}
+      COMMAND ${harness}/with-xvfb ${harness}/compare-native
+              --glstream $<TARGET_FILE:glstream> --config ${PROJECT_SOURCE_DIR}/configs/send.toml
+              --pngdiff $<TARGET_FILE:pngdiff>
+              -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
+    set_tests_properties(net.send.${app} PROPERTIES LABELS "integration;net" TIMEOUT 180)
+  endforeach()
+  find_program(GLXGEARS glxgears)
+  find_program(GLMARK2 glmark2)
+  if(GLXGEARS)
+    add_test(NAME net.send.glxgears_save_frames
+      COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
+              --glstream $<TARGET_FILE:glstream> --config ${PROJECT_SOURCE_DIR}/configs/send.toml
+              --set send.exit_after_frames=30 --pngstat $<TARGET_FILE:pngstat>
+              --min-frames 30 --nonblack all --timeout 60 -- ${GLXGEARS})
+    set_tests_properties(net.send.glxgears_save_frames PROPERTIES LABELS "integration;net" TIMEOUT 180)
+  endif()
+  if(GLMARK2)
+    add_test(NAME net.send.glmark2_save_frames
+      COMMAND ${harness}/with-xvfb ${harness}/run-saving-frames
+              --glstream $<TARGET_FILE:glstream> --config ${PROJECT_SOURCE_DIR}/configs/send.toml
+              --pngstat $<TARGET_FILE:pngstat> --min-frames 1 --nonblack any --timeout 60
+              --expect-stdout "Score: [0-9]+" -- ${GLMARK2} -s 300x300 -b build:duration=0.5)
+    set_tests_properties(net.send.glmark2_save_frames PROPERTIES LABELS "integration;net" TIMEOUT 180)
+  endif()
+endif()
+
+glstream_sanitizer_test_environment(LOADS_MESA)

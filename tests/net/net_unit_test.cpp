@@ -1,0 +1,469 @@
+// Unit tests of net/ (handshake, envelopes, connections over inproc and ipc, flow
+// control, dead peers, CURVE) and of the server's serializer (barriers, semaphores, id
+// translation, context switches), driven in-process with a recording dispatch table.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <string>
+#include <vector>
+
+#include "glstream/net/client_connection.h"
+#include "glstream/net/curve_keys.h"
+#include "glstream/net/envelope.h"
+#include "glstream/net/handshake.h"
+#include "glstream/net/server_socket.h"
+#include "glstream/server.h"
+#include "glstream/wire_pack.h"
+
+namespace {
+
+using namespace gls;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("glstream-net-test-" + std::to_string(getpid()) + "-" + name)).string();
+}
+
+TEST(Handshake, RoundTripsAndChecksEveryField) {
+  net::Hello h = net::local_hello("app[1]@host thread 1", 42);
+  auto bytes = net::encode_hello(h, false);
+  EXPECT_EQ(bytes.size() % 8, 0u);
+  auto back = net::decode_hello(bytes, false);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->peer_name, h.peer_name);
+  EXPECT_EQ(back->process_token, 42u);
+  EXPECT_EQ(back->opcode_table_hash, h.opcode_table_hash);
+  EXPECT_FALSE(net::decode_hello(bytes, true)) << "a Hello is not a HelloReply";
+  for (size_t cut : {size_t{0}, size_t{8}, size_t{87}, bytes.size() - 8}) {
+    auto truncated = net::decode_hello(std::span(bytes.data(), cut), false);
+    EXPECT_FALSE(truncated) << cut;
+  }
+  auto corrupt = bytes;
+  corrupt[80] = 0xff;  // name length beyond the record
+  EXPECT_FALSE(net::decode_hello(corrupt, false));
+}
+
+TEST(Handshake, MismatchNamesBothSides) {
+  net::Hello self = net::local_hello("server 'render'", 0), peer = net::local_hello("app[7]@h", 1);
+  EXPECT_TRUE(net::check_compatible(self, peer, "server", "client"));
+  peer.protocol_version = 9;
+  auto v = net::check_compatible(self, peer, "server", "client");
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().message.find("version 1 (this server) differs from version 9 (client 'app[7]@h')"), std::string::npos)
+      << v.error().message;
+  peer = net::local_hello("app[7]@h", 1);
+  peer.opcode_table_hash = 0x1234;
+  auto o = net::check_compatible(self, peer, "server", "client");
+  ASSERT_FALSE(o);
+  EXPECT_NE(o.error().message.find("differs from 0000000000001234 (client 'app[7]@h'"), std::string::npos) << o.error().message;
+}
+
+TEST(Envelope, RecordsRoundTripAndRejectBadLengths) {
+  auto t = net::decode_token(net::encode_token({77}));
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->sequence, 77u);
+  auto r = net::decode_reply(net::encode_reply({5, 12}));
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->bytes, 12u);
+  auto e = net::decode_error(net::encode_error({net::kRefused, "no"}));
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->reason, "no");
+  auto bad = net::encode_token({1});
+  bad[4] = 24;  // length says 24 in a 16-byte part
+  EXPECT_FALSE(net::decode_token(bad));
+  EXPECT_FALSE(net::decode_error(std::vector<uint8_t>(8, 0)));
+}
+
+struct Pair {
+  zmq::context_t context{1};
+  std::unique_ptr<net::ServerSocket> server;
+  std::vector<net::ServerEvent> events;
+  std::string address;
+
+  explicit Pair(const std::string& address_, net::CurveServerKeys curve = {}) : address(address_) {
+    net::ServerOptions o;
+    o.address = address;
+    o.context = &context;
+    o.curve = curve;
+    o.heartbeat.timeout = 1000ms;
+    auto s = net::ServerSocket::bind(o);
+    EXPECT_TRUE(s) << (s ? "" : s.error().message);
+    server = std::move(s.value());
+  }
+  net::ClientOptions client_options() {
+    net::ClientOptions o;
+    o.address = server->endpoint();
+    o.context = &context;
+    o.client_name = "test client";
+    o.process_token = 5;
+    o.connect_timeout = 2000ms;
+    o.reply_timeout = 2000ms;
+    o.heartbeat.timeout = 1000ms;
+    return o;
+  }
+  // Serves the handshake (and collects events) on a thread while the client connects.
+  Result<std::unique_ptr<net::ClientConnection>> connect(net::ClientOptions o) {
+    std::atomic<bool> done{false};
+    std::thread serve([&] {
+      while (!done) server->poll(10ms, events);
+    });
+    auto c = net::ClientConnection::open(o);
+    done = true;
+    serve.join();
+    return c;
+  }
+  void poll_until(size_t count) {
+    auto deadline = Clock::now() + 5s;
+    while (events.size() < count && Clock::now() < deadline) server->poll(50ms, events);
+  }
+};
+
+net::OutgoingMessage message_of(size_t bytes) {
+  net::OutgoingMessage m;
+  m.add_owned(std::vector<uint8_t>(bytes, 0));
+  return m;
+}
+
+TEST(Connection, MessagesAcknowledgementsAndRepliesOverInproc) {
+  Pair p("inproc://net-test-1");
+  auto c = p.connect(p.client_options());
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_EQ(p.events.size(), 1u);
+  EXPECT_EQ(p.events[0].kind, net::ServerEvent::Kind::Connected);
+  EXPECT_EQ(p.events[0].hello.process_token, 5u);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(c.value()->send(message_of(64 * (i + 1))));
+  p.poll_until(4);
+  ASSERT_EQ(p.events.size(), 4u);
+  for (int i = 1; i <= 3; ++i) {
+    EXPECT_EQ(p.events[i].kind, net::ServerEvent::Kind::Message);
+    EXPECT_EQ(p.events[i].sequence, uint64_t(i));
+    EXPECT_EQ(p.events[i].parts.at(0).size(), size_t(64 * i));
+  }
+  const uint8_t payload[] = {1, 2, 3, 4, 5};
+  p.server->acknowledge(p.events[0].peer, 3);
+  p.server->reply(p.events[0].peer, 2, payload);
+  ASSERT_TRUE(c.value()->wait_executed(3));
+  EXPECT_EQ(c.value()->bytes_in_flight(), 0u);
+  auto reply = c.value()->wait_reply(2);
+  ASSERT_TRUE(reply) << reply.error().message;
+  EXPECT_EQ(std::vector<uint8_t>(reply->begin(), reply->end()), std::vector<uint8_t>(payload, payload + 5));
+}
+
+TEST(Connection, BytesInFlightAreBoundedAndTheWaitTimesOut) {
+  Pair p("inproc://net-test-2");
+  auto o = p.client_options();
+  o.max_bytes_in_flight = 1000;
+  o.reply_timeout = 200ms;
+  auto c = p.connect(o);
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_TRUE(c.value()->send(message_of(600)));
+  auto start = Clock::now();
+  auto second = c.value()->send(message_of(600));  // nobody acknowledges: back-pressure
+  ASSERT_FALSE(second);
+  EXPECT_GE(Clock::now() - start, 190ms);
+  EXPECT_NE(second.error().message.find("max_bytes_in_flight"), std::string::npos) << second.error().message;
+  EXPECT_FALSE(c.value()->send(message_of(8))) << "errors are sticky";
+}
+
+TEST(Connection, AcknowledgementsReleaseBackPressure) {
+  Pair p("inproc://net-test-3");
+  auto o = p.client_options();
+  o.max_bytes_in_flight = 1000;
+  auto c = p.connect(o);
+  ASSERT_TRUE(c) << c.error().message;
+  std::atomic<bool> done{false};
+  std::thread server([&] {
+    std::vector<net::ServerEvent> events;
+    while (!done) {
+      events.clear();
+      p.server->poll(10ms, events);
+      for (auto& e : events)
+        if (e.kind == net::ServerEvent::Kind::Message) p.server->acknowledge(e.peer, e.sequence);
+    }
+  });
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(c.value()->send(message_of(600))) << i;
+  EXPECT_GT(c.value()->stats().flow_control_waits, 0u);
+  EXPECT_LE(c.value()->bytes_in_flight(), 1000u);
+  ASSERT_TRUE(c.value()->close());
+  done = true;
+  server.join();
+}
+
+TEST(Connection, NoServerIsReportedWithTheAddressAfterTheConnectTimeout) {
+  zmq::context_t context(1);
+  net::ClientOptions o;
+  o.address = "ipc://" + temp_path("nobody");
+  o.context = &context;
+  o.connect_timeout = 300ms;
+  auto c = net::ClientConnection::open(o);
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().message.find(o.address), std::string::npos) << c.error().message;
+  EXPECT_NE(c.error().message.find("300 ms"), std::string::npos) << c.error().message;
+}
+
+TEST(Connection, ADeadServerIsNoticedAtOnceOverIpc) {
+  auto p = std::make_unique<Pair>("ipc://" + temp_path("dead-server"));
+  auto c = p->connect(p->client_options());
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_TRUE(c.value()->send(message_of(64)));
+  p->poll_until(2);
+  p->server.reset();  // the server goes away without a word
+  auto start = Clock::now();
+  auto r = c.value()->wait_executed(1);
+  ASSERT_FALSE(r);
+  EXPECT_LT(Clock::now() - start, 1500ms);
+  EXPECT_NE(r.error().message.find("lost server"), std::string::npos) << r.error().message;
+}
+
+TEST(Connection, TheServerReportsAClientThatVanishesOverIpc) {
+  Pair p("ipc://" + temp_path("vanishing-client"));
+  auto c = p.connect(p.client_options());
+  ASSERT_TRUE(c) << c.error().message;
+  std::string peer = p.events.at(0).peer;
+  c.value().reset();  // closed without goodbye
+  auto deadline = Clock::now() + 5s;
+  bool closed = false;
+  while (!closed && Clock::now() < deadline) {
+    p.server->poll(50ms, p.events);
+    for (auto& e : p.events) closed |= e.kind == net::ServerEvent::Kind::Closed && e.peer == peer;
+  }
+  EXPECT_TRUE(closed);
+}
+
+TEST(Curve, OnlyAcceptedKeysGetIn) {
+  auto server_keys = net::generate_curve_keys(), good = net::generate_curve_keys(), stranger = net::generate_curve_keys();
+  ASSERT_TRUE(server_keys && good && stranger);
+  net::CurveServerKeys sk{*server_keys, {good->public_key}};
+  Pair p("ipc://" + temp_path("curve"), sk);
+  auto o = p.client_options();
+  o.connect_timeout = 1500ms;
+  o.curve = {server_keys->public_key, *good};
+  auto accepted = p.connect(o);
+  EXPECT_TRUE(accepted) << accepted.error().message;
+  o.curve = {server_keys->public_key, *stranger};
+  auto refused = p.connect(o);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("authentication refused"), std::string::npos) << refused.error().message;
+}
+
+TEST(CurveKeys, FilesRoundTripAndErrorsNameTheFile) {
+  std::string stem = temp_path("keyfile");
+  auto keys = net::generate_curve_keys();
+  ASSERT_TRUE(keys);
+  ASSERT_TRUE(net::write_curve_key_files(stem, *keys));
+  EXPECT_FALSE(net::write_curve_key_files(stem, *keys)) << "never overwrites";
+  auto both = net::read_curve_key_file(stem + ".key");
+  ASSERT_TRUE(both) << both.error().message;
+  EXPECT_EQ(both->secret_key, keys->secret_key);
+  auto pub = net::read_curve_key_file(stem + ".pub");
+  ASSERT_TRUE(pub);
+  EXPECT_TRUE(pub->secret_key.empty());
+  EXPECT_EQ(std::filesystem::status(stem + ".key").permissions() & std::filesystem::perms::group_read, std::filesystem::perms::none);
+  { std::ofstream(stem + ".bad") << "public = \"short\"\n"; }
+  auto bad = net::read_curve_key_file(stem + ".bad");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find(stem + ".bad:1"), std::string::npos) << bad.error().message;
+  for (auto ext : {".key", ".pub", ".bad"}) std::filesystem::remove(stem + ext);
+}
+
+// --- the serializer, through a real Server and real connections (inproc) ---
+
+std::vector<std::string>* calls = nullptr;
+void GLAPIENTRY rec_clear(GLbitfield mask) { calls->push_back("clear " + std::to_string(mask)); }
+void GLAPIENTRY rec_context_create(GLuint c, GLuint s, const GLint*) { calls->push_back("context " + std::to_string(c) + " share " + std::to_string(s)); }
+void GLAPIENTRY rec_window_create(GLuint w, GLuint64 native, const GLchar*, const GLint*) {
+  calls->push_back("window " + std::to_string(w) + " native " + std::to_string(native));
+}
+void GLAPIENTRY rec_make_current(GLuint d, GLuint r, GLuint c) {
+  calls->push_back("current " + std::to_string(d) + " " + std::to_string(r) + " " + std::to_string(c));
+}
+void GLAPIENTRY rec_context_destroy(GLuint c) { calls->push_back("destroy context " + std::to_string(c)); }
+void GLAPIENTRY rec_window_destroy(GLuint w) { calls->push_back("destroy window " + std::to_string(w)); }
+
+wire::PackContext* packing = nullptr;
+wire::PackContext& packing_context() { return *packing; }
+
+struct Client {
+  wire::PackContext ctx;
+  GlsDispatch gl{};
+  std::unique_ptr<net::ClientConnection> connection;
+  Client() {
+    ctx.record_done = [](wire::PackContext&) {};
+    packing = &ctx;
+    wire::set_pack_context_provider(packing_context);
+    wire::fill_pack_dispatch(&gl);
+  }
+  // Everything packed since the last send, as one message.
+  void send() {
+    net::OutgoingMessage m;
+    m.add_copy(ctx.writer.data(), ctx.writer.size());
+    ctx.writer.clear();
+    ASSERT_TRUE(connection->send(std::move(m)));
+  }
+  void use() { packing = &ctx; }
+};
+
+struct SerializerTest : ::testing::Test {
+  zmq::context_t context{1};
+  GlsDispatch chain{};
+  std::vector<std::string> log;
+  std::unique_ptr<server::Server> srv;
+  std::vector<std::unique_ptr<Client>> clients;
+
+  void start(bool shared_window) {
+    calls = &log;
+    chain.glClear = rec_clear;
+    chain.glsContextCreate = rec_context_create;
+    chain.glsWindowCreate = rec_window_create;
+    chain.glsMakeCurrent = rec_make_current;
+    chain.glsContextDestroy = rec_context_destroy;
+    chain.glsWindowDestroy = rec_window_destroy;
+    server::ServerConfig config;
+    config.net.address = "inproc://serializer-" + std::to_string(reinterpret_cast<uintptr_t>(this));
+    config.net.context = &context;
+    config.shared_window = shared_window;
+    config.log = [](const std::string&) {};
+    auto s = server::Server::start(config, chain);
+    ASSERT_TRUE(s) << s.error().message;
+    srv = std::move(s.value());
+  }
+  Client& connect(uint64_t token) {
+    auto c = std::make_unique<Client>();
+    net::ClientOptions o;
+    o.address = srv->endpoint();
+    o.context = &context;
+    o.client_name = "client " + std::to_string(clients.size());
+    o.process_token = token;
+    std::atomic<bool> done{false};
+    std::thread serve([&] {
+      while (!done) srv->step(10ms);
+    });
+    auto opened = net::ClientConnection::open(o);
+    done = true;
+    serve.join();
+    EXPECT_TRUE(opened) << (opened ? "" : opened.error().message);
+    c->connection = std::move(opened.value());
+    clients.push_back(std::move(c));
+    return *clients.back();
+  }
+  // Serves until every client's messages were executed (or 5 s passed).
+  void serve_all() {
+    auto deadline = Clock::now() + 5s;
+    for (;;) {
+      srv->step(20ms);
+      bool all = true;
+      for (auto& c : clients) all &= c->connection->executed() == c->connection->last_sent();
+      for (auto& c : clients) (void)c->connection->wait_executed(0);  // reads acknowledgements
+      if (all || Clock::now() > deadline) return;
+    }
+  }
+  // Serves for a while where a stream is expected to stay blocked (a negative check
+  // has no event to wait for).
+  void serve_for(std::chrono::milliseconds time) {
+    auto end = Clock::now() + time;
+    while (Clock::now() < end) srv->step(20ms);
+  }
+  void setup_window(Client& c, GLuint id) {
+    c.use();
+    const GLint attribs[] = {0};
+    c.gl.glsContextCreate(id, 0, attribs);
+    c.gl.glsWindowCreate(id, 0x1234, ":0", attribs);
+    c.gl.glsMakeCurrent(id, id, id);
+  }
+  size_t index_of(const std::string& call) {
+    auto it = std::find(log.begin(), log.end(), call);
+    EXPECT_NE(it, log.end()) << call;
+    return it - log.begin();
+  }
+};
+
+TEST_F(SerializerTest, ClientIdsAreTranslatedPerProcessAndNativeWindowsDropped) {
+  start(false);
+  Client& a = connect(100);
+  Client& b = connect(200);
+  setup_window(a, 1);
+  a.send();
+  setup_window(b, 1);  // the same client ids in another process
+  b.send();
+  serve_all();
+  EXPECT_NE(std::find(log.begin(), log.end(), "context 1 share 0"), log.end());
+  EXPECT_NE(std::find(log.begin(), log.end(), "context 2 share 0"), log.end());
+  EXPECT_NE(std::find(log.begin(), log.end(), "window 2 native 0"), log.end());
+  EXPECT_NE(std::find(log.begin(), log.end(), "current 2 2 2"), log.end());
+}
+
+TEST_F(SerializerTest, ABarrierOrdersStreamsAndSwitchesContexts) {
+  start(true);
+  Client& a = connect(100);
+  Client& b = connect(200);
+  setup_window(a, 1);
+  a.gl.glBarrierCreateCR(7, 2);
+  a.gl.glBarrierExecCR(7);
+  a.gl.glClear(1);  // after the barrier
+  a.send();
+  serve_for(300ms);  // a is blocked: nothing after its barrier runs
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 1"), 0);
+  setup_window(b, 1);
+  b.gl.glClear(2);  // before the barrier
+  b.gl.glBarrierCreateCR(7, 2);
+  b.gl.glBarrierExecCR(7);
+  b.gl.glClear(3);
+  b.send();
+  serve_all();
+  EXPECT_LT(index_of("clear 2"), index_of("clear 1"));
+  // Shared window: both clients draw into server window 1; each stream has its context.
+  EXPECT_EQ(std::count(log.begin(), log.end(), "window 1 native 0"), 1);
+  size_t a_clear = index_of("clear 1");
+  ASSERT_GT(a_clear, 0u);
+  EXPECT_EQ(log[a_clear - 1], "current 1 1 1") << "the server binds a's context before a's stream continues";
+  EXPECT_GE(srv->stats().switches, 1u);
+}
+
+TEST_F(SerializerTest, SemaphoresOrderStreams) {
+  start(true);
+  Client& a = connect(100);
+  Client& b = connect(200);
+  setup_window(a, 1);
+  a.gl.glSemaphoreCreateCR(5, 0);
+  a.gl.glSemaphorePCR(5);  // waits for b's V
+  a.gl.glClear(10);
+  a.send();
+  serve_for(300ms);
+  setup_window(b, 1);
+  b.gl.glClear(20);
+  b.gl.glSemaphoreVCR(5);
+  b.send();
+  serve_all();
+  EXPECT_LT(index_of("clear 20"), index_of("clear 10"));
+}
+
+TEST_F(SerializerTest, AClientThatGoesAwayLeavesItsBarriers) {
+  start(true);
+  Client& a = connect(100);
+  Client& b = connect(200);
+  setup_window(b, 1);
+  b.gl.glBarrierCreateCR(9, 2);
+  b.gl.glBarrierExecCR(9);  // b takes part once
+  b.send();
+  setup_window(a, 1);
+  a.gl.glBarrierCreateCR(9, 2);
+  a.gl.glBarrierExecCR(9);
+  a.gl.glBarrierExecCR(9);  // the second time b never comes
+  a.gl.glClear(4);
+  a.send();
+  serve_for(300ms);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 4"), 0);
+  ASSERT_TRUE(b.connection->close());  // goodbye: b leaves the barrier
+  serve_all();
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 4"), 1);
+  EXPECT_NE(std::find(log.begin(), log.end(), "destroy context 2"), log.end()) << "b's context is released";
+}
+
+}  // namespace

@@ -1,0 +1,540 @@
+#include "glstream/client_memory_layer.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+#include "glstream/array_layout.h"
+#include "glstream/gl_api_info.h"
+#include "glstream/pixel_layout.h"
+#include "glstream/wire_model.h"
+
+namespace gls::client_memory {
+
+namespace {
+
+using namespace gls::wire;
+
+const GlsDispatch* next = nullptr;  // the one layer's next table
+std::atomic<bool> layer_exists{false};
+std::mutex error_mutex;
+std::string first_error;
+
+constexpr uint32_t kTexUnits = 32, kAttribs = 64;  // bounds on indices a record may name
+
+void refuse(const std::string& why) {
+  std::lock_guard lock(error_mutex);
+  if (first_error.empty()) first_error = why;
+}
+
+const char* enum_name(GLenum e, const char* group) { return gls_enum_name(e, group); }
+
+const char* function_of(uint32_t opcode) {
+  if (opcode >= GLS_WIRE_OPCODE_COUNT) return "?";
+  int32_t fn = gls_wire_opcode_function[opcode];
+  return fn < 0 ? "?" : gls_function_table[fn].name;
+}
+
+// Binding queries: a GL that does not answer leaves `unknown`, taken as "bound": then
+// there is no real GL behind to read an address anyway.
+GLint query(GLenum pname, GLint unknown) {
+  GLint v = unknown;
+  next->glGetIntegerv(pname, &v);
+  return v;
+}
+
+bool buffer_bound(GLenum binding_pname, const char* record, const char* target) {
+  if (query(binding_pname, 1) != 0) return true;
+  refuse(fmt::format("{}: an offset with no buffer bound to {} (GL would read it as an address)", record, target));
+  return false;
+}
+
+// The server's pack or unpack state must be the default for data in the normal layout.
+bool default_store(bool pack, const char* record) {
+  const GLenum names[][2] = {{GL_PACK_ROW_LENGTH, GL_UNPACK_ROW_LENGTH}, {GL_PACK_SKIP_ROWS, GL_UNPACK_SKIP_ROWS},
+                             {GL_PACK_SKIP_PIXELS, GL_UNPACK_SKIP_PIXELS}, {GL_PACK_SWAP_BYTES, GL_UNPACK_SWAP_BYTES},
+                             {GL_PACK_LSB_FIRST, GL_UNPACK_LSB_FIRST}, {GL_PACK_IMAGE_HEIGHT, GL_UNPACK_IMAGE_HEIGHT},
+                             {GL_PACK_SKIP_IMAGES, GL_UNPACK_SKIP_IMAGES}};
+  for (const auto& n : names) {
+    GLint v = query(n[pack ? 0 : 1], 0);
+    if (v != 0) {
+      refuse(fmt::format("{}: data in the normal layout while the stream left {} at {}", record,
+                         enum_name(n[pack ? 0 : 1], ""), v));
+      return false;
+    }
+  }
+  GLint alignment = query(pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT, 4);
+  if (alignment != 4) {
+    refuse(fmt::format("{}: data in the normal layout while the stream left the alignment at {}", record, alignment));
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------- arrays
+
+// Copies of array data, per thread (each app thread of a loopback decodes on its own)
+// and per array slot: 0..7 fixed-function, 8.. texture units, then generic attributes.
+thread_local std::array<std::vector<uint8_t>, 8 + kTexUnits + kAttribs> array_copies;
+
+// What each copy covers, so that a draw reading past the bytes a record sent is refused
+// instead of letting GL read past the copy (a hostile or broken client).
+struct LiveCopy {
+  bool live = false;
+  GLenum array = 0;
+  GLuint index = 0;
+  const void* base = nullptr;  // the pointer GL was given
+  uint64_t lo = 0, hi = 0;     // bytes [lo, hi) relative to base are in the copy
+  uint64_t stride = 0, element = 0;
+};
+thread_local std::array<LiveCopy, 8 + kTexUnits + kAttribs> live_copies;
+
+int slot_of(GLenum array, GLuint index) {
+  switch (array) {
+    case GL_VERTEX_ARRAY: return 0;
+    case GL_NORMAL_ARRAY: return 1;
+    case GL_COLOR_ARRAY: return 2;
+    case GL_SECONDARY_COLOR_ARRAY: return 3;
+    case GL_FOG_COORD_ARRAY: return 4;
+    case GL_INDEX_ARRAY: return 5;
+    case GL_EDGE_FLAG_ARRAY: return 6;
+    case GL_TEXTURE_COORD_ARRAY: return index < kTexUnits ? int(8 + index) : -1;
+    case GLS_GENERIC_ARRAY: case GLS_GENERIC_INTEGER_ARRAY: case GLS_GENERIC_LONG_ARRAY:
+      return index < kAttribs ? int(8 + kTexUnits + index) : -1;
+    default: return -1;
+  }
+}
+
+// The application's pointer call. The client has made the right texture unit active
+// (glClientActiveTexture records) and GL_ARRAY_BUFFER what the application had.
+void set_pointer(GLenum array, GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride,
+                 const void* p) {
+  switch (array) {
+    case GL_VERTEX_ARRAY: return next->glVertexPointer(size, type, stride, p);
+    case GL_NORMAL_ARRAY: return next->glNormalPointer(type, stride, p);
+    case GL_COLOR_ARRAY: return next->glColorPointer(size, type, stride, p);
+    case GL_SECONDARY_COLOR_ARRAY: return next->glSecondaryColorPointer(size, type, stride, p);
+    case GL_FOG_COORD_ARRAY: return next->glFogCoordPointer(type, stride, p);
+    case GL_INDEX_ARRAY: return next->glIndexPointer(type, stride, p);
+    case GL_EDGE_FLAG_ARRAY: return next->glEdgeFlagPointer(stride, p);
+    case GL_TEXTURE_COORD_ARRAY: return next->glTexCoordPointer(size, type, stride, p);
+    case GLS_GENERIC_ARRAY: return next->glVertexAttribPointer(index, size, type, normalized, stride, p);
+    case GLS_GENERIC_INTEGER_ARRAY: return next->glVertexAttribIPointer(index, size, type, stride, p);
+    case GLS_GENERIC_LONG_ARRAY: return next->glVertexAttribLPointer(index, size, type, stride, p);
+    default: return;
+  }
+}
+
+void GLAPIENTRY ClientArrayData(GLenum array, GLuint index, GLint size, GLenum type, GLboolean normalized,
+                                GLsizei stride, GLuint64 first_byte, GLsizeiptr bytes, const void* data) {
+  int slot = slot_of(array, index);
+  if (slot < 0 || bytes <= 0 || !data || first_byte > (1ull << 62)) {
+    return refuse(fmt::format("glsClientArrayData: array {} index {} with {} bytes at {} is not a client array",
+                              enum_name(array, "GlsClientArray"), index, bytes, first_byte));
+  }
+  if (query(GL_ARRAY_BUFFER_BINDING, 0) != 0)
+    return refuse("glsClientArrayData: GL_ARRAY_BUFFER is bound (the pointer would be an offset)");
+  // A copy: the record's memory is gone when the message is; GL reads at the draw.
+  std::vector<uint8_t>& copy = array_copies[size_t(slot)];
+  copy.assign(static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + bytes);
+  // Rebased so that byte first_byte of the application's array is the copy's first:
+  // the draw's own first/indices then address it unchanged. The address is only
+  // formed, never dereferenced outside the copy by a draw of the sent range.
+  const void* base = reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(copy.data()) - first_byte);
+  const uint64_t element = array_element_bytes(size, type);
+  live_copies[size_t(slot)] = {true, array, index, base, first_byte, first_byte + uint64_t(bytes),
+                               stride > 0 ? uint64_t(stride) : element, element};
+  set_pointer(array, index, size, type, normalized, stride, base);
+}
+
+// Whether GL still reads the copy in `slot` at a draw: its pointer is still ours and the
+// array is enabled. A GL that does not answer leaves the pointer unknown: not ours.
+bool copy_in_use(LiveCopy& c, GLuint* divisor) {
+  void* p = nullptr;
+  GLint enabled = 0;
+  *divisor = 0;
+  if (c.array == GL_TEXTURE_COORD_ARRAY) {
+    GLint active = GL_TEXTURE0;
+    next->glGetIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &active);
+    next->glClientActiveTexture(GL_TEXTURE0 + c.index);
+    next->glGetPointerv(GL_TEXTURE_COORD_ARRAY_POINTER, &p);
+    enabled = next->glIsEnabled(GL_TEXTURE_COORD_ARRAY);
+    next->glClientActiveTexture(GLenum(active));
+  } else if (c.array == GLS_GENERIC_ARRAY || c.array == GLS_GENERIC_INTEGER_ARRAY || c.array == GLS_GENERIC_LONG_ARRAY) {
+    GLint d = 0;
+    next->glGetVertexAttribPointerv(c.index, GL_VERTEX_ATTRIB_ARRAY_POINTER, &p);
+    next->glGetVertexAttribiv(c.index, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &enabled);
+    next->glGetVertexAttribiv(c.index, GL_VERTEX_ATTRIB_ARRAY_DIVISOR, &d);
+    *divisor = GLuint(d);
+  } else {
+    GLenum pname = c.array == GL_VERTEX_ARRAY           ? GL_VERTEX_ARRAY_POINTER
+                   : c.array == GL_NORMAL_ARRAY          ? GL_NORMAL_ARRAY_POINTER
+                   : c.array == GL_COLOR_ARRAY           ? GL_COLOR_ARRAY_POINTER
+                   : c.array == GL_SECONDARY_COLOR_ARRAY ? GL_SECONDARY_COLOR_ARRAY_POINTER
+                   : c.array == GL_FOG_COORD_ARRAY       ? GL_FOG_COORD_ARRAY_POINTER
+                   : c.array == GL_INDEX_ARRAY           ? GL_INDEX_ARRAY_POINTER
+                                                         : GL_EDGE_FLAG_ARRAY_POINTER;
+    next->glGetPointerv(pname, &p);
+    enabled = next->glIsEnabled(c.array);
+  }
+  if (p != c.base) {
+    c.live = false;  // replaced (another record, an offset, the application): never again
+    return false;
+  }
+  return enabled != 0;
+}
+
+// Refuses a draw of elements [first, first + count) (instanced: `instances` from
+// `base_instance` for arrays with a divisor) that reads outside a copy GL would use.
+bool draw_inside_copies(const char* draw, uint64_t first, uint64_t count, uint64_t instances,
+                        uint64_t base_instance) {
+  for (LiveCopy& c : live_copies) {
+    GLuint divisor = 0;
+    if (!c.live || !copy_in_use(c, &divisor)) continue;
+    uint64_t lo_element = first, elements = count;
+    if (divisor != 0) lo_element = base_instance, elements = (instances + divisor - 1) / divisor;
+    if (elements == 0) continue;
+    uint64_t lo, span, hi;
+    bool overflow = __builtin_mul_overflow(lo_element, c.stride, &lo) ||
+                    __builtin_mul_overflow(elements - 1, c.stride, &span) ||
+                    __builtin_add_overflow(lo, span, &hi) || __builtin_add_overflow(hi, c.element, &hi);
+    if (overflow || lo < c.lo || hi > c.hi) {
+      refuse(fmt::format("{}: reads bytes [{}, {}) of {} {} but its glsClientArrayData sent [{}, {})", draw, lo, hi,
+                         enum_name(c.array, "GlsClientArray"), c.index, c.lo, c.hi));
+      return false;
+    }
+  }
+  return true;
+}
+
+bool any_copy_live() {
+  for (const LiveCopy& c : live_copies)
+    if (c.live) return true;
+  return false;
+}
+
+void GLAPIENTRY DrawArrays(GLenum mode, GLint first, GLsizei count) {
+  if (first < 0 || count <= 0 || draw_inside_copies("glDrawArrays", uint64_t(first), uint64_t(count), 1, 0))
+    next->glDrawArrays(mode, first, count);
+}
+void GLAPIENTRY DrawArraysEXT(GLenum mode, GLint first, GLsizei count) {
+  if (first < 0 || count <= 0 || draw_inside_copies("glDrawArraysEXT", uint64_t(first), uint64_t(count), 1, 0))
+    next->glDrawArraysEXT(mode, first, count);
+}
+bool instanced_inside(const char* draw, GLint first, GLsizei count, GLsizei n, GLuint base_instance) {
+  return first < 0 || count <= 0 || n <= 0 ||
+         draw_inside_copies(draw, uint64_t(first), uint64_t(count), uint64_t(n), base_instance);
+}
+void GLAPIENTRY DrawArraysInstanced(GLenum mode, GLint first, GLsizei count, GLsizei n) {
+  if (instanced_inside("glDrawArraysInstanced", first, count, n, 0)) next->glDrawArraysInstanced(mode, first, count, n);
+}
+void GLAPIENTRY DrawArraysInstancedARB(GLenum mode, GLint first, GLsizei count, GLsizei n) {
+  if (instanced_inside("glDrawArraysInstancedARB", first, count, n, 0))
+    next->glDrawArraysInstancedARB(mode, first, count, n);
+}
+void GLAPIENTRY DrawArraysInstancedEXT(GLenum mode, GLint first, GLsizei count, GLsizei n) {
+  if (instanced_inside("glDrawArraysInstancedEXT", first, count, n, 0))
+    next->glDrawArraysInstancedEXT(mode, first, count, n);
+}
+void GLAPIENTRY DrawArraysInstancedBaseInstance(GLenum mode, GLint first, GLsizei count, GLsizei n, GLuint bi) {
+  if (instanced_inside("glDrawArraysInstancedBaseInstance", first, count, n, bi))
+    next->glDrawArraysInstancedBaseInstance(mode, first, count, n, bi);
+}
+bool multi_inside(const char* draw, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+  for (GLsizei i = 0; first && count && i < drawcount; ++i)
+    if (first[i] >= 0 && count[i] > 0 && !draw_inside_copies(draw, uint64_t(first[i]), uint64_t(count[i]), 1, 0))
+      return false;
+  return true;
+}
+void GLAPIENTRY MultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+  if (multi_inside("glMultiDrawArrays", first, count, drawcount)) next->glMultiDrawArrays(mode, first, count, drawcount);
+}
+void GLAPIENTRY MultiDrawArraysEXT(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+  if (multi_inside("glMultiDrawArraysEXT", first, count, drawcount))
+    next->glMultiDrawArraysEXT(mode, first, count, drawcount);
+}
+// Between glBegin and glEnd the arrays cannot be queried; the client sends glArrayElement
+// as immediate-mode calls, so a glArrayElement record while copies exist is refused.
+void GLAPIENTRY ArrayElement(GLint i) {
+  if (!any_copy_live()) return next->glArrayElement(i);
+  refuse("glArrayElement: a record while client arrays are copies (the client sends immediate-mode calls)");
+}
+// Their vertex count is on the server: no copy may be in use.
+bool no_copy_in_use(const char* draw) {
+  for (LiveCopy& c : live_copies) {
+    GLuint divisor;
+    if (c.live && copy_in_use(c, &divisor)) {
+      refuse(fmt::format("{}: a transform-feedback draw with client array {} {}", draw,
+                         enum_name(c.array, "GlsClientArray"), c.index));
+      return false;
+    }
+  }
+  return true;
+}
+void GLAPIENTRY DrawTransformFeedback(GLenum mode, GLuint id) {
+  if (no_copy_in_use("glDrawTransformFeedback")) next->glDrawTransformFeedback(mode, id);
+}
+void GLAPIENTRY DrawTransformFeedbackInstanced(GLenum mode, GLuint id, GLsizei n) {
+  if (no_copy_in_use("glDrawTransformFeedbackInstanced")) next->glDrawTransformFeedbackInstanced(mode, id, n);
+}
+void GLAPIENTRY DrawTransformFeedbackStream(GLenum mode, GLuint id, GLuint stream) {
+  if (no_copy_in_use("glDrawTransformFeedbackStream")) next->glDrawTransformFeedbackStream(mode, id, stream);
+}
+void GLAPIENTRY DrawTransformFeedbackStreamInstanced(GLenum mode, GLuint id, GLuint stream, GLsizei n) {
+  if (no_copy_in_use("glDrawTransformFeedbackStreamInstanced"))
+    next->glDrawTransformFeedbackStreamInstanced(mode, id, stream, n);
+}
+
+void GLAPIENTRY ClientArrayOffset(GLenum array, GLuint index, GLint size, GLenum type, GLboolean normalized,
+                                  GLsizei stride, GLuint64 offset) {
+  if (slot_of(array, index) < 0)
+    return refuse(fmt::format("glsClientArrayOffset: unknown array {} index {}", enum_name(array, "GlsClientArray"),
+                              index));
+  if (!buffer_bound(GL_ARRAY_BUFFER_BINDING, "glsClientArrayOffset", "GL_ARRAY_BUFFER")) return;
+  set_pointer(array, index, size, type, normalized, stride, reinterpret_cast<const void*>(uintptr_t(offset)));
+}
+
+uint32_t index_size(GLenum type) {
+  return type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_INT ? 4 : 0;
+}
+
+// The index range of an element draw (restart indices excluded), checked against the
+// copies; indices in the element buffer are read back from it.
+bool elements_inside_copies(uint32_t opcode, GLsizei count, GLenum type, const void* indices, uint64_t offset,
+                            GLsizei instances, GLint base_vertex, GLuint base_instance) {
+  const uint32_t size = index_size(type);
+  const uint64_t bytes = uint64_t(count) * size;
+  std::vector<uint8_t> fetched;
+  const uint8_t* p = static_cast<const uint8_t*>(indices);
+  if (!p) {
+    fetched.assign(bytes, 0);
+    next->glGetBufferSubData(GL_ELEMENT_ARRAY_BUFFER, GLintptr(offset), GLsizeiptr(bytes), fetched.data());
+    p = fetched.data();
+  }
+  uint64_t restart = ~0ull;
+  if (next->glIsEnabled(GL_PRIMITIVE_RESTART_FIXED_INDEX)) restart = size == 1 ? 0xFFu : size == 2 ? 0xFFFFu : 0xFFFFFFFFu;
+  else if (next->glIsEnabled(GL_PRIMITIVE_RESTART)) restart = uint64_t(uint32_t(query(GL_PRIMITIVE_RESTART_INDEX, 0)));
+  uint64_t lo = ~0ull, hi = 0;
+  for (GLsizei i = 0; i < count; ++i) {
+    uint64_t v;
+    if (size == 1) v = p[i];
+    else if (size == 2) { uint16_t x; std::memcpy(&x, p + 2 * size_t(i), 2); v = x; }
+    else { uint32_t x; std::memcpy(&x, p + 4 * size_t(i), 4); v = x; }
+    if (v == restart) continue;
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  if (lo == ~0ull) return true;  // only restarts: nothing is read
+  int64_t first = int64_t(lo) + base_vertex, last = int64_t(hi) + base_vertex;
+  if (last < 0) return true;
+  first = std::max<int64_t>(first, 0);
+  const std::string draw = fmt::format("glsDrawElements({})", function_of(opcode));
+  return draw_inside_copies(draw.c_str(), uint64_t(first), uint64_t(last - first + 1), uint64_t(instances),
+                            base_instance);
+}
+
+void GLAPIENTRY DrawElements(GLuint opcode, GLenum mode, GLsizei count, GLenum type, GLuint start, GLuint end,
+                             GLsizei instances, GLint base_vertex, GLuint base_instance, GLuint64 offset,
+                             GLsizeiptr bytes, const void* indices) {
+  const void* p = indices;
+  if (indices) {
+    uint64_t want = count > 0 ? uint64_t(count) * index_size(type) : 0;
+    if (uint64_t(bytes) != want)
+      return refuse(fmt::format("glsDrawElements({}): carries {} bytes of indices but {} x {} needs {}",
+                                function_of(opcode), bytes, count, enum_name(type, "DrawElementsType"), want));
+  } else {
+    if (count > 0 && !buffer_bound(GL_ELEMENT_ARRAY_BUFFER_BINDING, "glsDrawElements", "GL_ELEMENT_ARRAY_BUFFER"))
+      return;
+    p = reinterpret_cast<const void*>(uintptr_t(offset));
+  }
+  if (count > 0 && instances > 0 && index_size(type) != 0 && any_copy_live() &&
+      !elements_inside_copies(opcode, count, type, indices, offset, instances, base_vertex, base_instance))
+    return;
+  switch (opcode) {
+    case OP_glDrawElements: return next->glDrawElements(mode, count, type, p);
+    case OP_glDrawRangeElements: return next->glDrawRangeElements(mode, start, end, count, type, p);
+    case OP_glDrawElementsInstanced: return next->glDrawElementsInstanced(mode, count, type, p, instances);
+    case OP_glDrawElementsBaseVertex: return next->glDrawElementsBaseVertex(mode, count, type, p, base_vertex);
+    case OP_glDrawRangeElementsBaseVertex:
+      return next->glDrawRangeElementsBaseVertex(mode, start, end, count, type, p, base_vertex);
+    case OP_glDrawElementsInstancedBaseVertex:
+      return next->glDrawElementsInstancedBaseVertex(mode, count, type, p, instances, base_vertex);
+    case OP_glDrawElementsInstancedBaseInstance:
+      return next->glDrawElementsInstancedBaseInstance(mode, count, type, p, instances, base_instance);
+    case OP_glDrawElementsInstancedBaseVertexBaseInstance:
+      return next->glDrawElementsInstancedBaseVertexBaseInstance(mode, count, type, p, instances, base_vertex,
+                                                                 base_instance);
+    default:
+      return refuse(fmt::format("glsDrawElements: opcode {} ({}) is not an element draw", opcode,
+                                function_of(opcode)));
+  }
+}
+
+// ---------------------------------------------------------------- pixels
+
+// Bytes the call reads from its data pointer when it is in the normal layout; -1 when
+// the arguments cannot be sized (GL will raise an error: nothing is read).
+int64_t upload_bytes(uint32_t opcode, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                     GLsizei image_size) {
+  switch (opcode) {
+    case OP_glTexImage1D: case OP_glTexSubImage1D: return normal_size(w, 1, 1, format, type);
+    case OP_glTexImage2D: case OP_glTexSubImage2D: case OP_glDrawPixels: return normal_size(w, h, 1, format, type);
+    case OP_glTexImage3D: case OP_glTexSubImage3D: return normal_size(w, h, d, format, type);
+    case OP_glBitmap: return normal_size(w, h, 1, GL_COLOR_INDEX, GL_BITMAP);
+    case OP_glPolygonStipple: return normal_size(32, 32, 1, GL_COLOR_INDEX, GL_BITMAP);
+    case OP_glCompressedTexImage1D: case OP_glCompressedTexImage2D: case OP_glCompressedTexImage3D:
+    case OP_glCompressedTexSubImage1D: case OP_glCompressedTexSubImage2D: case OP_glCompressedTexSubImage3D:
+      return image_size < 0 ? -1 : image_size;
+    case OP_glPixelMapfv: case OP_glPixelMapuiv: return w < 0 ? -1 : int64_t(w) * 4;
+    case OP_glPixelMapusv: return w < 0 ? -1 : int64_t(w) * 2;
+    default: return -1;
+  }
+}
+
+void GLAPIENTRY PixelUpload(GLuint opcode, GLenum target, GLint level, GLint ifmt, GLint x, GLint y, GLint z,
+                            GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format, GLenum type,
+                            GLsizei image_size, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
+                            GLuint64 offset, GLsizeiptr bytes, const void* pixels) {
+  const std::string record = fmt::format("glsPixelUpload({})", function_of(opcode));
+  const bool compressed = opcode == OP_glCompressedTexImage1D || opcode == OP_glCompressedTexImage2D ||
+                          opcode == OP_glCompressedTexImage3D || opcode == OP_glCompressedTexSubImage1D ||
+                          opcode == OP_glCompressedTexSubImage2D || opcode == OP_glCompressedTexSubImage3D;
+  const bool pixel_map = opcode == OP_glPixelMapfv || opcode == OP_glPixelMapuiv || opcode == OP_glPixelMapusv;
+  const void* p = pixels;
+  if (pixels) {
+    int64_t want = upload_bytes(opcode, w, h, d, format, type, image_size);
+    if (want < 0 || bytes != want)
+      return refuse(fmt::format("{}: carries {} bytes but {}x{}x{} {}/{} needs {}", record, bytes, w, h, d,
+                                enum_name(format, "PixelFormat"), enum_name(type, "PixelType"), want));
+    if (!compressed && !pixel_map && !default_store(false, record.c_str())) return;
+  } else if (offset != 0 || query(GL_PIXEL_UNPACK_BUFFER_BINDING, 0) != 0) {
+    if (!buffer_bound(GL_PIXEL_UNPACK_BUFFER_BINDING, record.c_str(), "GL_PIXEL_UNPACK_BUFFER")) return;
+    p = reinterpret_cast<const void*>(uintptr_t(offset));
+  } else if (opcode != OP_glTexImage1D && opcode != OP_glTexImage2D && opcode != OP_glTexImage3D &&
+             opcode != OP_glCompressedTexImage1D && opcode != OP_glCompressedTexImage2D &&
+             opcode != OP_glCompressedTexImage3D && opcode != OP_glBitmap) {
+    // Only image specification (allocation) and glBitmap (a raster move) take NULL;
+    // a sub-image or draw with no data and no buffer would make GL read address 0.
+    return refuse(fmt::format("{}: no data and no pixel unpack buffer", record));
+  }
+  switch (opcode) {
+    case OP_glTexImage1D: return next->glTexImage1D(target, level, ifmt, w, border, format, type, p);
+    case OP_glTexImage2D: return next->glTexImage2D(target, level, ifmt, w, h, border, format, type, p);
+    case OP_glTexImage3D: return next->glTexImage3D(target, level, ifmt, w, h, d, border, format, type, p);
+    case OP_glTexSubImage1D: return next->glTexSubImage1D(target, level, x, w, format, type, p);
+    case OP_glTexSubImage2D: return next->glTexSubImage2D(target, level, x, y, w, h, format, type, p);
+    case OP_glTexSubImage3D: return next->glTexSubImage3D(target, level, x, y, z, w, h, d, format, type, p);
+    case OP_glDrawPixels: return next->glDrawPixels(w, h, format, type, p);
+    case OP_glBitmap: return next->glBitmap(w, h, xorig, yorig, xmove, ymove, static_cast<const GLubyte*>(p));
+    case OP_glPolygonStipple: return next->glPolygonStipple(static_cast<const GLubyte*>(p));
+    case OP_glCompressedTexImage1D:
+      return next->glCompressedTexImage1D(target, level, GLenum(ifmt), w, border, image_size, p);
+    case OP_glCompressedTexImage2D:
+      return next->glCompressedTexImage2D(target, level, GLenum(ifmt), w, h, border, image_size, p);
+    case OP_glCompressedTexImage3D:
+      return next->glCompressedTexImage3D(target, level, GLenum(ifmt), w, h, d, border, image_size, p);
+    case OP_glCompressedTexSubImage1D: return next->glCompressedTexSubImage1D(target, level, x, w, format, image_size, p);
+    case OP_glCompressedTexSubImage2D:
+      return next->glCompressedTexSubImage2D(target, level, x, y, w, h, format, image_size, p);
+    case OP_glCompressedTexSubImage3D:
+      return next->glCompressedTexSubImage3D(target, level, x, y, z, w, h, d, format, image_size, p);
+    case OP_glPixelMapfv: return next->glPixelMapfv(target, w, static_cast<const GLfloat*>(p));
+    case OP_glPixelMapuiv: return next->glPixelMapuiv(target, w, static_cast<const GLuint*>(p));
+    case OP_glPixelMapusv: return next->glPixelMapusv(target, w, static_cast<const GLushort*>(p));
+    default: return refuse(fmt::format("glsPixelUpload: opcode {} ({}) is not a pixel upload", opcode, function_of(opcode)));
+  }
+}
+
+void GLAPIENTRY PixelPackOffset(GLuint opcode, GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
+                                GLenum format, GLenum type, GLuint64 offset) {
+  const std::string record = fmt::format("glsPixelPackOffset({})", function_of(opcode));
+  if (!buffer_bound(GL_PIXEL_PACK_BUFFER_BINDING, record.c_str(), "GL_PIXEL_PACK_BUFFER")) return;
+  void* p = reinterpret_cast<void*>(uintptr_t(offset));
+  if (opcode == OP_glReadPixels) return next->glReadPixels(x, y, w, h, format, type, p);
+  if (opcode == OP_glGetTexImage) return next->glGetTexImage(target, level, format, type, p);
+  refuse(fmt::format("glsPixelPackOffset: opcode {} ({}) is not a readback", opcode, function_of(opcode)));
+}
+
+// Replies: the output buffer is `bytes` long (the decoder allocated it); it must be
+// exactly what GL writes in the normal layout.
+void GLAPIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLsizeiptr bytes,
+                           void* pixels) {
+  int64_t want = normal_size(w, h, 1, format, type);
+  if (!pixels || want < 0 || bytes != want)
+    return refuse(fmt::format("glsReadPixels: a reply of {} bytes but {}x{} {}/{} needs {}", bytes, w, h,
+                              enum_name(format, "PixelFormat"), enum_name(type, "PixelType"), want));
+  if (query(GL_PIXEL_PACK_BUFFER_BINDING, 0) != 0)
+    return refuse("glsReadPixels: a pixel pack buffer is bound (use glsPixelPackOffset)");
+  if (!default_store(true, "glsReadPixels")) return;
+  next->glReadPixels(x, y, w, h, format, type, pixels);
+}
+
+void GLAPIENTRY GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLsizeiptr bytes, void* pixels) {
+  GLint w = 0, h = 0, d = 0;
+  next->glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &w);
+  next->glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT, &h);
+  next->glGetTexLevelParameteriv(target, level, GL_TEXTURE_DEPTH, &d);
+  int64_t want = normal_size(w, h, d, format, type);
+  if (!pixels || want < 0 || bytes != want)
+    return refuse(fmt::format("glsGetTexImage: a reply of {} bytes but the {}x{}x{} level as {}/{} needs {}", bytes, w,
+                              h, d, enum_name(format, "PixelFormat"), enum_name(type, "PixelType"), want));
+  if (query(GL_PIXEL_PACK_BUFFER_BINDING, 0) != 0)
+    return refuse("glsGetTexImage: a pixel pack buffer is bound (use glsPixelPackOffset)");
+  if (!default_store(true, "glsGetTexImage")) return;
+  next->glGetTexImage(target, level, format, type, pixels);
+}
+
+class Layer final : public ClientMemoryLayer {
+ public:
+  explicit Layer(const GlsDispatch& n) : table_(n) {
+    next = &n;
+    table_.glsClientArrayData = ClientArrayData;
+    table_.glsClientArrayOffset = ClientArrayOffset;
+    table_.glsDrawElements = DrawElements;
+    table_.glsPixelUpload = PixelUpload;
+    table_.glsPixelPackOffset = PixelPackOffset;
+    table_.glsReadPixels = ReadPixels;
+    table_.glsGetTexImage = GetTexImage;
+    // Array draws that reach the arrays as the application left them: checked against
+    // the copies before GL reads them.
+    table_.glDrawArrays = DrawArrays;
+    table_.glDrawArraysEXT = DrawArraysEXT;
+    table_.glDrawArraysInstanced = DrawArraysInstanced;
+    table_.glDrawArraysInstancedARB = DrawArraysInstancedARB;
+    table_.glDrawArraysInstancedEXT = DrawArraysInstancedEXT;
+    table_.glDrawArraysInstancedBaseInstance = DrawArraysInstancedBaseInstance;
+    table_.glMultiDrawArrays = MultiDrawArrays;
+    table_.glMultiDrawArraysEXT = MultiDrawArraysEXT;
+    table_.glArrayElement = ArrayElement;
+    table_.glDrawTransformFeedback = DrawTransformFeedback;
+    table_.glDrawTransformFeedbackInstanced = DrawTransformFeedbackInstanced;
+    table_.glDrawTransformFeedbackStream = DrawTransformFeedbackStream;
+    table_.glDrawTransformFeedbackStreamInstanced = DrawTransformFeedbackStreamInstanced;
+  }
+  ~Layer() override {
+    next = nullptr;
+    layer_exists = false;
+  }
+  const GlsDispatch& dispatch() const override { return table_; }
+  std::string take_error() override {
+    std::lock_guard lock(error_mutex);
+    return std::exchange(first_error, std::string());
+  }
+
+ private:
+  GlsDispatch table_;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<ClientMemoryLayer>> make_client_memory_layer(const GlsDispatch& next_table) {
+  if (layer_exists.exchange(true))
+    return Error{"client-memory layer: one exists in this process already (GL entry points carry no instance)"};
+  return std::unique_ptr<ClientMemoryLayer>(new Layer(next_table));
+}
+
+}  // namespace gls::client_memory

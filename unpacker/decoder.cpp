@@ -1,0 +1,110 @@
+// The record loop: header checks, wire.Blob references, then the generated per-opcode
+// decoder (wire_unpack.cpp); pause/resume between records.
+#include "glstream/wire_decoder.h"
+
+#include <fmt/format.h>
+
+#include <cstring>
+
+#include "glstream/wire_model.h"
+
+namespace gls::wire {
+
+namespace {
+// Slack after every reply buffer (see RecordContext::reply_space).
+constexpr uint64_t kReplySlackBytes = 4096;
+
+Error protocol_error(size_t at, const std::string& what) {
+  return Error{fmt::format("wire: protocol error at offset {}: {}", at, what)};
+}
+}  // namespace
+
+uint8_t* RecordContext::reply_space(uint64_t bytes) {
+  if (bytes > max_reply_bytes) return nullptr;
+  const size_t words = static_cast<size_t>((bytes + kReplySlackBytes + 7) / 8);
+  if (reply_.size() < words) reply_.resize(words);
+  std::memset(reply_.data(), 0, words * 8);
+  return reinterpret_cast<uint8_t*>(reply_.data());
+}
+
+void RecordContext::send_reply(uint64_t bytes) {
+  if (reply) reply(reply_user, {reinterpret_cast<const uint8_t*>(reply_.data()), static_cast<size_t>(bytes)});
+}
+
+Decoder::Decoder(const GlsDispatch& target, std::shared_ptr<NameSpaces> names, DecodeLimits limits)
+    : target_(&target), names_(std::move(names)), limits_(limits) {
+  record_.max_reply_bytes = limits_.max_reply_bytes;
+  record_.names = names_.get();
+}
+
+Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn reply, void* user) {
+  if (message.parts.empty()) return Error{"wire: a message needs at least its record buffer (part 0)"};
+  const uint8_t* data = message.parts[0].data();
+  const size_t size = message.parts[0].size();
+  if (size && reinterpret_cast<uintptr_t>(data) % 8 != 0) return Error{"wire: record buffer is not 8-byte aligned"};
+  if (offset > size || offset % 8 != 0)
+    return Error{fmt::format("wire: resume offset {} is not a record boundary of a {}-byte buffer", offset, size)};
+  record_.reply = reply;
+  record_.reply_user = user;
+  record_.blob_mask = 0;
+  pause_requested_ = false;
+  size_t at = offset;
+  size_t first_blob_at = 0;
+  while (at < size) {
+    const size_t left = size - at;
+    if (left < kHeaderBytes)
+      return protocol_error(at, fmt::format("{} trailing bytes, a record header needs 8", left));
+    const uint8_t* r = data + at;
+    const uint32_t opcode = get_u32(r);
+    const uint32_t len = get_u32(r + 4);
+    if (len < kHeaderBytes || len % 8 != 0)
+      return protocol_error(at, fmt::format("opcode {} has length {} (must be >= 8 and a multiple of 8)", opcode, len));
+    if (len > left)
+      return protocol_error(at, fmt::format("opcode {} has length {} but only {} bytes remain", opcode, len, left));
+    if (len > limits_.max_record_bytes)
+      return protocol_error(at, fmt::format("opcode {} has length {}, over the limit of {}", opcode, len,
+                                            limits_.max_record_bytes));
+    if (opcode == OP_wire_Blob) {
+      if (len != kBlobRecordBytes)
+        return protocol_error(at, fmt::format("wire.Blob has length {}, it must be {}", len, kBlobRecordBytes));
+      const uint32_t part = get_u32(r + 8);
+      const uint32_t param = get_u32(r + 12);
+      const uint64_t blob_offset = get_u64(r + 16);
+      const uint64_t blob_size = get_u64(r + 24);
+      if (part == 0 || part >= message.parts.size())
+        return protocol_error(at, fmt::format("wire.Blob names part {}, but the message's blobs are parts 1..{}", part,
+                                              message.parts.size() - 1));
+      if (param >= kMaxBlobParams)
+        return protocol_error(at, fmt::format("wire.Blob for parameter {} (at most {} parameters)", param,
+                                              kMaxBlobParams));
+      if (record_.blob_mask & (1u << param))
+        return protocol_error(at, fmt::format("a second wire.Blob for parameter {} of the same record", param));
+      const auto& blob = message.parts[part];
+      if (blob_offset > blob.size() || blob_size > blob.size() - blob_offset)
+        return protocol_error(at, fmt::format("wire.Blob bytes [{}, +{}) lie outside part {} of {} bytes", blob_offset,
+                                              blob_size, part, blob.size()));
+      if (!record_.blob_mask) first_blob_at = at;
+      record_.blobs[param] = blob.subspan(static_cast<size_t>(blob_offset), static_cast<size_t>(blob_size));
+      record_.blob_mask |= 1u << param;
+    } else if (opcode != OP_wire_Nop) {
+      DecodeStatus s = decode_record(opcode, r, len, *target_, record_);
+      if (!s.ok()) {
+        record_.blob_mask = 0;
+        return protocol_error(at, s.error);
+      }
+      ++records_;
+      if (pause_requested_) {
+        pause_requested_ = false;
+        return at + len;
+      }
+    }
+    at += len;
+  }
+  if (record_.blob_mask) {
+    record_.blob_mask = 0;
+    return protocol_error(first_blob_at, "wire.Blob is not followed by the record it belongs to");
+  }
+  return at;
+}
+
+}  // namespace gls::wire

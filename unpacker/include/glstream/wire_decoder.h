@@ -1,0 +1,83 @@
+// The server side of the wire (docs/wire-protocol.md §3, §6): decodes messages (part 0
+// = records, parts 1..n = blobs) into a dispatch table, answers queries through a reply
+// callback, and can stop after any record (pause) to resume later from the offset it
+// returned, e.g. when a barrier or semaphore blocks the stream.
+//
+//   gls::wire::Decoder decoder(next_spu_table, names);
+//   auto r = decoder.decode({parts}, 0, send_reply, connection);
+//   if (!r) drop the connection, logging r.error().message (protocol errors are sticky);
+//   else if (*r < parts[0].size()) the stream was paused: call decode(..., *r, ...) later.
+//
+// One Decoder per stream (connection); not thread-safe.
+#pragma once
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <unordered_map>
+
+#include "glstream/gl_api.h"
+#include "glstream/result.h"
+#include "glstream/wire_unpack.h"
+
+namespace gls::wire {
+
+struct InMessage {
+  // parts[0]: the record buffer, 8-aligned (a transport copies it if its buffer is not);
+  // parts[1..n]: blobs, any alignment.
+  std::span<const std::span<const uint8_t>> parts;
+};
+
+// Object names of one client process (all its connections): share groups and, per scope
+// and object type, client name -> server name where the server's GL chose another name
+// than the client (wire_names.h; docs/decisions.md "Object names"). Shared by the
+// process's Decoders; thread-safe.
+class NameSpaces {
+ public:
+  ContextGroups& groups() { return groups_; }
+  uint32_t to_server(uint32_t context, NameType type, uint32_t client) const;
+  void bind(uint32_t context, NameType type, uint32_t client, uint32_t server);
+  GLsync sync(uint64_t id) const;
+  void bind_sync(uint64_t id, GLsync server);
+
+ private:
+  ContextGroups groups_;
+  mutable std::mutex mutex_;
+  // Only names that differ are stored: the common case (a fresh server share group
+  // allocating like the client) costs one relaxed load per name.
+  std::atomic<bool> any_renamed_{false};
+  std::map<std::pair<uint64_t, NameType>, std::unordered_map<uint32_t, uint32_t>> renamed_;
+  std::unordered_map<uint64_t, GLsync> syncs_;
+};
+
+class Decoder {
+ public:
+  Decoder(const GlsDispatch& target, std::shared_ptr<NameSpaces> names = nullptr, DecodeLimits limits = {});
+
+  // Decodes part 0 from `offset` (a record boundary: 0 or a value decode returned). Each
+  // query record is executed and its reply passed to reply(user, payload). Returns the
+  // offset reached: the end of part 0, or less when pause() was called while the last
+  // record executed.
+  Result<size_t> decode(const InMessage& message, size_t offset, ReplyFn reply, void* user);
+
+  // Called (by a SPU of the target chain, during a record's execution) to stop decode()
+  // after the current record.
+  void pause() { pause_requested_ = true; }
+
+  // Records executed since construction (wire.Nop and wire.Blob records not counted).
+  uint64_t records_decoded() const { return records_; }
+  const std::shared_ptr<NameSpaces>& names() const { return names_; }
+
+ private:
+  const GlsDispatch* target_;
+  std::shared_ptr<NameSpaces> names_;
+  DecodeLimits limits_;
+  RecordContext record_;
+  bool pause_requested_ = false;
+  uint64_t records_ = 0;
+};
+
+}  // namespace gls::wire
