@@ -10,7 +10,7 @@ add_library(glstream_server STATIC
   record_decoder.cpp)
 # The unpacker may offer the Decoder (glstream/wire_decoder.h); record_decoder.cpp adapts.
 target_include_directories(glstream_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glstream_server PUBLIC glstream_net glstream_unpacker glstream_glapi PRIVATE fmt::fmt)
+target_link_libraries(glstream_server PUBLIC glstream_net glstream_unpacker glstream_client_memory_layer glstream_glapi PRIVATE fmt::fmt)
 
 add_library(glstream_server_command STATIC server_command.cpp)
 target_include_directories(glstream_server_command PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

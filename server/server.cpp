@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "client_ids.h"
+#include "glstream/client_memory_layer.h"
 #include "glstream/net/envelope.h"
 #include "record_decoder.h"
 #include "stream_layer.h"
@@ -51,10 +52,17 @@ uint64_t message_bytes(const net::ServerEvent& e) {
 struct Server::Impl final : StreamHandler {
   Impl(const ServerConfig& c, const GlsDispatch& ch) : config(c), chain(ch), ids(c.shared_window) {
     make_stream_layer(chain, &layer);
+    // Client arrays, pixel data and maps arrive as glstream records; the layer turns them
+    // back into the application's calls in front of the stream layer.
+    if (auto m = client_memory::make_client_memory_layer(layer)) memory = std::move(m.value());
+    else log(fmt::format("client-memory records cannot be executed: {}", m.error().message));
   }
+  // What the decoders feed: the client-memory layer over the stream layer.
+  const GlsDispatch& decoder_target() const { return memory ? memory->dispatch() : layer; }
   ServerConfig config;
   const GlsDispatch& chain;
   GlsDispatch layer{};
+  std::unique_ptr<client_memory::ClientMemoryLayer> memory;
   std::map<uint64_t, std::shared_ptr<ProcessNames>> names_per_process;
   std::unique_ptr<net::ServerSocket> socket;
   std::map<StreamId, Connection> connections;
@@ -92,7 +100,7 @@ struct Server::Impl final : StreamHandler {
       live_per_process[c.process]++;
       auto& names = names_per_process[c.process];
       if (!names) names = make_process_names();
-      c.decoder = std::make_unique<RecordDecoder>(layer, names);
+      c.decoder = std::make_unique<RecordDecoder>(decoder_target(), names);
       seen_client = true;
       stats.connections++;
       log(fmt::format("{} connected", c.name));
@@ -199,6 +207,9 @@ struct Server::Impl final : StreamHandler {
     ReplyTarget target{this, &c, m.sequence};
     auto reached = c.decoder->decode(parts, c.offset, send_reply, &target);
     running = nullptr;
+    if (reached && memory) {
+      if (std::string refused = memory->take_error(); !refused.empty()) reached = Error{refused};
+    }
     if (!reached) {
       std::string why = fmt::format("protocol error in message {}: {}", m.sequence, reached.error().message);
       socket->drop(c.peer, net::kProtocolError, why);

@@ -20,6 +20,7 @@
 
 #include <fmt/format.h>
 
+#include "glstream/client_memory.h"
 #include "glstream/gl_api_info.h"
 #include "glstream/spu.h"
 #include "glstream/wire_model.h"
@@ -75,19 +76,9 @@ Stream& thread_stream();
 
 void record_done(wire::PackContext& c) { static_cast<Stream*>(c.user)->record_packed(); }
 
-[[maybe_unused]] Result<std::span<const uint8_t>> round_trip(wire::PackContext& c) {
-  return static_cast<Stream*>(c.user)->round_trip();
-}
+Result<std::span<const uint8_t>> round_trip(wire::PackContext& c) { return static_cast<Stream*>(c.user)->round_trip(); }
 
-[[maybe_unused]] void transport_failed(wire::PackContext&, const Error& e) { transport_lost(e.message); }
-
-// Installs the contract's round-trip hooks where the packer has them.
-template <class C>
-void connect_round_trips(C& c) {
-  if constexpr (requires { c.round_trip; }) c.round_trip = round_trip;
-  if constexpr (requires { c.transport_failed; }) c.transport_failed = transport_failed;
-  if constexpr (requires { c.transport; }) c.transport = c.user;
-}
+void transport_failed(wire::PackContext&, const Error& e) { transport_lost(e.message); }
 
 Stream& thread_stream() {
   if (this_thread) return *this_thread;
@@ -97,7 +88,9 @@ Stream& thread_stream() {
   s->context.record_done = record_done;
   s->context.unpackable = cannot_pack;
   s->context.user = s.get();
-  connect_round_trips(s->context);
+  s->context.round_trip = round_trip;
+  s->context.transport_failed = transport_failed;
+  s->context.transport = s.get();
   this_thread = s.get();
   streams.push_back(std::move(s));
   return *this_thread;
@@ -124,15 +117,6 @@ void GLAPIENTRY send_SwapBuffers(GLuint window) {
 void GLAPIENTRY send_Flush() {
   packed.glFlush();
   thread_stream().flush();
-}
-
-void GLAPIENTRY send_Finish() {
-  if (gls_wire_function_info[GLS_FN_glFinish].packable) {
-    packed.glFinish();  // a sync record: the packer's round trip waits for the server
-    return;
-  }
-  report_once(GLS_FN_glFinish, "no reply records yet: the stream is flushed and executed, glFinish itself not sent");
-  thread_stream().finish();
 }
 
 // The parallel API orders streams on the server: what a stream packed before a barrier
@@ -177,9 +161,12 @@ int create(const GlsSpuCreateArgs* args, char* error, size_t error_size) {
   }
   wire::set_pack_context_provider(pack_context);
   wire::fill_pack_dispatch(args->self);
+  client_memory::fill_client_memory_dispatch(args->self);
   std::vector<const char*> unpacked;
   for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn)
-    if (!gls_wire_function_info[fn].packable && fn != GLS_FN_glFinish) unpacked.push_back(gls_function_table[fn].name);
+    if (!gls_wire_function_info[fn].packable &&
+        !client_memory::handles_function(GlsFunctionId(fn)))
+      unpacked.push_back(gls_function_table[fn].name);
   unpacked.push_back(nullptr);
   if (unpacked.size() > 1 && host->intercept(args->self, unpacked.data(), not_sent_handler, nullptr, &unused) < 0) {
     std::snprintf(error, error_size, "cannot intercept the commands the packer does not handle");
@@ -188,7 +175,6 @@ int create(const GlsSpuCreateArgs* args, char* error, size_t error_size) {
   packed = *args->self;
   args->self->glsSwapBuffers = send_SwapBuffers;
   args->self->glFlush = send_Flush;
-  args->self->glFinish = send_Finish;
   args->self->glBarrierExecCR = send_BarrierExecCR;
   args->self->glSemaphorePCR = send_SemaphorePCR;
   args->self->glSemaphoreVCR = send_SemaphoreVCR;

@@ -5,31 +5,20 @@
 namespace gls::send {
 namespace {
 
-// Moves the writer's pending records (and blobs) into a message for the transport. With
-// the packer's OutMessage (Writer::take_message) every part is handed over without a
-// copy; with a packer that only has data()/size()/clear(), part 0 is copied once.
-template <class W>
-net::OutgoingMessage take_pending(W& w) {
+// Moves the writer's pending records (and blobs) into a message for the transport:
+// every part is handed over without a copy; ZeroMQ frees it when sent.
+net::OutgoingMessage take_pending(wire::Writer& w) {
   net::OutgoingMessage out;
-  if constexpr (requires { w.take_message(); }) {
-    auto message = w.take_message();
-    using Message = std::remove_cvref_t<decltype(message)>;
-    for (size_t i = 0; i < message.part_count(); ++i) {
-      const auto& p = message.part(i);
-      out.parts.push_back({p.data, p.size, Message::free_part, message.release(i)});
-    }
-  } else {
-    out.add_copy(w.data(), w.size());
-    w.clear();
+  auto message = w.take_message();
+  using Message = decltype(message);
+  for (size_t i = 0; i < message.part_count(); ++i) {
+    const auto& p = message.part(i);
+    out.parts.push_back({p.data, p.size, Message::free_part, message.release(i)});
   }
   return out;
 }
 
-template <class W>
-size_t pending_bytes(const W& w) {
-  if constexpr (requires { w.pending_bytes(); }) return w.pending_bytes();
-  else return w.size();
-}
+size_t pending_bytes(const wire::Writer& w) { return w.pending_bytes(); }
 
 }  // namespace
 
@@ -75,13 +64,6 @@ void Stream::frame_end() {
     if (!ok) transport_lost(ok.error().message);
     frame_messages_.pop_front();
   }
-}
-
-void Stream::finish() {
-  flush();
-  if (!connection_ || connection_->last_sent() == 0) return;
-  auto ok = connection_->wait_executed(connection_->last_sent());
-  if (!ok) transport_lost(ok.error().message);
 }
 
 Result<std::span<const uint8_t>> Stream::round_trip() {

@@ -38,8 +38,6 @@ class Stream {
   // After a frame's last record (glsSwapBuffers): flush, then keep at most
   // max_frames_in_flight frames unexecuted on the server.
   void frame_end();
-  // glFinish semantics without a reply record: flush and wait until executed.
-  void finish();
   // The contract's round trip: send everything, wait for this request's reply.
   Result<std::span<const uint8_t>> round_trip();
   // Flushes and waits until the server has executed everything, then says goodbye.

@@ -45,10 +45,7 @@ gtest_discover_tests(glstream_net_tests TEST_PREFIX net.unit. PROPERTIES LABELS 
 
 # Every test app through configs/send.toml against native (compare-native: the app reads
 # its own picture back, a glReadPixels round trip), and glxgears/glmark2 through it.
-# They need the wire work's queries, names and client memory (issue 3): enable with
-# -DGLS_NET_APP_TESTS=ON once it has landed.
-option(GLS_NET_APP_TESTS "Run tests/apps, glxgears and glmark2 through configs/send.toml" OFF)
-if(GLS_NET_APP_TESTS AND TARGET glstream AND GLS_TEST_APPS)
+if(TARGET glstream AND GLS_TEST_APPS)
   foreach(app ${GLS_TEST_APPS})
     add_test(NAME net.send.${app}
       COMMAND ${harness}/with-xvfb ${harness}/compare-native
