@@ -12,6 +12,7 @@
 #include "glstream/client_memory.h"
 #include "glstream/gl_api_info.h"
 #include "glstream/wire_model.h"
+#include "glstream/wire_pack.h"
 
 namespace gls::launcher {
 
@@ -33,6 +34,11 @@ bool packed_at_all(int fn) {
 }
 
 int coverage(bool summary_only) {
+  // handles_function() knows the slots once the entries are installed: do it on a scratch
+  // table, as the send and loopback SPUs do on theirs.
+  static GlsDispatch scratch{};
+  wire::fill_pack_dispatch(&scratch);
+  client_memory::fill_client_memory_dispatch(&scratch);
   // [class][origin]: commands, packed
   int total[GLS_WIRE_CLASS_COUNT][3] = {};
   int packed[GLS_WIRE_CLASS_COUNT][3] = {};
