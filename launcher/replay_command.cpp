@@ -70,18 +70,13 @@ int replay(const ReplayArgs& args) {
     print_error(reader.error().message);
     return kExitFailure;
   }
-  std::unique_ptr<PrivateXServer> xserver;
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    auto started = PrivateXServer::start();
-    if (!started) {
-      print_error(started.error().message);
-      return kExitCannotRun;
-    }
-    xserver = std::move(started.value());
-    setenv("DISPLAY", xserver->display().c_str(), 1);
-    print_note(fmt::format("no $DISPLAY; started Xvfb on {}", xserver->display()));
+  auto started = start_unless_display_set();
+  if (!started) {
+    print_error(started.error().message);
+    return kExitCannotRun;
   }
+  std::unique_ptr<PrivateXServer> xserver = std::move(started.value());
+  if (xserver) setenv("DISPLAY", xserver->display().c_str(), 1);
   auto chain = Chain::build(*node, registry, ChainOptions{false});
   if (!chain) {
     print_error(chain.error().message);

@@ -101,18 +101,13 @@ int run(const RunArgs& args) {
   // Signals are blocked before the X server starts, so a Ctrl-C can never leave it behind;
   // the server is declared after them and so stops before they are unblocked.
   ForwardedSignals signals;
-  std::unique_ptr<PrivateXServer> xserver;
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    auto started = PrivateXServer::start();
-    if (!started) {
-      print_error(started.error().message);
-      return kExitCannotRun;
-    }
-    xserver = std::move(started.value());
-    print_note(fmt::format("no $DISPLAY; started Xvfb on {}", xserver->display()));
-    env["DISPLAY"] = xserver->display();
+  auto started = start_unless_display_set();
+  if (!started) {
+    print_error(started.error().message);
+    return kExitCannotRun;
   }
+  std::unique_ptr<PrivateXServer> xserver = std::move(started.value());
+  if (xserver) env["DISPLAY"] = xserver->display();
 
   // Servers first (with the display, so a server's render can open it); declared after
   // the X server, so they stop before it.

@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include "commands.h"
+
 namespace gls::launcher {
 
 namespace {
@@ -143,6 +145,14 @@ Result<std::unique_ptr<PrivateXServer>> PrivateXServer::start(std::chrono::milli
 PrivateXServer::~PrivateXServer() {
   stop(pid_);
   unlink(log_path_.c_str());
+}
+
+Result<std::unique_ptr<PrivateXServer>> start_unless_display_set() {
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display) return std::unique_ptr<PrivateXServer>();
+  auto started = PrivateXServer::start();
+  if (started) print_note(fmt::format("no $DISPLAY; started Xvfb on {}", started.value()->display()));
+  return started;
 }
 
 }  // namespace gls::launcher

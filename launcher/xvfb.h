@@ -31,6 +31,10 @@ class PrivateXServer {
   std::string log_path_;  // Xvfb's stderr, shown when it fails to start
 };
 
+// The launcher's rule for runs without a display: with $DISPLAY set, nullptr (use it);
+// without, a private X server, announced on stderr.
+Result<std::unique_ptr<PrivateXServer>> start_unless_display_set();
+
 // Waits up to `timeout` for `pid` to exit; returns true (and fills *status) if it did.
 bool wait_for_exit(pid_t pid, std::chrono::milliseconds timeout, int* status);
 
