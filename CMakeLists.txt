@@ -16,7 +16,9 @@ option(GLS_BUILD_BENCH "Build the benchmark programs" ON)
 
 set(GLS_SANITIZER_PRELOAD "")
 if(GLS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 -g1: what ASan recommends, and line tables are all its reports need; full debug
+  # info made the generated packer alone take 80 s to compile on CI's two cores.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
   # A preloaded, instrumented interposer needs ASan's runtime loaded first in programs
   # built without it (glxgears, sh): tests put this before it in LD_PRELOAD, and the

@@ -37,6 +37,9 @@ target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CU
 target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)
 
 add_library(glstream_packer STATIC writer.cpp ${wire_gen_dir}/wire_pack.cpp)
+# Generated code: line tables are enough to debug it, and full debug info of 60,000
+# generated lines costs a third of the build time of this file.
+set_source_files_properties(${wire_gen_dir}/wire_pack.cpp PROPERTIES COMPILE_OPTIONS "-g1")
 target_link_libraries(glstream_packer PUBLIC glstream_wire_model glstream_common)
 # Thousands of small generated functions: -O1 builds them in a fraction of -O2's time
 # and they are memcpy sequences either way.

@@ -5,7 +5,8 @@ add_dependencies(glstream_unpacker glstream_wire_generated)
 target_include_directories(glstream_unpacker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glstream_unpacker PUBLIC glstream_wire_model glstream_common PRIVATE fmt::fmt)
-set_source_files_properties(${wire_gen_dir}/wire_unpack.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+# -O1 -g1: one big switch of generated cases; -O2 and full debug info only add build time.
+set_source_files_properties(${wire_gen_dir}/wire_unpack.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g1")
 # The server side of client-side memory (unpacker/client_memory/CMakeLists.txt).
 add_subdirectory(client_memory)
 

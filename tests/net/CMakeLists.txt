@@ -41,6 +41,9 @@ endif()
 add_executable(glstream_net_tests net_unit_test.cpp remote_command_test.cpp ${PROJECT_SOURCE_DIR}/launcher/remote_command.cpp)
 target_include_directories(glstream_net_tests PRIVATE ${PROJECT_SOURCE_DIR}/launcher)
 target_link_libraries(glstream_net_tests PRIVATE glstream_server glstream_packer fmt::fmt GTest::gtest_main)
+if(GLS_SANITIZE)
+  target_sources(glstream_net_tests PRIVATE lsan_suppressions.cpp)
+endif()
 gtest_discover_tests(glstream_net_tests TEST_PREFIX net.unit. PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)
 
 # Every test app through configs/send.toml against native (compare-native: the app reads

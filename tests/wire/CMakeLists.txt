@@ -6,7 +6,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp)
 target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker GTest::gtest_main)
 # The generated recorder/random-call code for ~2000 commands: -O1 keeps its build short.
-target_compile_options(glstream_wire_tests PRIVATE -O1)
+target_compile_options(glstream_wire_tests PRIVATE -O1 -g1)
 gtest_discover_tests(glstream_wire_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)
 
 add_test(NAME wire.opcode_table_is_append_only
@@ -17,7 +17,7 @@ set_tests_properties(wire.opcode_table_is_append_only PROPERTIES LABELS quick TI
 
 add_executable(glstream_wire_make_seeds make_seeds.cpp)
 target_link_libraries(glstream_wire_make_seeds PRIVATE glstream_packer)
-target_compile_options(glstream_wire_make_seeds PRIVATE -O1)
+target_compile_options(glstream_wire_make_seeds PRIVATE -O1 -g1)
 
 if(GLS_BUILD_FUZZERS)
   add_executable(fuzz_unpacker fuzz_unpacker.cpp)
