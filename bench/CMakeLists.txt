@@ -25,3 +25,18 @@ if(TARGET glstream_net)
   add_executable(glstream_bench_net net_bench.cpp)
   target_link_libraries(glstream_bench_net PRIVATE glstream_net)
 endif()
+
+# Wire protocol: pack/unpack of a glVertex3f stream and of recordings vs memcpy
+# (bench/record-mix.sh records the glxgears/glmark2 files it takes; docs/performance.md).
+if(TARGET glstream_wire_file)
+  add_executable(glstream_bench_wire wire_bench.cpp)
+  target_link_libraries(glstream_bench_wire PRIVATE glstream_packer glstream_wire_file)
+endif()
+
+# Network end to end: an app's uploads and glFinish through send -> server
+# (bench/net_send_bench.sh runs it next to glstream_bench_net; docs/performance.md).
+if(TARGET gls_test_app_common)
+  add_executable(net_upload net_upload.cpp)
+  target_link_libraries(net_upload PRIVATE gls_test_app_common)
+  set_target_properties(net_upload PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endif()

@@ -35,7 +35,7 @@ import gen_glapi as model  # noqa: E402  (the one parser of gl.xml)
 CLASSES = ["sink", "get", "client", "create", "sync", "map", "unsupported"]
 # Opcodes 1..RESERVED are transport records (docs/wire-protocol.md §3); GL commands follow.
 TRANSPORT = ["wire.Nop", "wire.Blob", "wire.Chunk", "wire.Token", "wire.Hello", "wire.HelloReply",
-             "wire.Error", "wire.Reserved8", "wire.Reserved9", "wire.Reserved10", "wire.Reserved11",
+             "wire.Error", "wire.Reply", "wire.Run", "wire.Reserved10", "wire.Reserved11",
              "wire.Reserved12", "wire.Reserved13", "wire.Reserved14", "wire.Reserved15", "wire.Reserved16"]
 NULL_MARK = 0xFFFFFFFF
 
@@ -114,12 +114,22 @@ class Size:
     """How many elements a pointer parameter points at. kind: const, param, table, strlen,
     label, attribs; factor/param/table describe the expression."""
 
-    def __init__(self, kind, const=1, param=None, table=None, key=None, lengths=None):
+    def __init__(self, kind, const=1, param=None, table=None, key=None, lengths=None, key2=None, counts=()):
         self.kind, self.const, self.param, self.table, self.key = kind, const, param, table, key
         self.lengths = lengths  # strings(N, L): the const GLint* L of per-string lengths
+        self.key2 = key2        # pixel(F, T): key is the format, key2 the type
+        self.counts = list(counts)  # map(T, stride, order[, vstride, vorder]): strides and orders
 
     def params_used(self):
-        return [p for p in (self.param, self.key) if p]
+        return [p for p in (self.param, self.key, self.key2) if p] + self.counts
+
+
+# Sizes computed by a size function (an element count from the scalars), as opposed to
+# strings, labels and attribute lists, whose length the data itself says.
+COUNTED = ("const", "param", "table", "pixel", "map")
+# pixel(F, T): the bytes of ONE pixel of format F and type T (glClearBufferData,
+# glClearTexImage): components(F) x bytes(T), or the whole pixel for a packed type.
+PIXEL_TABLES = ("PixelFormatComponents", "PixelTypeBytes", "PixelTypePacked")
 
 
 def parse_size(expr, cmd, tables, where):
@@ -130,6 +140,17 @@ def parse_size(expr, cmd, tables, where):
     m = re.fullmatch(r"strings\((\w+)(?:,(\w+))?\)", e)
     if m and m.group(1) in names and (m.group(2) is None or m.group(2) in names):
         return Size("strings", param=m.group(1), lengths=m.group(2))
+    m = re.fullmatch(r"pixel\((\w+),(\w+)\)", e)
+    if m and m.group(1) in names and m.group(2) in names:
+        missing = [t for t in PIXEL_TABLES if t not in tables]
+        if missing:
+            fail(f"{where}: pixel() needs the tables {', '.join(missing)} in wire.toml")
+        return Size("pixel", key=m.group(1), key2=m.group(2))
+    m = re.fullmatch(r"map\((\w+),(\w+),(\w+)(?:,(\w+),(\w+))?\)", e)
+    if m and all(g in names for g in m.groups() if g):
+        if "MapComponents" not in tables:
+            fail(f"{where}: map() needs the table MapComponents in wire.toml")
+        return Size("map", key=m.group(1), counts=[g for g in m.groups()[1:] if g])
     m = re.fullmatch(r"label\((\w+)\)", e)
     if m and m.group(1) in names:
         return Size("label", param=m.group(1))
@@ -265,7 +286,7 @@ def classify(cmd, ann, tables, origin):
         if size is None:
             what = "output " if is_output(p) else ""
             return cannot(w, f"{what}{p.name}: len {p.length or '(none)'!r} not sized yet")
-        if is_output(p) and size.kind not in ("const", "param", "table"):
+        if is_output(p) and size.kind not in COUNTED:
             return cannot(w, f"output {p.name}: a {size.kind} size cannot bound what GL writes")
         if size.kind in ("strlen", "label") and p.base not in ("GLchar", "GLcharARB", "GLubyte", "void"):
             fail(f"{where}: {size.kind} size on a non-character pointer")
@@ -383,11 +404,27 @@ def emit_sizes(wires, tables, enum_values):
         for v, (ename, count) in sorted(by_value.items()):
             out.append(f"    case 0x{v:X}u: return {count}; /* {ename} */")
         out.append("    default: return -1;\n  }\n}")
+    if all(t in tables for t in PIXEL_TABLES):
+        out.append("/* Bytes of one pixel of (format, type): a packed type is the whole pixel. */")
+        out.append("static inline int64_t gls_wire_pixel_bytes(uint32_t format, uint32_t type) {")
+        out.append("  if (gls_wire_table_PixelTypePacked(type) > 0) return gls_wire_table_PixelTypeBytes(type);")
+        out.append("  int64_t gls_c = gls_wire_table_PixelFormatComponents(format), gls_b = gls_wire_table_PixelTypeBytes(type);")
+        out.append("  return gls_c < 0 || gls_b < 0 ? -1 : gls_c * gls_b;")
+        out.append("}")
+    if "MapComponents" in tables:
+        out.append("/* Elements an evaluator map reads: control point (i, j) at i*ustride + j*vstride, k")
+        out.append(" * components each. An order outside 1..64 or a stride below k is GL's INVALID_VALUE and")
+        out.append(" * reads nothing (64: above every GL_MAX_EVAL_ORDER we know; Mesa's is 30). */")
+        out.append("static inline int64_t gls_wire_map_points(int64_t k, int64_t us, int64_t uo, int64_t vs, int64_t vo) {")
+        out.append("  if (k < 0) return -1;")
+        out.append("  if (uo < 1 || vo < 1 || uo > 64 || vo > 64 || us < k || vs < k) return 0;")
+        out.append("  return (uo - 1) * us + (vo - 1) * vs + k;")
+        out.append("}")
     for w in wires:
         if not w.packable:
             continue
         for pname, s in w.sizes.items():
-            if s.kind not in ("const", "param", "table"):
+            if s.kind not in COUNTED:
                 continue
             args = ", ".join(f"{p.ctype} {p.name}" for p in w.cmd.params if not p.pointer) or "void"
             out.append(f"static inline int64_t gls_wire_count_{w.cmd.name}_{pname}({args}) {{")
@@ -396,6 +433,13 @@ def emit_sizes(wires, tables, enum_values):
                     out.append(f"  (void){p.name};")
             if s.kind == "const":
                 out.append(f"  return {s.const};")
+            elif s.kind == "pixel":
+                out.append(f"  return gls_wire_pixel_bytes((uint32_t){s.key}, (uint32_t){s.key2});")
+            elif s.kind == "map":
+                out.append(f"  const int64_t gls_k = gls_wire_table_MapComponents((uint32_t){s.key});")
+                us, uo = s.counts[0], s.counts[1]
+                vs, vo = (s.counts[2], s.counts[3]) if len(s.counts) == 4 else ("gls_k", "1")
+                out.append(f"  return gls_wire_map_points(gls_k, {us}, {uo}, {vs}, {vo});")
             else:
                 factor = "1"
                 if s.param:
@@ -450,7 +494,7 @@ def emit_pack_function(w, o):
         if blob_param(idx, p):
             o.append(f"  bool gls_blob_{p.name} = false;")
         o.append(f"  if ({p.name}) {{")
-        if s.kind in ("const", "param", "table"):
+        if s.kind in COUNTED:
             o += counted_bytes(w, p, f"gls_bytes_{p.name}", "return false;", "    ")
         elif s.kind == "strlen":
             o.append(f"    gls_bytes_{p.name} = std::strlen(reinterpret_cast<const char*>({p.name})) + 1;")
@@ -732,7 +776,7 @@ def emit_decode_case(w, o):
             o.append(f"{ind}gls_at += gls_bytes_{p.name};")
             if blob_param(idx, p):
                 o.append("        }")
-        if s.kind in ("const", "param", "table"):
+        if s.kind in COUNTED:
             o.append(f"        int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
             o.append(f"        if (gls_n < 0) return bad_size_enum(\"{c.name}\", \"{p.name}\", \"{s.key}\", (uint32_t){s.key or 0});")
             o.append(f"        uint64_t gls_want;")
@@ -941,7 +985,7 @@ def emit_tests(wires, tables, enum_values):
                 o.append(f"  gls_rec.scalar(static_cast<uint8_t>({p.name} != nullptr));")
                 continue
             s = w.sizes[p.name]
-            if s.kind in ("const", "param", "table"):
+            if s.kind in COUNTED:
                 o.append(f"  {{ int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)}); gls_rec.array({p.name}, gls_n < 0 ? -1 : gls_n * (int64_t){elem_size_expr(p)}); }}")
             elif s.kind == "strlen":
                 o.append(f"  gls_rec.array({p.name}, {p.name} ? (int64_t)std::strlen((const char*){p.name}) + 1 : 0);")
@@ -982,7 +1026,12 @@ def emit_tests(wires, tables, enum_values):
         for s in w.sizes.values():
             if s.param:
                 used_count.add(s.param)
-            if s.key:
+            if s.kind == "pixel":
+                keyed[s.key], keyed[s.key2] = "PixelFormatComponents", "PixelTypeBytes"
+            elif s.kind == "map":
+                keyed[s.key] = "MapComponents"
+                used_count.update(s.counts)
+            elif s.key:
                 keyed[s.key] = s.table
         o.append(f"    case GLS_FN_{c.name}: {{")
         for p in c.params:
@@ -1016,7 +1065,7 @@ def emit_tests(wires, tables, enum_values):
                 o.append(f"      const bool gls_null_{p.name} = gls_rng.chance(5);")
                 for side in "ab":
                     o.append(f"      {p.base}* gls_{side}_{p.name} = gls_null_{p.name} ? nullptr : reinterpret_cast<{p.base}*>(gls_{side}buf_{p.name}.data());")
-            elif s.kind in ("const", "param", "table"):
+            elif s.kind in COUNTED:
                 o.append(f"      int64_t gls_n_{p.name} = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
                 o.append(f"      auto gls_buf_{p.name} = gls_rng.bytes(gls_n_{p.name} < 0 ? 0 : gls_n_{p.name} * (int64_t){elem_size_expr(p)});")
                 o.append(f"      const {p.base}* {p.name} = gls_rng.chance(5) ? nullptr : reinterpret_cast<const {p.base}*>(gls_buf_{p.name}.data());")
@@ -1107,7 +1156,13 @@ def main():
         c.ret_class = elem.find("proto").get("class")
         by_name[c.name] = c
     names, core_count = model.gl_command_names(gl)
-    commands = [by_name[n] for n in names] + [model.Command(e) for e in own.find("commands").findall("command")]
+    own_commands = []
+    for elem in own.find("commands").findall("command"):
+        c = model.Command(elem)  # glstream.xml uses class= like gl.xml (names to translate)
+        c.param_classes = {p.name: e.get("class") for p, e in zip(c.params, elem.findall("param")) if e.get("class")}
+        c.ret_class = elem.find("proto").get("class")
+        own_commands.append(c)
+    commands = [by_name[n] for n in names] + own_commands
 
     opcode_of, opcode_names = check_and_update_opcodes(args.opcodes, commands, args.update)
     if args.update and not args.out_dir:

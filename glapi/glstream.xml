@@ -223,5 +223,92 @@
       <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
       <param len="bytes">void *<name>pixels</name></param>
     </command>
+    <!-- Queries and draws whose pointer argument is an offset into a bound buffer
+         (packer/client_memory sends these instead of the application's call while the
+         buffer is bound) or whose output size only the server knows. -->
+    <command>
+      <proto>void <name>glsGetQueryObjectOffset</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param class="query"><ptype>GLuint</ptype> <name>id</name></param>
+      <param group="QueryObjectParameterName"><ptype>GLenum</ptype> <name>pname</name></param>
+      <param><ptype>GLuint64</ptype> <name>offset</name></param>
+    </command>
+    <!-- glGetUniform*v / glGetnUniform*v: the server knows the uniform's type, so it
+         answers `written` (bytes of params it filled, at most 128: a dmat4) and params;
+         bufSize is the application's (-1: a call without one). -->
+    <command>
+      <proto>void <name>glsGetUniform</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param class="program"><ptype>GLuint</ptype> <name>program</name></param>
+      <param><ptype>GLint</ptype> <name>location</name></param>
+      <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
+      <param><ptype>GLsizei</ptype> *<name>written</name></param>
+      <param>void *<name>params</name></param>
+    </command>
+    <!-- gl(Multi)Draw*Indirect(Count) with the commands in the bound DRAW_INDIRECT_BUFFER:
+         `indirect` is that offset; `drawcount` a count, or for the *Count commands an
+         offset into the bound PARAMETER_BUFFER. -->
+    <command>
+      <proto>void <name>glsDrawIndirect</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param group="PrimitiveType"><ptype>GLenum</ptype> <name>mode</name></param>
+      <param group="DrawElementsType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLuint64</ptype> <name>indirect</name></param>
+      <param><ptype>GLint64</ptype> <name>drawcount</name></param>
+      <param><ptype>GLsizei</ptype> <name>maxdrawcount</name></param>
+      <param><ptype>GLsizei</ptype> <name>stride</name></param>
+    </command>
+    <!-- Readbacks whose size the server's state decides (glGetPolygonStipple,
+         glGetPixelMap*, glGetCompressedTexImage, glGetTextureImage and their robust
+         glGetn* forms): the client asks the size first and the record carries it; the
+         server checks it against its own state. `texture` names the texture of the DSA
+         commands (0 otherwise); bufSize is the robust commands' (-1 otherwise).
+         `written`: the bytes GL wrote, `bytes` or 0 (a robust call GL refused). -->
+    <command>
+      <proto>void <name>glsPixelReadback</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param class="texture"><ptype>GLuint</ptype> <name>texture</name></param>
+      <param><ptype>GLenum</ptype> <name>target</name></param>
+      <param><ptype>GLint</ptype> <name>level</name></param>
+      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
+      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="1"><ptype>GLsizeiptr</ptype> *<name>written</name></param>
+      <param len="bytes">void *<name>pixels</name></param>
+    </command>
+    <!-- Feedback and selection (glFeedbackBuffer, glSelectBuffer, glRenderMode): the
+         client keeps the application's buffer; the server's GL writes into a buffer of
+         the same size that the server's layer keeps (glsRenderBuffer sets it up), and
+         leaving GL_FEEDBACK/GL_SELECT returns its contents (glsRenderMode: GL's return
+         value, `written` values, in a reply of `bytes` = the buffer's bytes). -->
+    <command>
+      <proto>void <name>glsRenderBuffer</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param><ptype>GLsizei</ptype> <name>size</name></param>
+      <param group="FeedbackType"><ptype>GLenum</ptype> <name>type</name></param>
+    </command>
+    <command>
+      <proto><ptype>GLint</ptype> <name>glsRenderMode</name></proto>
+      <param group="RenderingMode"><ptype>GLenum</ptype> <name>mode</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
+      <param len="1"><ptype>GLint</ptype> *<name>written</name></param>
+      <param len="bytes">void *<name>values</name></param>
+    </command>
+    <!-- glObjectPtrLabel / glGetObjectPtrLabel: the only objects named by a pointer are
+         syncs, whose pointers are the client's sync ids (§5a): they travel as GLsync. -->
+    <command>
+      <proto>void <name>glsObjectPtrLabel</name></proto>
+      <param><ptype>GLsync</ptype> <name>sync</name></param>
+      <param><ptype>GLsizei</ptype> <name>length</name></param>
+      <param>const <ptype>GLchar</ptype> *<name>label</name></param>
+    </command>
+    <command>
+      <proto>void <name>glsGetObjectPtrLabel</name></proto>
+      <param><ptype>GLsync</ptype> <name>sync</name></param>
+      <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
+      <param len="1"><ptype>GLsizei</ptype> *<name>length</name></param>
+      <param len="bufSize"><ptype>GLchar</ptype> *<name>label</name></param>
+    </command>
   </commands>
 </registry>

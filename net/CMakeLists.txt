@@ -3,6 +3,7 @@
 pkg_check_modules(ZMQ REQUIRED IMPORTED_TARGET libzmq)
 add_library(glstream_net STATIC
   handshake.cpp
+  gl_constants.cpp
   envelope.cpp
   message.cpp
   socket_options.cpp

@@ -45,7 +45,9 @@ Hello local_hello(std::string peer_name, uint64_t process_token) {
 
 std::vector<uint8_t> encode_hello(const Hello& h, bool reply) {
   size_t name = std::min<size_t>(h.peer_name.size(), kMaxPeerNameBytes);
-  size_t length = wire::align8(kNameAt + name);
+  size_t constants_at = wire::align8(kNameAt + name);
+  std::vector<uint8_t> constants = reply ? encode_gl_constants(h.constants) : std::vector<uint8_t>{};
+  size_t length = constants_at + constants.size();
   std::vector<uint8_t> r(length, 0);
   put<uint32_t>(&r[0], reply ? kOpHelloReply : kOpHello);
   put<uint32_t>(&r[4], static_cast<uint32_t>(length));
@@ -61,6 +63,7 @@ std::vector<uint8_t> encode_hello(const Hello& h, bool reply) {
   put(&r[kTokenAt], h.process_token);
   put<uint32_t>(&r[kNameLengthAt], static_cast<uint32_t>(name));
   std::memcpy(&r[kNameAt], h.peer_name.data(), name);
+  if (!constants.empty()) std::memcpy(&r[constants_at], constants.data(), constants.size());
   return r;
 }
 
@@ -89,9 +92,16 @@ Result<Hello> decode_hello(std::span<const uint8_t> r, bool reply) {
   h.process_token = get<uint64_t>(&r[kTokenAt]);
   uint32_t name = get<uint32_t>(&r[kNameLengthAt]);
   if (name > kMaxPeerNameBytes) return Error{fmt::format("{}: peer name of {} bytes (at most {})", what, name, kMaxPeerNameBytes)};
-  if (wire::align8(kNameAt + name) != r.size())
-    return Error{fmt::format("{}: a {}-byte peer name needs a {}-byte record, not {}", what, name, wire::align8(kNameAt + name), r.size())};
+  size_t constants_at = wire::align8(kNameAt + name);
+  // A Hello ends with the name; a HelloReply may go on with the constant GL state.
+  if (reply ? constants_at > r.size() : constants_at != r.size())
+    return Error{fmt::format("{}: a {}-byte peer name needs a {}-byte record, not {}", what, name, constants_at, r.size())};
   h.peer_name.assign(reinterpret_cast<const char*>(&r[kNameAt]), name);
+  if (reply) {
+    auto constants = decode_gl_constants(r.subspan(constants_at));
+    if (!constants) return Error{fmt::format("{}: {}", what, constants.error().message)};
+    h.constants = std::move(*constants);
+  }
   for (char& c : h.peer_name)
     if (static_cast<unsigned char>(c) < 0x20) c = '?';  // names go into logs
   return h;

@@ -162,6 +162,7 @@ void ServerSocket::handle(std::vector<zmq::message_t>& parts, std::vector<Server
     peers_[peer] = p;
     if (!compatible) return drop(peer, kRefused, compatible.error().message);
     peers_[peer].connected = true;
+    self.constants = options_.constants;
     auto reply = encode_hello(self, true);
     send_parts(peer, {reply});
     ServerEvent e;
@@ -194,7 +195,7 @@ void ServerSocket::handle(std::vector<zmq::message_t>& parts, std::vector<Server
       std::string why = !error ? "a bad wire.Error: " + error.error().message
                         : error->code == kGoodbye ? "said goodbye"
                                                   : "gave up: " + error->reason;
-      out.push_back({ServerEvent::Kind::Closed, peer, {}, {}, 0, {}, why});
+      out.push_back({ServerEvent::Kind::Closed, peer, {}, {}, 0, {}, why, error && error->code == kGoodbye});
       forget(peer);
       dropped_.insert(peer);
       return;

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "glstream/wire_pack.h"
+#include "glstream/wire_run.h"
 
 namespace gls::wire {
 
@@ -27,10 +28,65 @@ Writer& Writer::operator=(Writer&& o) noexcept {
   blobs_ = std::move(o.blobs_);
   o.blobs_.clear();
   blob_bytes_ = std::exchange(o.blob_bytes_, 0);
+  last_at_ = std::exchange(o.last_at_, kNone);
+  run_at_ = std::exchange(o.run_at_, kNone);
+  run_opcode_ = o.run_opcode_;
+  run_count_ = o.run_count_;
   return *this;
 }
 
+void Writer::seal() const {
+  if (last_at_ == kNone) return;
+  const size_t at = std::exchange(last_at_, kNone);
+  uint8_t* base = reinterpret_cast<uint8_t*>(words_.get());
+  const uint32_t opcode = get_u32(base + at);
+  const uint32_t length = get_u32(base + at + 4);
+  const uint32_t block = run_block_bytes(opcode);
+  // Only a region holding exactly one plain record of a command that may form runs.
+  if (!block || length != size_ - at || length != align8(kHeaderBytes + block)) {
+    run_at_ = kNone;
+    return;
+  }
+  const uint64_t limit = std::min<uint64_t>(max_record_bytes, UINT32_MAX - 7);  // a length is a u32
+  const bool joins = run_at_ != kNone && run_opcode_ == opcode && run_count_ < UINT32_MAX &&
+                     kRunHeaderBytes + (uint64_t{run_count_} + 1) * block <= limit;
+  if (!joins) {  // it may start a run with the next record
+    run_at_ = at;
+    run_opcode_ = opcode;
+    run_count_ = 1;
+    return;
+  }
+  uint8_t* run = base + run_at_;
+  if (run_count_ == 1) {
+    // The plain record before becomes a run of one: its arguments move 8 bytes on. They
+    // end at most at `at + 8`, where this record's arguments start, so nothing is lost.
+    std::memmove(run + kRunHeaderBytes, run + kHeaderBytes, block);
+    put_u32(run + 8, opcode);
+  }
+  // This record's arguments follow the run's blocks. The copy runs forward, 4 bytes at a
+  // time (blocks are multiples of 4): the destination lies at least 8 bytes before the
+  // source (the run ends where this record starts), so overlapping is safe, and this
+  // per-call path needs no library call.
+  uint8_t* dst = run + kRunHeaderBytes + uint64_t{run_count_} * block;
+  const uint8_t* src = base + at + kHeaderBytes;
+  for (uint32_t i = 0; i < block; i += 4) {
+    uint32_t word;
+    std::memcpy(&word, src + i, 4);
+    std::memcpy(dst + i, &word, 4);
+  }
+  ++run_count_;
+  const uint64_t content = kRunHeaderBytes + uint64_t{run_count_} * block;
+  const uint64_t run_length = align8(content);
+  put_header(run, kOpRun, static_cast<uint32_t>(run_length));
+  put_u32(run + 12, run_count_);
+  // Padding after the last block (0 or 4 bytes: blocks are multiples of 4) is zero,
+  // never leftovers of the moved record.
+  if (run_length != content) put_u32(run + content, 0);
+  size_ = run_at_ + run_length;
+}
+
 uint8_t* Writer::reserve(uint64_t bytes) {
+  seal();
   if (size_ + bytes > capacity_) {
     size_t want = std::max<size_t>(size_ + bytes, capacity_ * 2 + 512);
     want = (want + 7) / 8 * 8;
@@ -41,6 +97,7 @@ uint8_t* Writer::reserve(uint64_t bytes) {
   }
   uint8_t* p = reinterpret_cast<uint8_t*>(words_.get()) + size_;
   std::memset(p, 0, bytes);
+  last_at_ = size_;
   size_ += bytes;
   return p;
 }
@@ -54,6 +111,7 @@ uint32_t Writer::add_blob(const void* data, uint64_t bytes) {
 }
 
 std::vector<std::span<const uint8_t>> Writer::pending_parts() const {
+  seal();
   std::vector<std::span<const uint8_t>> parts;
   parts.reserve(1 + blobs_.size());
   parts.emplace_back(data(), size_);
@@ -62,6 +120,8 @@ std::vector<std::span<const uint8_t>> Writer::pending_parts() const {
 }
 
 OutMessage Writer::take_message() {
+  seal();
+  reset_runs();
   OutMessage m;
   m.parts_.reserve(1 + blobs_.size());
   auto records = std::make_unique<PartBuffer>();
@@ -77,6 +137,7 @@ OutMessage Writer::take_message() {
 }
 
 void Writer::clear() {
+  reset_runs();
   size_ = 0;
   blobs_.clear();
   blob_bytes_ = 0;

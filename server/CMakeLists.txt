@@ -7,7 +7,8 @@ add_library(glstream_server STATIC
   client_ids.cpp
   sync_objects.cpp
   stream_layer.cpp
-  record_decoder.cpp)
+  record_decoder.cpp
+  gl_constants_probe.cpp)
 # The unpacker may offer the Decoder (glstream/wire_decoder.h); record_decoder.cpp adapts.
 target_include_directories(glstream_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glstream_server PUBLIC glstream_net glstream_unpacker glstream_client_memory_layer glstream_glapi PRIVATE fmt::fmt)

@@ -39,6 +39,7 @@ struct Connection {
   bool blocked = false;                // waiting on a barrier or semaphore
   Binding binding;                     // the stream's current drawables and context (server ids)
   int problems_reported = 0;
+  int deadlocks_reported = 0;  // releases by break_deadlock() logged
 };
 
 uint64_t message_bytes(const net::ServerEvent& e) {
@@ -111,7 +112,7 @@ struct Server::Impl final : StreamHandler {
     if (it == by_peer.end()) return;
     Connection& c = connections.at(it->second);
     if (e.kind == K::Closed) {
-      remove(c, e.reason);
+      remove(c, e.reason, !e.goodbye);
       return;
     }
     uint64_t bytes = message_bytes(e);
@@ -128,10 +129,11 @@ struct Server::Impl final : StreamHandler {
     c.queue.push_back(std::move(e));
   }
 
-  void remove(Connection& c, const std::string& reason) {
+  // `abnormal`: without a goodbye (killed, crashed, dropped); see sync_objects.h.
+  void remove(Connection& c, const std::string& reason, bool abnormal = true) {
     log(fmt::format("{} is gone: {}", c.name, reason));
     stats.dropped++;
-    for (StreamId r : sync_objects.remove_stream(c.id)) unblock(r);
+    for (StreamId r : sync_objects.remove_stream(c.id, abnormal)) unblock(r);
     uint64_t process = c.process;
     by_peer.erase(c.peer);
     if (current == c.id) current = 0;
@@ -178,14 +180,36 @@ struct Server::Impl final : StreamHandler {
   }
 
   void run_ready() {
-    while (Connection* c = pick()) {
-      if (c->id != current) {
-        if (current != 0) stats.switches++;
-        current = c->id;
+    for (;;) {
+      while (Connection* c = pick()) {
+        if (c->id != current) {
+          if (current != 0) stats.switches++;
+          current = c->id;
+        }
+        bind_chain(c->binding);
+        execute_front(*c);
       }
-      bind_chain(c->binding);
-      execute_front(*c);
+      if (!break_deadlock()) return;
     }
+  }
+
+  // Every live stream waits on a barrier or semaphore, after a client vanished: nothing
+  // could ever wake them (sync_objects.h), so they all continue, each with a log line.
+  bool break_deadlock() {
+    if (connections.empty()) return false;
+    for (const auto& [id, c] : connections)
+      if (!c.blocked) return false;
+    auto released = sync_objects.break_deadlock();
+    for (const auto& r : released) {
+      auto it = connections.find(r.stream);
+      if (it == connections.end()) continue;
+      if (it->second.deadlocks_reported++ < 3)
+        log(fmt::format("{}: released from {}: every remaining client waits, and a client that vanished would have "
+                        "been the one to continue them{}",
+                        it->second.name, r.waited_on, it->second.deadlocks_reported == 3 ? " (not logged again)" : ""));
+      it->second.blocked = false;
+    }
+    return !released.empty();
   }
 
   void execute_front(Connection& c) {

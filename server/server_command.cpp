@@ -24,6 +24,7 @@
 #include "glstream/config.h"
 #include "glstream/net/curve_keys.h"
 #include "glstream/server.h"
+#include "gl_constants_probe.h"
 
 namespace gls::server {
 namespace {
@@ -125,6 +126,12 @@ int serve(const ServerArgs& a) {
     error(fmt::format("node '{}': {}", node->name, chain.error().message));
     return 2;
   }
+  // Clients answer constant queries (strings, limits) from the handshake: ask our GL once.
+  std::string no_constants;
+  config.net.constants = probe_gl_constants(*chain.value()->head(), &no_constants);
+  if (!config.net.constants.present)
+    std::fprintf(stderr, "glstream server: node '%s': no constant GL state for clients (%s): their glGetString and limit queries round-trip\n",
+                 node->name.c_str(), no_constants.c_str());
   int status = 0;
   {
     auto server = Server::start(config, *chain.value()->head());

@@ -16,7 +16,8 @@ std::vector<StreamId> SyncObjects::release_if_complete(Barrier& b) {
 SyncObjects::Outcome SyncObjects::barrier_create(StreamId s, uint32_t name, uint32_t count, size_t streams_connected) {
   Outcome o;
   auto [it, created] = barriers_.try_emplace(name);
-  if (created) it->second.count = count ? count : static_cast<uint32_t>(streams_connected);
+  if (created)
+    it->second.count = count ? (count > vanished_ ? count - vanished_ : 1) : static_cast<uint32_t>(streams_connected);
   it->second.participants.insert(s);
   return o;
 }
@@ -65,6 +66,7 @@ SyncObjects::Outcome SyncObjects::semaphore_p(StreamId s, uint32_t name) {
   }
   if (it->second.value > 0) {
     it->second.value--;
+    it->second.held[s]++;
     return o;
   }
   it->second.waiting.push_back(s);
@@ -72,19 +74,26 @@ SyncObjects::Outcome SyncObjects::semaphore_p(StreamId s, uint32_t name) {
   return o;
 }
 
-SyncObjects::Outcome SyncObjects::semaphore_v(StreamId, uint32_t name) {
+void SyncObjects::post(Semaphore& sem, std::vector<StreamId>& released) {
+  if (!sem.waiting.empty()) {
+    StreamId r = sem.waiting.front();
+    sem.waiting.pop_front();
+    sem.held[r]++;
+    released.push_back(r);
+  } else {
+    sem.value++;
+  }
+}
+
+SyncObjects::Outcome SyncObjects::semaphore_v(StreamId s, uint32_t name) {
   Outcome o;
   auto it = semaphores_.find(name);
   if (it == semaphores_.end()) {
     o.problem = fmt::format("glSemaphoreVCR({}): no such semaphore (glSemaphoreCreateCR first)", name);
     return o;
   }
-  if (!it->second.waiting.empty()) {
-    o.released.push_back(it->second.waiting.front());
-    it->second.waiting.pop_front();
-  } else {
-    it->second.value++;
-  }
+  if (auto h = it->second.held.find(s); h != it->second.held.end() && --h->second == 0) it->second.held.erase(h);
+  post(it->second, o.released);
   return o;
 }
 
@@ -97,16 +106,39 @@ SyncObjects::Outcome SyncObjects::semaphore_destroy(StreamId, uint32_t name) {
   return o;
 }
 
-std::vector<StreamId> SyncObjects::remove_stream(StreamId s) {
+std::vector<StreamId> SyncObjects::remove_stream(StreamId s, bool abnormal) {
   std::vector<StreamId> released;
+  if (abnormal) vanished_++;
   for (auto& [name, b] : barriers_) {
-    if (!b.participants.erase(s)) continue;
+    bool took_part = b.participants.erase(s) > 0;
+    if (!took_part && !abnormal) continue;
     b.waiting.erase(std::remove(b.waiting.begin(), b.waiting.end(), s), b.waiting.end());
     if (b.count > 0) b.count--;
     for (StreamId r : release_if_complete(b)) released.push_back(r);
   }
-  for (auto& [name, sem] : semaphores_) sem.waiting.erase(std::remove(sem.waiting.begin(), sem.waiting.end(), s), sem.waiting.end());
+  for (auto& [name, sem] : semaphores_) {
+    sem.waiting.erase(std::remove(sem.waiting.begin(), sem.waiting.end(), s), sem.waiting.end());
+    auto h = sem.held.find(s);
+    if (h == sem.held.end()) continue;
+    uint64_t units = h->second;
+    sem.held.erase(h);
+    for (uint64_t k = 0; k < units; ++k) post(sem, released);
+  }
   return released;
+}
+
+std::vector<SyncObjects::Release> SyncObjects::break_deadlock() {
+  std::vector<Release> out;
+  if (vanished_ == 0) return out;
+  for (auto& [name, b] : barriers_) {
+    for (StreamId r : b.waiting) out.push_back({r, fmt::format("glBarrierExecCR({})", name)});
+    b.waiting.clear();
+  }
+  for (auto& [name, sem] : semaphores_) {
+    for (StreamId r : sem.waiting) out.push_back({r, fmt::format("glSemaphorePCR({})", name)});
+    sem.waiting.clear();
+  }
+  return out;
 }
 
 }  // namespace gls::server

@@ -10,9 +10,18 @@
 //   glSemaphoreVCR(name)            wake the first waiting stream, else increment
 //   gl*DestroyCR(name)              remove; streams still waiting on it continue
 //
-// A stream that goes away (client killed or dropped) leaves every barrier it took part
-// in, which then needs one stream fewer: the others are served to the end. One that never
-// reached a barrier cannot be told from a late one, so it is still waited for.
+// A stream that goes away (docs/network.md §7 "Clients that die"):
+// - leaves every barrier it took part in, which then needs one stream fewer;
+// - if it vanished without a goodbye (killed, crashed, dropped), it is deducted from the
+//   barriers it never reached too: existing ones need one stream fewer, and one created
+//   later with an explicit count starts one lower per such stream (its
+//   glBarrierCreateCR may never have reached the server: the send SPU flushes at
+//   glBarrierExecCR);
+// - gives back the semaphore units it holds (each P it did not balance with a V is
+//   posted for it).
+// And when every remaining stream is blocked after such a departure (a semaphore only the
+// dead stream would have posted), break_deadlock() lets them all continue: the picture
+// may then differ, but no client waits forever.
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -41,8 +50,15 @@ class SyncObjects {
   Outcome semaphore_p(StreamId s, uint32_t name);
   Outcome semaphore_v(StreamId s, uint32_t name);
   Outcome semaphore_destroy(StreamId s, uint32_t name);
-  // The stream is gone: released streams may continue.
-  std::vector<StreamId> remove_stream(StreamId s);
+  // The stream is gone (`abnormal`: without a goodbye): released streams may continue.
+  std::vector<StreamId> remove_stream(StreamId s, bool abnormal);
+  // Every live stream is blocked and one went away abnormally before: empties every
+  // barrier and semaphore queue; returns the streams released (with what they waited on).
+  struct Release {
+    StreamId stream;
+    std::string waited_on;
+  };
+  std::vector<Release> break_deadlock();
 
  private:
   struct Barrier {
@@ -53,10 +69,14 @@ class SyncObjects {
   struct Semaphore {
     uint64_t value = 0;
     std::deque<StreamId> waiting;
+    std::map<StreamId, uint64_t> held;  // P's not yet balanced by a V of the same stream
   };
+  // Posts one unit: wakes the first waiting stream (which then holds it), else increments.
+  static void post(Semaphore& sem, std::vector<StreamId>& released);
   static std::vector<StreamId> release_if_complete(Barrier& b);
   std::map<uint32_t, Barrier> barriers_;
   std::map<uint32_t, Semaphore> semaphores_;
+  uint32_t vanished_ = 0;  // streams gone without a goodbye (deducted from later barriers)
 };
 
 }  // namespace gls::server

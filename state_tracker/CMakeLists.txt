@@ -18,6 +18,10 @@ add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
 add_library(glstream_state STATIC
   bits.cpp
   context.cpp
+  materials.cpp
+  planes.cpp
+  texture_env.cpp
+  vertex_attribs.cpp
   matrix_stacks.cpp
   server_strings.cpp
   tracking_queries.cpp

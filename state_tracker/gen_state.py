@@ -182,6 +182,14 @@ int field_for_pname(GLenum pname);
 int field_for_indexed_pname(GLenum pname);
 // The field answering glGetLight{f,i}v's pname, or -1.
 int field_for_light_pname(GLenum pname);
+// The field answering glGetMaterial{f,i}v's pname, or -1.
+int field_for_material_pname(GLenum pname);
+// The field holding glGetClipPlane's planes (keyed by GL_CLIP_PLANE0), or -1.
+int field_for_clip_plane_pname(GLenum pname);
+// The field answering glGetTexEnv{f,i}v's pname (any of its targets), or -1.
+int field_for_tex_env_pname(GLenum pname);
+// The field answering glGetVertexAttrib{f,i,d}v's pname, or -1.
+int field_for_vertex_attrib_pname(GLenum pname);
 // The names of the GL commands the tracker implements as setters (nullptr-terminated).
 extern const char* const kSetterCommands[];
 void init_defaults(Values& v);
@@ -263,10 +271,12 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
     g.append('};')
     g.append('const uint32_t kGroupInstanceCount = %s;\n' % ginst)
     for fn, form in (('field_for_pname', 'plain'), ('field_for_indexed_pname', 'indexed'),
-                     ('field_for_light_pname', 'light')):
+                     ('field_for_light_pname', 'light'), ('field_for_material_pname', 'material'),
+                     ('field_for_clip_plane_pname', 'clip_plane'), ('field_for_tex_env_pname', 'tex_env'),
+                     ('field_for_vertex_attrib_pname', 'vertex_attrib')):
         g.append('int %s(GLenum pname) {\n  switch (pname) {' % fn)
         for it, f in fields:
-            if (f.query == form if form == 'light' else getattr(f, form)) and f.pname:
+            if (f.query == form if form in ('light', 'material', 'clip_plane', 'tex_env', 'vertex_attrib') else getattr(f, form)) and f.pname:
                 for p in [f.pname] + f.aliases:
                     g.append('    case %s: return kField_%s;' % (p, f.id))
         g.append('    default: return -1;\n  }\n}\n')
@@ -357,17 +367,27 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
         gens = cmd.gen.split()
         guard = gens[:1] == ['matrix_guard']  # RandomArgs keeps matrix operations on stacks Mesa has
         gens = gens[1:] if guard else gens
+        inverse_guard = gens[:1] == ['inverse_guard']  # RandomArgs keeps the modelview well conditioned
+        gens = gens[1:] if inverse_guard else gens
+        # A query into the real GL after the call (see glMaterialfv's comment).
+        flush_after = gens[:1] == ['flush_after']
+        gens = gens[1:] if flush_after else gens
         assert len(gens) == len(ps), '%s: %d params, %d gen specs' % (cmd.name, len(ps), len(gens))
         r.append('static void random_%s(RandomArgs& rnd_, const GlsDispatch* out_) {' % cmd.name)
         if guard:
             r.append('  rnd_.before_matrix_operation(out_);')
+        if inverse_guard:
+            r.append('  rnd_.before_inverse_use(out_);')
         prev = '0'
         for (ctype, name), spec in zip(ps, gens):
             r.append('  %s' % gen_arg(ctype, name, spec, m.ENUM_LISTS, prev))
             prev = name
         r.append('  rnd_.log("%s", {%s});' % (cmd.name, ', '.join('rnd_.show(%s)' % n for _, n in ps)) if ps else
                  '  rnd_.log("%s", {});' % cmd.name)
-        r.append('  out_->%s(%s);\n}' % (cmd.name, ', '.join(n for _, n in ps)))
+        r.append('  out_->%s(%s);' % (cmd.name, ', '.join(n for _, n in ps)))
+        if flush_after:
+            r.append('  rnd_.flush_material();')
+        r.append('}')
     r.append('static void (*const kRandomCalls[])(RandomArgs&, const GlsDispatch*) = {')
     for cmd in randomized:
         r.append('  random_%s,' % cmd.name)
@@ -453,6 +473,10 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
     kind, *rest = spec.split(':')
     if kind == 'enum':
         return '%s %s = rnd_.enum_of({%s});' % (base, name, ', '.join(lists[rest[0]]))
+    if kind == 'only':  # a member of the list, never another enum (see its command's comment)
+        values = lists[rest[0]]
+        return '%s %s = std::initializer_list<%s>{%s}.begin()[rnd_.below(%d)];' % (
+            base, name, base, ', '.join(values), len(values))
     if kind in ('int', 'uint'):
         return '%s %s = %s(rnd_.integer(%sLL, %sLL));' % (base, name, base, rest[0], rest[1])
     if kind == 'aligned':  # aligned:A:lo:hi  A times an integer in [lo, hi]

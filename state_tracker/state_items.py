@@ -19,6 +19,10 @@
 # generated set_<field>(...) helpers (which compare, store and mark dirty), is_<list>()
 # enum checks and error(GL_...). `gen` describes each parameter for the random tests:
 #   enum:LIST  mostly a member of LIST, sometimes any GL enum (to test errors)
+#   only:LIST  always a member of LIST (where Mesa's answer to other enums is undefined)
+#   Prefixes before the specs: matrix_guard (matrix operations, see glLoadIdentity),
+#   inverse_guard (a well-conditioned modelview, see glClipPlane), flush_after (a query into
+#   Mesa after the call, see glMaterialfv).
 #   int:lo:hi  uint:lo:hi  float:lo:hi  double:lo:hi  bool   name:POOL (objects the test made)
 #   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi  a pointer to N values.
 
@@ -86,6 +90,10 @@ UNIT_KINDS = [
     UnitKind('transform_feedback_buffer', 'kMaxTransformFeedbackBuffers', 4, 'max_transform_feedback_buffers',
              'GL_MAX_TRANSFORM_FEEDBACK_BUFFERS, llvmpipe: 4'),
     UnitKind('sample_mask', 'kMaxSampleMaskWords', 4, 'max_sample_mask_words', 'GL_MAX_SAMPLE_MASK_WORDS, llvmpipe: 1'),
+    # Materials: unit 0 is GL_FRONT, 1 GL_BACK (answered by glGetMaterial{f,i}v).
+    UnitKind('material_face', 'kMaterialFaces', 2, 'material_faces', 'front and back'),
+    UnitKind('clip_plane', 'kMaxClipPlanes', 8, 'max_clip_planes', 'GL_MAX_CLIP_PLANES, llvmpipe: 8'),
+    UnitKind('vertex_attrib', 'kMaxVertexAttribs', 16, 'max_vertex_attribs', 'GL_MAX_VERTEX_ATTRIBS, llvmpipe: 16'),
 ]
 
 
@@ -169,6 +177,8 @@ for cap, on in [(c, False) for c in ENABLES_OFF] + [(c, True) for c in ENABLES_O
     ENABLE_CAPS.append(pname)
     aliases = ENABLE_ALIASES.get(cap, [])
     ENABLE_ALIAS_CASES += [(a, cap.lower()) for a in aliases]
+    if cap == 'COLOR_MATERIAL':  # its item comes after the materials (see "Materials" below)
+        continue
     item('enable_' + cap.lower(), 'enable', [F(pname, 'bool', default=int(on), aliases=aliases)], 'enable:' + pname)
 # Fixed-function texture enables: per texture unit, only for the first
 # GL_MAX_TEXTURE_UNITS units (on other units Mesa ignores glEnable/glDisable of
@@ -689,13 +699,17 @@ cmd('glLightModelfv', 'GLenum pname, const GLfloat * params', 'enum:light_model_
   if (pname == GL_LIGHT_MODEL_AMBIENT) for (int i = 1; i < 4; ++i) p[i] = params[i];''' + LIGHT_MODEL_BODY)
 
 # --- Color material ---------------------------------------------------------------------
+# glColorMaterial while GL_COLOR_MATERIAL is on copies the current color into the
+# material: emitted with it off in the destination (see "Materials" below).
 item('color_material', 'lighting', [F('GL_COLOR_MATERIAL_FACE', 'enum', 1, 'GL_FRONT_AND_BACK'),
                                     F('GL_COLOR_MATERIAL_PARAMETER', 'enum', 1, 'GL_AMBIENT_AND_DIFFUSE')],
-     'glColorMaterial(*)')
+     'code:d->glDisable(GL_COLOR_MATERIAL); d->glColorMaterial(v.color_material_face[0], '
+     'v.color_material_parameter[0]);', invalidates='enable_color_material')
 ENUM_LISTS['color_material_mode'] = ['GL_EMISSION', 'GL_AMBIENT', 'GL_DIFFUSE', 'GL_SPECULAR', 'GL_AMBIENT_AND_DIFFUSE']
 cmd('glColorMaterial', 'GLenum face, GLenum mode', 'enum:face enum:color_material_mode', '''
   if (!is_face(face) || !is_color_material_mode(mode)) return error(GL_INVALID_ENUM);
-  set_color_material(face, mode);''')
+  set_color_material(face, mode);
+  color_material_follow();''')
 
 # --- Lights (GL_LIGHT0..7): answered by glGetLightfv/glGetLightiv ---------------------
 # Positions and spot directions are stored in eye coordinates: transformed by the
@@ -778,6 +792,70 @@ cmd('glLightiv', 'GLenum light, GLenum pname, const GLint * params', 'enum:light
   GLfloat p[4];
   const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
   for (int i = 0; i < 4; ++i) p[i] = color ? int_to_float_norm(params[i]) : GLfloat(params[i]);''' + LIGHT_BODY)
+
+# --- User clip planes (glClipPlane, answered by glGetClipPlane) --------------------------
+# Stored in eye coordinates: transformed by the inverse of the modelview when set
+# (Context::clip_plane, planes.cpp; Mesa takes the identity for a singular modelview).
+# The emitter sets them under an identity modelview (whose inverse is exact), then puts
+# back the destination's top, as the lights do. Their enables are GL_CLIP_DISTANCEi
+# (the same enums as GL_CLIP_PLANEi).
+item('clip_plane', 'clip_plane', [F('GL_CLIP_PLANE0', 'float', 4, id='clip_plane', plain=False, query='clip_plane',
+                                    approx=True)],
+     'code:(void)cursor; d->glMatrixMode(GL_MODELVIEW); d->glLoadIdentity(); '
+     'const GLdouble eq[4] = {v.clip_plane[unit][0], v.clip_plane[unit][1], v.clip_plane[unit][2], '
+     'v.clip_plane[unit][3]}; d->glClipPlane(GL_CLIP_PLANE0 + unit, eq); '
+     'd->glLoadMatrixf(from ? from->modelview_top : Context::kIdentityMatrix);',
+     units='clip_plane', invalidates='matrix_mode')
+ENUM_LISTS['clip_plane'] = ['GL_CLIP_PLANE%d' % i for i in range(6)] + ['(GL_CLIP_PLANE0 + 6)', '(GL_CLIP_PLANE0 + 7)']  # gl.xml stops at 5
+# inverse_guard: the random tests keep the modelview well conditioned for this call (two
+# correct float inverses of an ill-conditioned matrix differ beyond any tolerance).
+cmd('glClipPlane', 'GLenum plane, const GLdouble * equation', 'inverse_guard enum:clip_plane dv:4:-2:2',
+    'clip_plane(plane, equation);')
+
+# --- Texture coordinate generation (glTexGen*, answered by glGetTexGen{f,i,d}v) ----------
+# Per coordinate unit and coordinate: the mode, the object plane as given, the eye plane
+# transformed by the inverse of the modelview when set (Context::tex_gen, planes.cpp;
+# emitted under an identity modelview, as the clip planes). Past the coordinate units
+# Mesa refuses glTexGen and glGetTexGen (GL_INVALID_OPERATION). The fields answer
+# glGetTexGen by coordinate and pname (Context::tex_gen_field), not by pname alone.
+TEX_GEN_COORDS = ['S', 'T', 'R', 'Q']
+for k, c in enumerate(TEX_GEN_COORDS):
+    low = c.lower()
+    plane = [1 if i == k else 0 for i in range(4)] if k < 2 else [0, 0, 0, 0]
+    item('tex_gen_mode_' + low, 'tex_gen', [F('GL_TEXTURE_GEN_MODE', 'enum', 1, 'GL_EYE_LINEAR', id='tex_gen_mode_' + low,
+                                               plain=False, query='tex_gen')],
+         'glTexGeni(GL_%s, GL_TEXTURE_GEN_MODE, GLint(*))' % c, units='texture_coord')
+    item('object_plane_' + low, 'tex_gen', [F('GL_OBJECT_PLANE', 'float', 4, plane, id='object_plane_' + low,
+                                              plain=False, query='tex_gen')],
+         'glTexGenfv(GL_%s, GL_OBJECT_PLANE, &object_plane_%s)' % (c, low), units='texture_coord')
+    item('eye_plane_' + low, 'tex_gen', [F('GL_EYE_PLANE', 'float', 4, plane, id='eye_plane_' + low, plain=False,
+                                           query='tex_gen', approx=True)],
+         'code:cursor.select(d, unit); d->glMatrixMode(GL_MODELVIEW); d->glLoadIdentity(); '
+         'd->glTexGenfv(GL_%s, GL_EYE_PLANE, v.eye_plane_%s[unit]); '
+         'd->glLoadMatrixf(from ? from->modelview_top : Context::kIdentityMatrix);' % (c, low),
+         units='texture_coord', invalidates='matrix_mode')
+ENUM_LISTS['tex_gen_coord'] = ['GL_' + c for c in TEX_GEN_COORDS]
+ENUM_LISTS['tex_gen_pname'] = ['GL_TEXTURE_GEN_MODE', 'GL_OBJECT_PLANE', 'GL_EYE_PLANE']
+ENUM_LISTS['tex_gen_mode'] = ['GL_OBJECT_LINEAR', 'GL_EYE_LINEAR', 'GL_SPHERE_MAP', 'GL_NORMAL_MAP', 'GL_REFLECTION_MAP']
+# Mesa's scalar forms pass {param, 0, 0, 0} on, for the plane pnames too.
+cmd('glTexGeni', 'GLenum coord, GLenum pname, GLint param', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname enum:tex_gen_mode|int:-1:2', '''
+  const GLfloat p[4] = {GLfloat(param), 0, 0, 0};
+  tex_gen(coord, pname, p);''')
+cmd('glTexGenf', 'GLenum coord, GLenum pname, GLfloat param', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname enum:tex_gen_mode|float:-2:2', '''
+  const GLfloat p[4] = {param, 0, 0, 0};
+  tex_gen(coord, pname, p);''')
+cmd('glTexGenfv', 'GLenum coord, GLenum pname, const GLfloat * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname fv:4:-2:2', '''
+  GLfloat p[4] = {params[0], 0, 0, 0};
+  if (pname != GL_TEXTURE_GEN_MODE) for (int i = 1; i < 4; ++i) p[i] = params[i];
+  tex_gen(coord, pname, p);''')
+cmd('glTexGeniv', 'GLenum coord, GLenum pname, const GLint * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname iv:4:-3:3', '''
+  GLfloat p[4] = {GLfloat(params[0]), 0, 0, 0};
+  if (pname != GL_TEXTURE_GEN_MODE) for (int i = 1; i < 4; ++i) p[i] = GLfloat(params[i]);
+  tex_gen(coord, pname, p);''')
+cmd('glTexGendv', 'GLenum coord, GLenum pname, const GLdouble * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname dv:4:-2:2', '''
+  GLfloat p[4] = {GLfloat(params[0]), 0, 0, 0};
+  if (pname != GL_TEXTURE_GEN_MODE) for (int i = 1; i < 4; ++i) p[i] = GLfloat(params[i]);
+  tex_gen(coord, pname, p);''')
 
 # --- Matrix stacks: modelview, projection, texture (per coordinate set), program -------
 # Each stack is one item: the top (what glGet answers), the depth, and the levels below
@@ -884,21 +962,25 @@ cmd('glPatchParameterfv', 'GLenum pname, const GLfloat * values', 'enum:patch_fl
   else error(GL_INVALID_ENUM);''')
 
 # --- Current vertex attributes --------------------------------------------------------
-item('current_color', 'current', [F('GL_CURRENT_COLOR', 'float', 4, 1, norm=True)], 'glColor4f(*)')
+# A color set while GL_COLOR_MATERIAL is on goes into the material too: emitted with it
+# off in the destination (see "Materials" below); the setters call color_material_follow().
+item('current_color', 'current', [F('GL_CURRENT_COLOR', 'float', 4, 1, norm=True)],
+     'code:d->glDisable(GL_COLOR_MATERIAL); d->glColor4f(v.current_color[0], v.current_color[1], '
+     'v.current_color[2], v.current_color[3]);', invalidates='enable_color_material')
 item('current_secondary_color', 'current', [F('GL_CURRENT_SECONDARY_COLOR', 'float', 4, [0, 0, 0, 1], norm=True)],
      'glSecondaryColor3f(v.current_secondary_color[0], v.current_secondary_color[1], v.current_secondary_color[2])')
 item('current_normal', 'current', [F('GL_CURRENT_NORMAL', 'float', 3, [0, 0, 1], norm=True)], 'glNormal3f(*)')
 item('current_fog_coord', 'current', [F('GL_CURRENT_FOG_COORD', 'float', 1, 0)], 'glFogCoordf(*)')
 cmd('glColor4f', 'GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha',
-    'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_current_color(red, green, blue, alpha);')
+    'flush_after float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_current_color(red, green, blue, alpha); color_material_follow();')
 # Not in the random tests: after a 4-component color, Mesa 22's glColor3f leaves alpha
 # as it was (the spec, which the tracker follows, says 1).
 cmd('glColor3f', 'GLfloat red, GLfloat green, GLfloat blue', 'none',
-    'set_current_color(red, green, blue, 1.0f);')
-cmd('glColor4fv', 'const GLfloat * c', 'fv:4:-2:2', 'set_current_color(c[0], c[1], c[2], c[3]);')
+    'set_current_color(red, green, blue, 1.0f); color_material_follow();')
+cmd('glColor4fv', 'const GLfloat * c', 'flush_after fv:4:-2:2', 'set_current_color(c[0], c[1], c[2], c[3]); color_material_follow();')
 cmd('glColor4ub', 'GLubyte red, GLubyte green, GLubyte blue, GLubyte alpha',
-    'uint:0:255 uint:0:255 uint:0:255 uint:0:255',
-    'set_current_color(ubyte_to_float(red), ubyte_to_float(green), ubyte_to_float(blue), ubyte_to_float(alpha));')
+    'flush_after uint:0:255 uint:0:255 uint:0:255 uint:0:255',
+    'set_current_color(ubyte_to_float(red), ubyte_to_float(green), ubyte_to_float(blue), ubyte_to_float(alpha)); color_material_follow();')
 cmd('glSecondaryColor3f', 'GLfloat red, GLfloat green, GLfloat blue', 'float:-2:2 float:-2:2 float:-2:2',
     'set_current_secondary_color(red, green, blue, 1.0f);')
 cmd('glNormal3f', 'GLfloat nx, GLfloat ny, GLfloat nz', 'float:-2:2 float:-2:2 float:-2:2',
@@ -1103,8 +1185,152 @@ cmd('glBindFramebuffer', 'GLenum target, GLuint framebuffer', 'enum:framebuffer_
   if (target != GL_READ_FRAMEBUFFER) set_draw_framebuffer_binding(framebuffer);
   if (target != GL_DRAW_FRAMEBUFFER) set_read_framebuffer_binding(framebuffer);''')
 
+# --- Materials (glMaterial*, answered by glGetMaterial{f,i}v) and GL_COLOR_MATERIAL --------
+# While GL_COLOR_MATERIAL is on, the attributes glColorMaterial selects follow the
+# current color (Mesa: on glEnable, on glColorMaterial and on every glColor; glMaterial
+# leaves them alone), Context::color_material_follow(). The calls with that side effect
+# (glColor, glColorMaterial, glMaterial) are emitted with it off in the destination; each
+# invalidates the enable, restored after them all (its group is the last), which copies
+# the current color again into exactly the attributes the target context has following it.
+MATERIAL_FIELDS = [  # (name, pname, count, default, normalized in glGetMaterialiv)
+    ('ambient', 'GL_AMBIENT', 4, [0.2, 0.2, 0.2, 1], True),
+    ('diffuse', 'GL_DIFFUSE', 4, [0.8, 0.8, 0.8, 1], True),
+    ('specular', 'GL_SPECULAR', 4, [0, 0, 0, 1], True),
+    ('emission', 'GL_EMISSION', 4, [0, 0, 0, 1], True),
+    ('shininess', 'GL_SHININESS', 1, 0, False),
+    ('color_indexes', 'GL_COLOR_INDEXES', 3, [0, 1, 1], False),
+]
+for name, pname, count, default, norm in MATERIAL_FIELDS:
+    fid = 'material_' + name
+    item(fid, 'material', [F(pname, 'float', count, default, norm=norm, id=fid, plain=False, query='material')],
+         'code:(void)cursor; d->glDisable(GL_COLOR_MATERIAL); '
+         'd->glMaterialfv(unit ? GL_BACK : GL_FRONT, %s, v.%s[unit]);' % (pname, fid),
+         units='material_face', invalidates='enable_color_material')
+item('enable_color_material', 'color_material_enable', [F('GL_COLOR_MATERIAL', 'bool')], 'enable:GL_COLOR_MATERIAL')
+ENUM_LISTS['material_parameter'] = [p for _, p, _, _, _ in MATERIAL_FIELDS] + ['GL_AMBIENT_AND_DIFFUSE']
+ENUM_LISTS['material_scalar'] = ['GL_SHININESS']
+# Context::material validates and stores (materials.cpp). glMaterialiv maps colors from
+# the integer range (INT_TO_FLOAT) and converts the rest, as Mesa does.
+# Mesa 22 quirk, not mirrored: glMaterial's values and the color glColor gives the
+# material reach it at Mesa's next flush of current values (a draw, a query), with the
+# GL_COLOR_MATERIAL settings of that time: a glEnable(GL_COLOR_MATERIAL) right after
+# glMaterial leaves glMaterial's values over the color, a glColorMaterial right after
+# glColor gives the color only to the attributes of the new mode. The tracker cannot see
+# Mesa's flushes (draws are not setters) and applies both at once, as the spec says;
+# the random tests (`flush_after`) query Mesa's material after each glMaterial and
+# glColor. Diff/Switch are unaffected (they emit the target's values with
+# GL_COLOR_MATERIAL off, and enable it last, which copies the color again).
+cmd('glMaterialfv', 'GLenum face, GLenum pname, const GLfloat * params', 'flush_after enum:face enum:material_parameter fv:4:-2:2',
+    'material(face, pname, params);')
+cmd('glMaterialiv', 'GLenum face, GLenum pname, const GLint * params', 'flush_after enum:face enum:material_parameter iv:4:-3:130', '''
+  GLfloat p[4] = {};
+  if (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_EMISSION ||
+      pname == GL_AMBIENT_AND_DIFFUSE)
+    for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(params[i]);
+  else if (pname == GL_SHININESS) p[0] = GLfloat(params[0]);
+  else if (pname == GL_COLOR_INDEXES) for (int i = 0; i < 3; ++i) p[i] = GLfloat(params[i]);
+  material(face, pname, p);''')
+# Mesa 22's glMaterialf/glMateriali pass {param, ?, ?, ?} (uninitialized) to glMaterialfv:
+# the random tests give them only GL_SHININESS (`only:`, never another enum).
+cmd('glMaterialf', 'GLenum face, GLenum pname, GLfloat param', 'flush_after enum:face only:material_scalar float:-1:130', '''
+  const GLfloat p[4] = {param, 0, 0, 0};
+  material(face, pname, p);''')
+cmd('glMateriali', 'GLenum face, GLenum pname, GLint param', 'flush_after enum:face only:material_scalar int:-1:130', '''
+  const GLfloat p[4] = {GLfloat(param), 0, 0, 0};
+  material(face, pname, p);''')
+
+# --- Texture environment (glTexEnv*, answered by glGetTexEnv{f,i}v) ----------------------
+# GL_TEXTURE_ENV state exists for the fixed-function units (GL_MAX_TEXTURE_COORDS): Mesa
+# ignores glTexEnv(GL_TEXTURE_ENV) on the others and answers nothing there. The LOD bias
+# (GL_TEXTURE_FILTER_CONTROL) exists for every image unit; GL_COORD_REPLACE
+# (GL_POINT_SPRITE) for the coordinate units (others: GL_INVALID_OPERATION). Validation in
+# Context::tex_env (texture_env.cpp), as Mesa's texenv.c, with llvmpipe's extensions
+# (ARB_texture_env_crossbar, EXT_texture_env_dot3, ATI_texture_env_combine3,
+# NV_texture_env_combine4).
+TEX_ENV_FIELDS = [  # (id, pname, type, count, default)
+    ('tex_env_mode', 'GL_TEXTURE_ENV_MODE', 'enum', 1, 'GL_MODULATE'),
+    ('tex_env_color', 'GL_TEXTURE_ENV_COLOR', 'float', 4, 0),
+    ('combine_rgb', 'GL_COMBINE_RGB', 'enum', 1, 'GL_MODULATE'),
+    ('combine_alpha', 'GL_COMBINE_ALPHA', 'enum', 1, 'GL_MODULATE'),
+] + [('src%d_%s' % (i, c), 'GL_SOURCE%d_%s%s' % (i, c.upper(), '_NV' if i == 3 else ''), 'enum', 1, d)
+     for c in ('rgb', 'alpha') for i, d in enumerate(['GL_TEXTURE', 'GL_PREVIOUS', 'GL_CONSTANT', 'GL_CONSTANT'])] + [
+    ('operand%d_%s' % (i, c), 'GL_OPERAND%d_%s%s' % (i, c.upper(), '_NV' if i == 3 else ''), 'enum', 1, d)
+    for c, ds in (('rgb', ['GL_SRC_COLOR', 'GL_SRC_COLOR', 'GL_SRC_ALPHA', 'GL_SRC_ALPHA']),
+                  ('alpha', ['GL_SRC_ALPHA'] * 4)) for i, d in enumerate(ds)] + [
+    ('tex_env_rgb_scale', 'GL_RGB_SCALE', 'float', 1, 1),
+    ('tex_env_alpha_scale', 'GL_ALPHA_SCALE', 'float', 1, 1),
+]
+for fid, pname, t, count, default in TEX_ENV_FIELDS:
+    if fid == 'tex_env_color':
+        emit = 'glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, &tex_env_color)'
+    elif t == 'float':
+        emit = 'glTexEnvf(GL_TEXTURE_ENV, %s, *)' % pname
+    else:
+        emit = 'glTexEnvi(GL_TEXTURE_ENV, %s, GLint(*))' % pname
+    item(fid, 'texture_env', [F(pname, t, count, default, norm=t == 'float', clamp=fid == 'tex_env_color', id=fid,
+                                plain=False, query='tex_env')], emit, units='texture_coord')
+item('coord_replace', 'texture_env', [F('GL_COORD_REPLACE', 'bool', id='coord_replace', plain=False, query='tex_env')],
+     'glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, *)', units='texture_coord')
+item('texture_lod_bias', 'texture_filter_control', [F('GL_TEXTURE_LOD_BIAS', 'float', id='texture_lod_bias',
+                                                      plain=False, query='tex_env')],
+     'glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, *)', units='texture')
+ENUM_LISTS['tex_env_target'] = ['GL_TEXTURE_ENV', 'GL_TEXTURE_FILTER_CONTROL', 'GL_POINT_SPRITE']
+ENUM_LISTS['tex_env_pname'] = [p for _, p, _, _, _ in TEX_ENV_FIELDS] + ['GL_COORD_REPLACE', 'GL_TEXTURE_LOD_BIAS']
+# Values the pnames take (GL_ZERO and GL_ONE double as GL_FALSE and GL_TRUE).
+ENUM_LISTS['tex_env_value'] = ['GL_' + n for n in '''MODULATE BLEND DECAL REPLACE ADD COMBINE REPLACE_EXT COMBINE4_NV
+  ADD_SIGNED INTERPOLATE SUBTRACT DOT3_RGB DOT3_RGBA DOT3_RGB_EXT DOT3_RGBA_EXT MODULATE_ADD_ATI
+  MODULATE_SIGNED_ADD_ATI MODULATE_SUBTRACT_ATI TEXTURE CONSTANT PRIMARY_COLOR PREVIOUS TEXTURE0 TEXTURE1 TEXTURE7
+  ZERO ONE SRC_COLOR ONE_MINUS_SRC_COLOR SRC_ALPHA ONE_MINUS_SRC_ALPHA'''.split()]
+# Mesa's glTexEnvf/glTexEnvi pass {param, 0, 0, 0} to glTexEnvfv; glTexEnviv maps the
+# color from the integer range (INT_TO_FLOAT).
+cmd('glTexEnvf', 'GLenum target, GLenum pname, GLfloat param',
+    'enum:tex_env_target enum:tex_env_pname enum:tex_env_value|float:-2:5|float:1:1|float:2:2|float:4:4', '''
+  const GLfloat p[4] = {param, 0, 0, 0};
+  tex_env(target, pname, p);''')
+cmd('glTexEnvi', 'GLenum target, GLenum pname, GLint param',
+    'enum:tex_env_target enum:tex_env_pname enum:tex_env_value|int:-1:5', '''
+  const GLfloat p[4] = {GLfloat(param), 0, 0, 0};
+  tex_env(target, pname, p);''')
+cmd('glTexEnvfv', 'GLenum target, GLenum pname, const GLfloat * params',
+    'enum:tex_env_target enum:tex_env_pname fv:4:-1.5:1.5', 'tex_env(target, pname, params);')
+cmd('glTexEnviv', 'GLenum target, GLenum pname, const GLint * params',
+    'enum:tex_env_target enum:tex_env_pname iv:4:-3:5', '''
+  GLfloat p[4] = {GLfloat(params[0]), 0, 0, 0};
+  if (pname == GL_TEXTURE_ENV_COLOR) for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(params[i]);
+  tex_env(target, pname, p);''')
+
+# --- Generic vertex attributes: current values (glVertexAttrib*, glGetVertexAttrib*v) ----
+# Answered by glGetVertexAttrib{f,i,d}v(index, GL_CURRENT_VERTEX_ATTRIB)
+# (Context::get_vertex_attribfv, vertex_attribs.cpp). In the compatibility profile
+# attribute 0 is the vertex position: glVertexAttrib*(0, ...) is glVertex (no state) and
+# its current value is GL_INVALID_OPERATION; the emitter skips it.
+item('current_vertex_attrib', 'vertex_attrib', [F('GL_CURRENT_VERTEX_ATTRIB', 'float', 4, [0, 0, 0, 1],
+                                                  id='current_vertex_attrib', plain=False, query='vertex_attrib')],
+     'code:(void)cursor; if (unit != 0) d->glVertexAttrib4fv(unit, v.current_vertex_attrib[unit]);',
+     units='vertex_attrib')
+VERTEX_ATTRIB_CHECK = '''
+  if (index >= GLuint(limits_.max_vertex_attribs)) return error(GL_INVALID_VALUE);
+  if (index == 0) return;  // glVertex: a vertex, no current value
+  '''
+cmd('glVertexAttrib1f', 'GLuint index, GLfloat x', 'uint:1:17 float:-2:2',
+    VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, x, 0, 0, 1);')
+cmd('glVertexAttrib2f', 'GLuint index, GLfloat x, GLfloat y', 'uint:1:17 float:-2:2 float:-2:2',
+    VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, x, y, 0, 1);')
+cmd('glVertexAttrib3f', 'GLuint index, GLfloat x, GLfloat y, GLfloat z', 'uint:1:17 float:-2:2 float:-2:2 float:-2:2',
+    VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, x, y, z, 1);')
+cmd('glVertexAttrib4f', 'GLuint index, GLfloat x, GLfloat y, GLfloat z, GLfloat w',
+    'uint:1:17 float:-2:2 float:-2:2 float:-2:2 float:-2:2',
+    VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, x, y, z, w);')
+cmd('glVertexAttrib4fv', 'GLuint index, const GLfloat * v_', 'uint:1:17 fv:4:-2:2',
+    VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, v_[0], v_[1], v_[2], v_[3]);')
+cmd('glVertexAttrib4d', 'GLuint index, GLdouble x, GLdouble y, GLdouble z, GLdouble w',
+    'uint:1:17 double:-2:2 double:-2:2 double:-2:2 double:-2:2',
+    VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w));')
+
 # Enables last: they refer to every enable item above.
-ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE); return;' % (c, c[3:].lower()) for c in ENABLE_CAPS] +
+ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE);%s return;' %
+                           (c, c[3:].lower(), ' color_material_follow();' if c == 'GL_COLOR_MATERIAL' else '')
+                           for c in ENABLE_CAPS] +
                           ['    case %s: set_enable_%s(VALUE); return;' % a for a in ENABLE_ALIAS_CASES] +
                           ['    case %s: if (active_unit() >= unsigned(limits_.max_texture_units)) '
                            'return%s; set_enable_%s(active_unit(), VALUE); return;'

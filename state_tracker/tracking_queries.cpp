@@ -74,6 +74,66 @@ void GLAPIENTRY get_lightiv(GLenum light, GLenum pname, GLint* o) {
   if (t.child) t.child->glGetLightiv(light, pname, o);
 }
 
+void GLAPIENTRY get_materialfv(GLenum face, GLenum pname, GLfloat* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_materialfv(face, pname, o)) return;
+  if (t.child) t.child->glGetMaterialfv(face, pname, o);
+}
+void GLAPIENTRY get_materialiv(GLenum face, GLenum pname, GLint* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_materialiv(face, pname, o)) return;
+  if (t.child) t.child->glGetMaterialiv(face, pname, o);
+}
+
+void GLAPIENTRY get_clip_plane(GLenum plane, GLdouble* equation) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_clip_plane(plane, equation)) return;
+  if (t.child) t.child->glGetClipPlane(plane, equation);
+}
+
+void GLAPIENTRY get_tex_envfv(GLenum target, GLenum pname, GLfloat* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_tex_envfv(target, pname, o)) return;
+  if (t.child) t.child->glGetTexEnvfv(target, pname, o);
+}
+void GLAPIENTRY get_tex_enviv(GLenum target, GLenum pname, GLint* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_tex_enviv(target, pname, o)) return;
+  if (t.child) t.child->glGetTexEnviv(target, pname, o);
+}
+
+void GLAPIENTRY get_tex_genfv(GLenum coord, GLenum pname, GLfloat* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_tex_genfv(coord, pname, o)) return;
+  if (t.child) t.child->glGetTexGenfv(coord, pname, o);
+}
+void GLAPIENTRY get_tex_geniv(GLenum coord, GLenum pname, GLint* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_tex_geniv(coord, pname, o)) return;
+  if (t.child) t.child->glGetTexGeniv(coord, pname, o);
+}
+void GLAPIENTRY get_tex_gendv(GLenum coord, GLenum pname, GLdouble* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_tex_gendv(coord, pname, o)) return;
+  if (t.child) t.child->glGetTexGendv(coord, pname, o);
+}
+
+void GLAPIENTRY get_vertex_attribfv(GLuint index, GLenum pname, GLfloat* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_vertex_attribfv(index, pname, o)) return;
+  if (t.child) t.child->glGetVertexAttribfv(index, pname, o);
+}
+void GLAPIENTRY get_vertex_attribiv(GLuint index, GLenum pname, GLint* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_vertex_attribiv(index, pname, o)) return;
+  if (t.child) t.child->glGetVertexAttribiv(index, pname, o);
+}
+void GLAPIENTRY get_vertex_attribdv(GLuint index, GLenum pname, GLdouble* o) {
+  Tracking& t = current_tracking();
+  if (t.context && t.context->get_vertex_attribdv(index, pname, o)) return;
+  if (t.child) t.child->glGetVertexAttribdv(index, pname, o);
+}
+
 GLboolean GLAPIENTRY is_enabled(GLenum cap) {
   Tracking& t = current_tracking();
   GLboolean v = GL_FALSE;
@@ -81,7 +141,22 @@ GLboolean GLAPIENTRY is_enabled(GLenum cap) {
   return t.child ? t.child->glIsEnabled(cap) : GL_FALSE;
 }
 
+GLenum GLAPIENTRY get_error_with_child() {
+  Tracking& t = current_tracking();
+  const GLenum mine = t.context ? t.context->get_error() : GL_NO_ERROR;
+  const GLenum child = t.child && t.child->glGetError ? t.child->glGetError() : GL_NO_ERROR;
+  return child != GL_NO_ERROR ? child : mine;
+}
+GLenum GLAPIENTRY get_error_tracker_only() {
+  Tracking& t = current_tracking();
+  return t.context ? t.context->get_error() : GL_NO_ERROR;
+}
+
 }  // namespace
+
+void install_local_error_query(GlsDispatch* table, ErrorSource source) {
+  table->glGetError = source == ErrorSource::tracker_only ? get_error_tracker_only : get_error_with_child;
+}
 
 void install_local_queries(GlsDispatch* table) {
   table->glGetBooleanv = get_booleanv;
@@ -98,6 +173,17 @@ void install_local_queries(GlsDispatch* table) {
   table->glIsEnabledi = is_enabledi;
   table->glGetLightfv = get_lightfv;
   table->glGetLightiv = get_lightiv;
+  table->glGetMaterialfv = get_materialfv;
+  table->glGetMaterialiv = get_materialiv;
+  table->glGetClipPlane = get_clip_plane;
+  table->glGetTexEnvfv = get_tex_envfv;
+  table->glGetTexEnviv = get_tex_enviv;
+  table->glGetTexGenfv = get_tex_genfv;
+  table->glGetTexGeniv = get_tex_geniv;
+  table->glGetTexGendv = get_tex_gendv;
+  table->glGetVertexAttribfv = get_vertex_attribfv;
+  table->glGetVertexAttribiv = get_vertex_attribiv;
+  table->glGetVertexAttribdv = get_vertex_attribdv;
   table->glGetString = get_string;
   table->glGetStringi = get_stringi;
 }

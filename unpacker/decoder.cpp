@@ -7,6 +7,8 @@
 #include <cstring>
 
 #include "glstream/wire_model.h"
+#include "glstream/wire_run.h"
+#include "glstream/gl_api_info.h"
 
 namespace gls::wire {
 
@@ -42,13 +44,17 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
   const uint8_t* data = message.parts[0].data();
   const size_t size = message.parts[0].size();
   if (size && reinterpret_cast<uintptr_t>(data) % 8 != 0) return Error{"wire: record buffer is not 8-byte aligned"};
-  if (offset > size || offset % 8 != 0)
+  // Resuming inside a run that a pause left (see decode()): continue at its next call.
+  const bool in_run = resume_.data && resume_.data == data && resume_.offset == offset;
+  const RunResume resume = in_run ? resume_ : RunResume{};
+  resume_ = RunResume{};
+  if (!in_run && (offset > size || offset % 8 != 0))
     return Error{fmt::format("wire: resume offset {} is not a record boundary of a {}-byte buffer", offset, size)};
   record_.reply = reply;
   record_.reply_user = user;
   record_.blob_mask = 0;
   pause_requested_ = false;
-  size_t at = offset;
+  size_t at = in_run ? resume.run_at : offset;
   size_t first_blob_at = 0;
   while (at < size) {
     const size_t left = size - at;
@@ -86,6 +92,24 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
       if (!record_.blob_mask) first_blob_at = at;
       record_.blobs[param] = blob.subspan(static_cast<size_t>(blob_offset), static_cast<size_t>(blob_size));
       record_.blob_mask |= 1u << param;
+    } else if (opcode == kOpRun) {
+      if (record_.blob_mask) {
+        record_.blob_mask = 0;
+        return protocol_error(first_blob_at, "wire.Blob is followed by a wire.Run (a run's calls have no arrays)");
+      }
+      const uint32_t first = at == resume.run_at && in_run ? resume.next : 0;
+      uint32_t next = 0;
+      if (std::string e = decode_run(r, len, first, &next); !e.empty()) return protocol_error(at, e);
+      const uint32_t count = get_u32(r + 12);
+      if (next < count) {  // paused inside the run
+        const uint32_t block = run_block_bytes(get_u32(r + 8));
+        resume_ = {data, at + kRunHeaderBytes + size_t{next} * block, at, next};
+        return resume_.offset;
+      }
+      if (pause_requested_) {
+        pause_requested_ = false;
+        return at + len;
+      }
     } else if (opcode != OP_wire_Nop) {
       DecodeStatus s = decode_record(opcode, r, len, *target_, record_);
       if (!s.ok()) {
@@ -105,6 +129,45 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
     return protocol_error(first_blob_at, "wire.Blob is not followed by the record it belongs to");
   }
   return at;
+}
+
+std::string Decoder::decode_run(const uint8_t* r, uint32_t len, uint32_t first, uint32_t* next) {
+  if (len < kRunHeaderBytes)
+    return fmt::format("wire.Run has length {}, its header needs {}", len, kRunHeaderBytes);
+  const uint32_t inner = get_u32(r + 8);
+  const uint32_t count = get_u32(r + 12);
+  const uint32_t block = run_block_bytes(inner);
+  if (!block) {
+    const int32_t fn = inner < GLS_WIRE_OPCODE_COUNT ? gls_wire_opcode_function[inner] : -1;
+    return fmt::format("wire.Run of opcode {} ({}), which cannot form runs (only sinks whose arguments are all scalars)",
+                       inner, fn >= 0 ? gls_function_table[fn].name : "no command");
+  }
+  const char* name = gls_function_table[gls_wire_opcode_function[inner]].name;
+  if (count < 2) return fmt::format("wire.Run of {} with count {} (a run holds at least 2 calls)", name, count);
+  // count < 2^32 and block <= kMaxRunBlockBytes: the product fits in 64 bits.
+  const uint64_t need = align8(kRunHeaderBytes + uint64_t{count} * block);
+  if (need != len)
+    return fmt::format("wire.Run of {} x {} ({} bytes each) needs length {}, its length is {}", count, name, block, need,
+                       len);
+  // Each call is decoded as the plain record it stands for, rebuilt in an aligned buffer:
+  // the generated case then checks it exactly as it checks a plain record.
+  const uint32_t plain = static_cast<uint32_t>(align8(kHeaderBytes + block));
+  uint64_t words[(kHeaderBytes + kMaxRunBlockBytes + 7) / 8] = {};
+  auto* record = reinterpret_cast<uint8_t*>(words);
+  put_header(record, inner, plain);
+  for (uint32_t i = first; i < count; ++i) {
+    std::memcpy(record + kHeaderBytes, r + kRunHeaderBytes + uint64_t{i} * block, block);
+    DecodeStatus s = decode_record(inner, record, plain, *target_, record_);
+    if (!s.ok()) return fmt::format("wire.Run call {} of {}: {}", i + 1, count, s.error);
+    ++records_;
+    if (pause_requested_ && i + 1 < count) {
+      pause_requested_ = false;
+      *next = i + 1;
+      return {};
+    }
+  }
+  *next = count;
+  return {};
 }
 
 }  // namespace gls::wire

@@ -8,6 +8,7 @@
 namespace gls::client_memory {
 
 GlsDispatch packed;
+GlsDispatch client_memory_entries;
 
 namespace {
 
@@ -33,6 +34,11 @@ size_t fill_client_memory_dispatch(GlsDispatch* table) {
   fill_pixel_entries(&mine);
   fill_map_entries(&mine);
   fill_query_entries(&mine);
+  fill_readback_entries(&mine);
+  fill_get_entries(&mine);
+  fill_indirect_entries(&mine);
+  fill_render_mode_entries(&mine);
+  client_memory_entries = mine;
   // Slots are function pointers: whichever differs from the original is ours.
   const auto* before = reinterpret_cast<void* const*>(table);
   const auto* after = reinterpret_cast<void* const*>(&mine);

@@ -80,9 +80,11 @@ void GLAPIENTRY PixelStoref(GLenum pname, GLfloat param) {
   PixelStorei(pname, v);
 }
 
+}  // namespace
+
 // Makes the server's pack or unpack state `want`, sending only what differs.
 void sync_server_store(bool pack, const PixelStore& want) {
-  ContextState& s = st();
+  ContextState& s = current_state();
   PixelStore& have = pack ? s.server_pack : s.server_unpack;
   if (have == want) return;
   struct Field { GLenum pack_name, unpack_name; GLint want, have; };
@@ -100,6 +102,8 @@ void sync_server_store(bool pack, const PixelStore& want) {
     if (f.want != f.have) packed.glPixelStorei(pack ? f.pack_name : f.unpack_name, f.want);
   have = want;
 }
+
+namespace {
 
 struct Upload {
   GlsFunctionId fn;

@@ -12,6 +12,9 @@ namespace gls::client_memory {
 // generated packing entries (sinks, queries with their round trip) and whatever the
 // SPU had left in the other slots. The client-memory entries pack through it.
 extern GlsDispatch packed;
+// The table with the client-memory entries installed: entries that turn one call into
+// others the client-memory entries handle (indirect draws) call through it.
+extern GlsDispatch client_memory_entries;
 
 // Tells the SPU that `fn` could not be packed (ctx.unpackable reports it once, by name)
 // and returns the thread's context: like the generated entries, the caller then hands
@@ -22,12 +25,19 @@ void fill_state_entries(GlsDispatch* d);
 void fill_array_entries(GlsDispatch* d);
 void fill_pixel_entries(GlsDispatch* d);
 void fill_map_entries(GlsDispatch* d);
+void fill_readback_entries(GlsDispatch* d);
+void fill_get_entries(GlsDispatch* d);       // after the query entries (it wraps glGetPointerv)
+void fill_indirect_entries(GlsDispatch* d);
+void fill_render_mode_entries(GlsDispatch* d);
 
 // Sends the elements [first, first + count) of every enabled client array (and the
 // per-instance elements of arrays with a divisor) as glsClientArrayData records.
 void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, uint64_t instances,
                         uint64_t base_instance);
 bool has_client_arrays(const ContextState& s);
+// Makes the server's pack (or unpack) pixel store `want`, sending glPixelStorei records
+// for what differs (client_pixels.cpp).
+void sync_server_store(bool pack, const PixelStore& want);
 // gl(En|Dis)ableClientState as the application's call would do it (tracked and packed).
 void enable_client_state(GLenum array, bool enable);
 

@@ -128,6 +128,9 @@ void convert_pixels(const uint8_t* src, const PixelLayout& from, const PixelStor
       const uint8_t* s = src + from.first_byte + uint64_t(z) * from.image_stride + uint64_t(y) * from.row_stride;
       uint8_t* d = dst + to.first_byte + uint64_t(z) * to.image_stride + uint64_t(y) * to.row_stride;
       if (from.bitmap) {
+        // Whole bytes, as Mesa packs bitmaps: the bits of the row's bytes that no pixel
+        // covers (skipped pixels, the last byte's tail) are 0.
+        std::memset(d, 0, size_t((to.first_bit + uint64_t(from.width) + 7) / 8));
         for (int64_t x = 0; x < from.width; ++x)
           set_bit(d, to.first_bit + uint64_t(x), to_store.lsb_first,
                   msb_bit(s, from.first_bit + uint64_t(x), from_store.lsb_first));

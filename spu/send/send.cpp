@@ -25,6 +25,7 @@
 #include "glstream/spu.h"
 #include "glstream/wire_model.h"
 #include "glstream/wire_pack.h"
+#include "local_state.h"
 #include "send_options.h"
 #include "statistics.h"
 #include "stream.h"
@@ -54,6 +55,12 @@ std::vector<const Stream*> all_streams() {
 void print_statistics() {
   std::string text = format_statistics(all_streams(), fmt::format("{} at {}", settings.connection.server_name,
                                                                   settings.connection.address));
+  if (settings.local_queries) {
+    LocalStats l = local_stats();
+    text += fmt::format("; {} queries answered locally, {} context(s) not tracked, {} lost tracking{}{}", l.local_answers,
+                        l.untracked_contexts, l.lost_sync, l.first_lost_sync ? " (first at " : "",
+                        l.first_lost_sync ? fmt::format("{})", l.first_lost_sync) : "");
+  }
   std::fprintf(stderr, "glstream send: %s\n", text.c_str());
 }
 
@@ -178,6 +185,15 @@ int create(const GlsSpuCreateArgs* args, char* error, size_t error_size) {
   args->self->glBarrierExecCR = send_BarrierExecCR;
   args->self->glSemaphorePCR = send_SemaphorePCR;
   args->self->glSemaphoreVCR = send_SemaphoreVCR;
+  if (settings.local_queries) {
+    auto installed = install_local_state(
+        host, args->self, [] () -> const net::GlConstants& { return thread_stream().server_constants(); },
+        [] { return thread_stream().stats().round_trips; });
+    if (!installed) {
+      std::snprintf(error, error_size, "%s", installed.error().message.c_str());
+      return 1;
+    }
+  }
 
   if (settings.statistics) {
     struct sigaction old {};

@@ -37,6 +37,8 @@ const GlsOptionDecl kOptions[] = {
      .min_value = 0, .max_value = 1e12},
     {.name = "statistics", .type = GLS_OPTION_BOOL, .default_value = "true",
      .help = "print calls, bytes, messages and round trips per frame at exit (and on SIGUSR1)"},
+    {.name = "local_queries", .type = GLS_OPTION_BOOL, .default_value = "true",
+     .help = "answer state queries from the state tracker and the server's constants, without a round trip"},
 };
 const size_t kOptionCount = sizeof kOptions / sizeof kOptions[0];
 
@@ -62,6 +64,7 @@ Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const c
   s.flush_bytes = static_cast<uint64_t>(host.option_int(o, "flush_bytes"));
   s.max_frames_in_flight = static_cast<int>(host.option_int(o, "max_frames_in_flight"));
   s.statistics = host.option_bool(o, "statistics");
+  s.local_queries = host.option_bool(o, "local_queries");
   s.exit_after_frames = static_cast<uint64_t>(host.option_int(o, "exit_after_frames"));
   return s;
 }

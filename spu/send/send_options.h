@@ -16,6 +16,7 @@ struct Settings {
   uint64_t flush_bytes = 1 << 20;
   int max_frames_in_flight = 2;
   bool statistics = true;
+  bool local_queries = true;
   uint64_t exit_after_frames = 0;
 };
 

@@ -40,6 +40,8 @@ class Stream {
   void frame_end();
   // The contract's round trip: send everything, wait for this request's reply.
   Result<std::span<const uint8_t>> round_trip();
+  // The server's constant GL state from the handshake (opens the connection if needed).
+  const net::GlConstants& server_constants() { return connection().server_hello().constants; }
   // Flushes and waits until the server has executed everything, then says goodbye.
   void close();
 

@@ -15,7 +15,10 @@
 //   parallel_parts                         rank and ranks from GLSTREAM_RANK/GLSTREAM_RANKS
 //                                          (or OMPI_COMM_WORLD_RANK/_SIZE, PMI_RANK/PMI_SIZE)
 // Other options: --frames N, --size WxH, --out PATH.png (native runs only: reading back
-// is a query), --print-frames (prints "frame N" after each frame, for tests).
+// is a query), --print-frames (prints "frame N" after each frame, for tests),
+// --die-at start|N (kills itself with SIGKILL before its first barrier, or when frame N
+// begins: a client that dies at a known point, for the server's robustness tests).
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -89,6 +92,7 @@ int main(int argc, char** argv) {
   bool all_ranks = false, print_frames = false, semaphores = true, reverse = false;
   int ranks = env_int({"GLSTREAM_RANKS", "OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}, 1);
   int rank = env_int({"GLSTREAM_RANK", "OMPI_COMM_WORLD_RANK", "PMI_RANK"}, 0);
+  int die_at = -2;  // -1: before the first barrier; N: when frame N begins; -2: never
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -96,6 +100,10 @@ int main(int argc, char** argv) {
     else if (a == "--print-frames") print_frames = true;
     else if (a == "--reverse-order") reverse = true;
     else if (a == "--ranks" && i + 1 < argc) ranks = std::atoi(argv[++i]);
+    else if (a == "--die-at" && i + 1 < argc) {
+      std::string at = argv[++i];
+      die_at = at == "start" ? -1 : std::atoi(at.c_str());
+    }
     else if (a == "--sync" && i + 1 < argc) {
       std::string mode = argv[++i];
       if (mode != "semaphores" && mode != "barriers") return apps::fail(kProgram, "--sync wants semaphores or barriers");
@@ -120,9 +128,11 @@ int main(int argc, char** argv) {
     p.semaphore_v = apps::proc<PFNNAME>("glSemaphoreVCR");
     p.barrier_create(1, ranks);
     p.semaphore_create(100 + rank, rank == 0 ? 1 : 0);
+    if (die_at == -1) raise(SIGKILL);
     p.barrier_exec(1);  // every rank's semaphore exists after this
   }
   for (int frame = 0; frame < options.frames; ++frame) {
+    if (frame == die_at) raise(SIGKILL);
     if (!parallel) {
       glClear(GL_COLOR_BUFFER_BIT);
       for (int i = 0; i < ranks; ++i) draw_part(reverse ? ranks - 1 - i : i, ranks, frame, semaphores);

@@ -5,6 +5,9 @@ if(TARGET gls_test_app_common)
   add_executable(parallel_parts ${PROJECT_SOURCE_DIR}/tests/apps/parallel_parts.cpp)
   target_link_libraries(parallel_parts PRIVATE gls_test_app_common)
   set_target_properties(parallel_parts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  add_executable(state_queries state_queries.cpp)
+  target_link_libraries(state_queries PRIVATE gls_test_app_common)
+  set_target_properties(state_queries PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
 endif()
 
 add_executable(net_probe net_probe.cpp)
@@ -13,7 +16,8 @@ set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 
 # Integration scenarios (net-scenario documents each). They need the launcher, the
 # interposer, the send and render SPUs and pngdiff.
-if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts)
+if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts
+   AND TARGET state_queries)
   set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
                --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
   add_test(NAME net.send_equals_native
@@ -27,10 +31,13 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
   add_test(NAME net.parallel_4_barriers_equal_reference
     COMMAND ${harness}/with-xvfb ${scenario} frames parallel-4.toml --app-args "--sync barriers --frames 5"
             --reference-args "--all-ranks --ranks 4 --sync barriers --frames 5")
+  add_test(NAME net.send_answers_queries_locally COMMAND ${harness}/with-xvfb ${scenario} local-queries)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
   add_test(NAME net.remote_server_through_ssh
     COMMAND ${harness}/with-xvfb ${scenario} remote-ssh
             ${CMAKE_CURRENT_SOURCE_DIR}/configs/remote-send.toml --app-args "--all-ranks --ranks 3 --frames 3")
+  add_test(NAME net.kill_clients_barriers COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync barriers")
+  add_test(NAME net.kill_clients_semaphores COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync semaphores")
   foreach(s kill-server kill-client garbage mismatch curve)
     add_test(NAME net.${s} COMMAND ${harness}/with-xvfb ${scenario} ${s})
   endforeach()
@@ -39,7 +46,7 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
 endif()
 
 add_executable(glstream_net_tests net_unit_test.cpp remote_command_test.cpp ${PROJECT_SOURCE_DIR}/launcher/remote_command.cpp)
-target_include_directories(glstream_net_tests PRIVATE ${PROJECT_SOURCE_DIR}/launcher)
+target_include_directories(glstream_net_tests PRIVATE ${PROJECT_SOURCE_DIR}/launcher ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(glstream_net_tests PRIVATE glstream_server glstream_packer fmt::fmt GTest::gtest_main)
 if(GLS_SANITIZE)
   target_sources(glstream_net_tests PRIVATE lsan_suppressions.cpp)

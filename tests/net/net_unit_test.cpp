@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
@@ -13,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "glstream/net/client_connection.h"
 #include "glstream/net/curve_keys.h"
 #include "glstream/net/envelope.h"
@@ -20,6 +23,7 @@
 #include "glstream/net/server_socket.h"
 #include "glstream/server.h"
 #include "glstream/wire_pack.h"
+#include "sync_objects.h"
 
 namespace {
 
@@ -56,13 +60,63 @@ TEST(Handshake, MismatchNamesBothSides) {
   peer.protocol_version = 9;
   auto v = net::check_compatible(self, peer, "server", "client");
   ASSERT_FALSE(v);
-  EXPECT_NE(v.error().message.find("version 1 (this server) differs from version 9 (client 'app[7]@h')"), std::string::npos)
+  EXPECT_NE(v.error().message.find(fmt::format("version {} (this server) differs from version 9 (client 'app[7]@h')",
+                                               net::kProtocolVersion)),
+            std::string::npos)
       << v.error().message;
   peer = net::local_hello("app[7]@h", 1);
   peer.opcode_table_hash = 0x1234;
   auto o = net::check_compatible(self, peer, "server", "client");
   ASSERT_FALSE(o);
   EXPECT_NE(o.error().message.find("differs from 0000000000001234 (client 'app[7]@h'"), std::string::npos) << o.error().message;
+}
+
+// The HelloReply's constant GL state (net/gl_constants.h): what the server encodes comes
+// back exactly, and every truncation or corrupted count is refused, never misread.
+TEST(Handshake, ReplyCarriesTheServersConstants) {
+  net::Hello h = net::local_hello("server 'render'", 0);
+  h.constants.present = true;
+  h.constants.vendor = "Mesa";
+  h.constants.renderer = "llvmpipe";
+  h.constants.version = "4.5 (Compatibility Profile) Mesa 22.3.6";
+  h.constants.shading_language_version = "4.50";
+  h.constants.extensions_string = "GL_ARB_a GL_ARB_b ";
+  h.constants.extensions = {"GL_ARB_b", "GL_ARB_a"};
+  h.constants.limits = {{0x0D33, {{16384, 16384.0, 16384, 16384.0f, 1}}},
+                        {0x846E, {{1, 1.0, 1, 1.0f, 1}, {7, 7.5, 8, 7.5f, 1}}},
+                        {0x9111, {{INT64_MAX, 9.2e18, INT32_MAX, 9.2e18f, 1}}}};
+  auto bytes = net::encode_hello(h, true);
+  auto back = net::decode_hello(bytes, true);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->constants, h.constants);
+  EXPECT_EQ(back->peer_name, h.peer_name);
+  ASSERT_NE(back->constants.find(0x846E), nullptr);
+  EXPECT_EQ(back->constants.find(0x846E)->values[1].integer, 8);
+  EXPECT_EQ(back->constants.find(0x1234), nullptr);
+
+  size_t fixed = net::encode_hello(net::local_hello("server 'render'", 0), true).size();
+  for (size_t cut = fixed + 1; cut < bytes.size(); cut += 3) {
+    std::vector<uint8_t> t(bytes.begin(), bytes.begin() + cut);
+    uint32_t length = static_cast<uint32_t>(cut);
+    std::memcpy(&t[4], &length, 4);  // a consistent record length: only the section is short
+    EXPECT_FALSE(net::decode_hello(t, true)) << "cut at " << cut;
+  }
+  auto corrupt = bytes;
+  uint32_t huge = 0xFFFFFFF0u;
+  std::memcpy(&corrupt[fixed], &huge, 4);  // string count
+  EXPECT_FALSE(net::decode_hello(corrupt, true));
+  corrupt = bytes;
+  std::memcpy(&corrupt[fixed + 4], &huge, 4);  // limit count
+  EXPECT_FALSE(net::decode_hello(corrupt, true));
+
+  // No constants: a reply as before, and a Hello never carries them.
+  net::Hello plain = net::local_hello("server", 0);
+  auto none = net::decode_hello(net::encode_hello(plain, true), true);
+  ASSERT_TRUE(none);
+  EXPECT_FALSE(none->constants.present);
+  auto hello_bytes = net::encode_hello(h, false);
+  EXPECT_TRUE(net::decode_hello(hello_bytes, false));
+  EXPECT_EQ(hello_bytes.size(), (88 + h.peer_name.size() + 7) / 8 * 8);
 }
 
 TEST(Envelope, RecordsRoundTripAndRejectBadLengths) {
@@ -467,3 +521,44 @@ TEST_F(SerializerTest, AClientThatGoesAwayLeavesItsBarriers) {
 }
 
 }  // namespace
+
+// Clients that die (docs/network.md §7): a stream that vanishes is not waited for at
+// barriers, even one it never reached or one created after it died; the semaphore units
+// it held are posted for it; a deadlock left behind by a death is broken.
+TEST(SyncObjects, VanishedStreamsAreNotWaitedFor) {
+  gls::server::SyncObjects s;
+  EXPECT_FALSE(s.barrier_create(1, 7, 3, 3).blocked);
+  EXPECT_TRUE(s.barrier_exec(1, 7).blocked);
+  // Stream 3 never sent its glBarrierCreateCR: it is not a participant, yet it vanishes.
+  EXPECT_TRUE(s.remove_stream(3, true).empty());
+  auto last = s.barrier_exec(2, 7);
+  EXPECT_FALSE(last.blocked);
+  EXPECT_EQ(last.released, std::vector<gls::server::StreamId>{1});
+  // A barrier created later with the app's count (3) needs one stream fewer.
+  s.barrier_create(1, 8, 3, 2);
+  EXPECT_TRUE(s.barrier_exec(1, 8).blocked);
+  EXPECT_FALSE(s.barrier_exec(2, 8).blocked);
+  // A stream leaving with a goodbye is deducted only where it took part.
+  gls::server::SyncObjects clean;
+  clean.barrier_create(1, 1, 2, 2);
+  EXPECT_TRUE(clean.barrier_exec(1, 1).blocked);
+  EXPECT_TRUE(clean.remove_stream(5, false).empty());
+  EXPECT_TRUE(clean.break_deadlock().empty()) << "no client vanished: nothing to break";
+}
+
+TEST(SyncObjects, HeldSemaphoreUnitsAreGivenBackAndDeadlocksBroken) {
+  gls::server::SyncObjects s;
+  s.semaphore_create(1, 50, 1);
+  EXPECT_FALSE(s.semaphore_p(1, 50).blocked);  // stream 1 holds the unit
+  EXPECT_TRUE(s.semaphore_p(2, 50).blocked);
+  auto released = s.remove_stream(1, true);
+  EXPECT_EQ(released, std::vector<gls::server::StreamId>{2});
+  // Stream 2 now holds it; a semaphore only a dead stream would post stays a deadlock
+  // until the server breaks it.
+  s.semaphore_create(2, 60, 0);
+  EXPECT_TRUE(s.semaphore_p(2, 60).blocked);
+  auto broken = s.break_deadlock();
+  ASSERT_EQ(broken.size(), 1u);
+  EXPECT_EQ(broken[0].stream, 2u);
+  EXPECT_EQ(broken[0].waited_on, "glSemaphorePCR(60)");
+}

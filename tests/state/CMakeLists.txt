@@ -7,6 +7,7 @@ add_executable(glstream_state_tests
   diff_test.cpp
   dirty_bits_test.cpp
   indexed_state_test.cpp
+  material_test.cpp
   server_strings_test.cpp)
 target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_glapi GTest::gtest_main ${CMAKE_DL_LIBS})
 gtest_discover_tests(glstream_state_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})

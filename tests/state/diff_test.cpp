@@ -74,8 +74,9 @@ TEST(StateSwitch, RandomPairsReadAsTheTargetAfterSwitch) {
     ASSERT_EQ(compare_state(gl, b), "") << context_text("after Switch(A -> B)", pair);
     // At most a call per setter call (broadcasts cover what glBlendFunc & co. set for
     // every unit), the active unit, and what a change of transform feedback object
-    // invalidates (its indexed bindings, then the generic binding).
-    const uint64_t invalidated = kMaxTransformFeedbackBuffers + 1;
+    // invalidates (its indexed bindings, then the generic binding; GL_COLOR_MATERIAL
+    // after a color, a material or glColorMaterial).
+    const uint64_t invalidated = kMaxTransformFeedbackBuffers + 1 + 1;
     ASSERT_LE(stats.calls, uint64_t(ra.calls.size() + rb.calls.size() + 2 + invalidated))
         << "Switch emitted more than changed";
     switch_context(b, defaults, &gl);
@@ -134,6 +135,49 @@ TEST(StateTracking, LocalQueriesAnswerCoveredPnamesWithoutTheChild) {
   EXPECT_EQ(max_size, mesa_max_size);
   EXPECT_GT(max_size, 0);
   current_tracking() = {};
+  switch_context(t, fresh_context(), &gl);
+}
+
+}  // namespace
+}  // namespace gls::state::test
+
+namespace gls::state::test {
+namespace {
+
+// glGetError through the local queries: with_child merges the tracker's and Mesa's flags
+// (an error only Mesa can know, one both raise, one only the tracker saw) and leaves both
+// clear; tracker_only never asks Mesa.
+TEST(StateTracking, MergedGlGetErrorReportsTrackedAndUntrackedErrors) {
+  RealGl real;
+  std::string error;
+  ASSERT_TRUE(open_real_gl(real, 1, error)) << error;
+  const GlsDispatch& gl = real.mesa->gl();
+  GlsDispatch table = gl;
+  install_tracking(&table);
+  install_local_queries(&table);
+  install_local_error_query(&table, ErrorSource::with_child);
+  Context t = fresh_context();
+  current_tracking() = {&t, &gl};
+  // Untracked: a 2D texture name bound as a 3D one (object state the tracker has not).
+  const GLuint name = real.pools.at("texture").at(GL_TEXTURE_2D)[0];
+  table.glBindTexture(GL_TEXTURE_2D, name);
+  table.glBindTexture(GL_TEXTURE_3D, name);
+  EXPECT_EQ(table.glGetError(), GLenum(GL_INVALID_OPERATION));
+  EXPECT_EQ(table.glGetError(), GLenum(GL_NO_ERROR));
+  table.glDepthFunc(GL_ZERO);  // tracked: both raise it
+  EXPECT_EQ(table.glGetError(), GLenum(GL_INVALID_ENUM));
+  EXPECT_EQ(gl.glGetError(), GLenum(GL_NO_ERROR));
+  EXPECT_EQ(t.get_error(), GLenum(GL_NO_ERROR));
+  current_tracking() = {&t, nullptr};  // the tracker only (a call Mesa never got)
+  table.glLineWidth(-1.0f);
+  current_tracking() = {&t, &gl};
+  EXPECT_EQ(table.glGetError(), GLenum(GL_INVALID_VALUE));
+  install_local_error_query(&table, ErrorSource::tracker_only);
+  table.glStencilOp(GL_ZERO, GL_ZERO, GL_ONE);  // both raise GL_INVALID_ENUM
+  EXPECT_EQ(table.glGetError(), GLenum(GL_INVALID_ENUM));
+  EXPECT_EQ(gl.glGetError(), GLenum(GL_INVALID_ENUM)) << "tracker_only asked Mesa";
+  current_tracking() = {};
+  table.glBindTexture(GL_TEXTURE_2D, 0);
   switch_context(t, fresh_context(), &gl);
 }
 

@@ -39,6 +39,8 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(i);
     // Back to defaults: the real context gets Switch(previous -> defaults).
     switch_context(previous, defaults, &gl);
+    GLfloat shininess = 0;  // applies the materials it emitted (RandomArgs::flush_material)
+    gl.glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
     clear_unbound_object_state(gl, real.pools);
     while (gl.glGetError() != GL_NO_ERROR) {
     }

@@ -2,6 +2,8 @@
 // valid values, sometimes invalid ones (any GL enum, out-of-range numbers) so that
 // error semantics are compared too. Every call is logged so a failure can show it.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -69,6 +71,75 @@ class RandomArgs {
     const GLenum unit = GL_TEXTURE0 + GLenum(below(8));
     log("glActiveTexture", {show(unit)});
     out->glActiveTexture(unit);
+  }
+
+  // After glMaterial* and glColor*: a material query into the real GL only (the
+  // tracking child), as any query or draw an application makes. Mesa 22 applies their
+  // values to the material at its next flush of current values, with the
+  // GL_COLOR_MATERIAL settings of that time (see glMaterialfv in state_items.py).
+  // Raises no error (the pending one, if any, stays). Logged.
+  void flush_material() {
+    const Tracking& t = current_tracking();
+    if (!t.child) return;
+    log("glGetMaterialfv(GL_FRONT, GL_SHININESS) (Mesa only)", {});
+    GLfloat shininess = 0;
+    t.child->glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
+  }
+
+  // Before a call that transforms by the inverse of the modelview (glClipPlane), logged
+  // as calls: an ill-conditioned modelview (condition number over 100 in the infinity
+  // norm, or singular) is replaced by the identity (float inverses of such a matrix,
+  // Mesa's and the tracker's, differ beyond any fixed tolerance); a well-conditioned one
+  // is loaded again after an identity. Mesa 22 caches the inverse and, for a rotation or
+  // a uniform scale, writes only its top three rows, keeping the bottom row of an
+  // earlier inverse (of a projective matrix: a wrong plane); glLoadIdentity resets the
+  // cache. The tracker's values do not change.
+  void before_inverse_use(const GlsDispatch* out) {
+    const Context* c = current_tracking().context;
+    if (!c) return;
+    const GLenum mode = c->values().matrix_mode[0];
+    GLfloat m[16];
+    std::copy(c->values().modelview_top, c->values().modelview_top + 16, m);
+    const bool keep = well_conditioned(m);
+    log(keep ? "glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glLoadMatrixf(the modelview); glMatrixMode"
+             : "glMatrixMode(GL_MODELVIEW); glLoadIdentity(); glMatrixMode",
+        {show(mode)});
+    out->glMatrixMode(GL_MODELVIEW);
+    out->glLoadIdentity();
+    if (keep) out->glLoadMatrixf(m);
+    out->glMatrixMode(mode);
+  }
+  static bool well_conditioned(const GLfloat* m) {
+    double a[4][8];
+    double norm = 0;
+    for (int r = 0; r < 4; ++r) {
+      double row = 0;
+      for (int k = 0; k < 4; ++k) {
+        a[r][k] = m[r + 4 * k];
+        a[r][k + 4] = r == k;
+        row += std::fabs(a[r][k]);
+      }
+      norm = std::max(norm, row);
+    }
+    for (int k = 0; k < 4; ++k) {
+      int p = k;
+      for (int r = k + 1; r < 4; ++r)
+        if (std::fabs(a[r][k]) > std::fabs(a[p][k])) p = r;
+      if (std::fabs(a[p][k]) < 1e-9) return false;
+      std::swap(a[k], a[p]);
+      for (int r = 0; r < 4; ++r) {
+        if (r == k) continue;
+        const double f = a[r][k] / a[k][k];
+        for (int j = 0; j < 8; ++j) a[r][j] -= f * a[k][j];
+      }
+    }
+    double inverse_norm = 0;
+    for (int r = 0; r < 4; ++r) {
+      double row = 0;
+      for (int k = 0; k < 4; ++k) row += std::fabs(a[r][k + 4] / a[r][r]);
+      inverse_norm = std::max(inverse_norm, row);
+    }
+    return norm * inverse_norm <= 100.0;
   }
 
   std::string show(double x) { return std::to_string(x); }

@@ -293,10 +293,165 @@ void compare_lights(const GlsDispatch& gl, const Context& t, std::string& out) {
   }
 }
 
+// Every material parameter of both faces through glGetMaterialfv/glGetMaterialiv, and
+// GL_FRONT_AND_BACK (GL_INVALID_ENUM).
+void compare_materials(const GlsDispatch& gl, const Context& t, std::string& out) {
+  for (const FieldInfo& f : kFields) {
+    if (field_for_material_pname(f.pname) != int(&f - kFields)) continue;
+    for (GLenum face : {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK}) {
+      const auto at = [&f, face](const char* getter) {
+        return [&f, face, getter] {
+          return getter + std::string(face == GL_FRONT ? "GL_FRONT, " : face == GL_BACK ? "GL_BACK, " : "GL_FRONT_AND_BACK, ") +
+                 f.pname_name;
+        };
+      };
+      compare_one<GLfloat>(at("glGetMaterialfv("), f, [&](GLenum p, GLfloat* v) { gl.glGetMaterialfv(face, p, v); },
+                           [&](GLenum p, GLfloat* v) { return t.get_materialfv(face, p, v); }, out);
+      compare_errors(gl, t, at("glGetMaterialfv("), out);
+      compare_one<GLint>(at("glGetMaterialiv("), f, [&](GLenum p, GLint* v) { gl.glGetMaterialiv(face, p, v); },
+                         [&](GLenum p, GLint* v) { return t.get_materialiv(face, p, v); }, out);
+      compare_errors(gl, t, at("glGetMaterialiv("), out);
+    }
+  }
+}
+
+// Every user clip plane through glGetClipPlane (within the matrix tolerance: the tracker
+// redoes the inverse), and the first past GL_MAX_CLIP_PLANES (GL_INVALID_ENUM).
+void compare_clip_planes(const GlsDispatch& gl, const Context& t, std::string& out) {
+  const FieldInfo& f = kFields[field_for_clip_plane_pname(GL_CLIP_PLANE0)];
+  for (GLuint p = 0; p <= t.unit_limit(kUnits_clip_plane) && out.size() < 2000; ++p) {
+    const GLenum plane = GL_CLIP_PLANE0 + p;
+    const auto at = [p] { return "glGetClipPlane(GL_CLIP_PLANE" + std::to_string(p); };
+    GLdouble mine[16];
+    for (auto& x : mine) x = 99;
+    if (!t.get_clip_plane(plane, mine)) {
+      GLdouble real[4];
+      gl.glGetClipPlane(plane, real);
+      if (gl.glGetError() != GL_INVALID_ENUM) out += at() + "): mesa answers, the tracker does not\n";
+      continue;
+    }
+    compare_approx<GLdouble>(at, f, mine, [&](GLenum, GLdouble* v) { gl.glGetClipPlane(plane, v); }, mine, out);
+    compare_errors(gl, t, at, out);
+  }
+}
+
+// Every texture environment pname under each of its three targets (one of them its
+// own) through glGetMultiTexEnv{f,i}vEXT for the coordinate units, the first past them
+// and two image units beyond (only the LOD bias exists there).
+void compare_tex_env(const GlsDispatch& gl, const Context& t, std::string& out) {
+  const unsigned coords = t.unit_limit(kUnits_texture_coord), images = t.unit_limit(kUnits_texture);
+  for (const FieldInfo& f : kFields) {
+    if (field_for_tex_env_pname(f.pname) != int(&f - kFields)) continue;
+    for (unsigned unit : {0u, 1u, 2u, 3u, 4u, 5u, 6u, 7u, coords, images / 2, images - 1}) {
+      for (GLenum target : {GL_TEXTURE_ENV, GL_TEXTURE_FILTER_CONTROL, GL_POINT_SPRITE}) {
+        if (out.size() > 2000) return;
+        const GLenum texunit = GL_TEXTURE0 + unit;
+        const auto at = [&f, unit, target](const char* getter) {
+          return [&f, unit, target, getter] {
+            return getter + std::string("GL_TEXTURE") + std::to_string(unit) + ", " + std::to_string(target) + ", " +
+                   f.pname_name;
+          };
+        };
+        compare_one<GLfloat>(at("glGetMultiTexEnvfvEXT("), f,
+                             [&](GLenum p, GLfloat* v) { gl.glGetMultiTexEnvfvEXT(texunit, target, p, v); },
+                             [&](GLenum p, GLfloat* v) { return t.get_multi_tex_envfv(unit, target, p, v); }, out);
+        compare_errors(gl, t, at("glGetMultiTexEnvfvEXT("), out);
+        compare_one<GLint>(at("glGetMultiTexEnvivEXT("), f,
+                           [&](GLenum p, GLint* v) { gl.glGetMultiTexEnvivEXT(texunit, target, p, v); },
+                           [&](GLenum p, GLint* v) { return t.get_multi_tex_enviv(unit, target, p, v); }, out);
+        compare_errors(gl, t, at("glGetMultiTexEnvivEXT("), out);
+      }
+    }
+  }
+}
+
+// glGetTexGen{f,i,d}v of every coordinate (and one past GL_Q) for the active unit; eye
+// planes within the matrix tolerance (the tracker redoes the inverse).
+void compare_tex_gen(const GlsDispatch& gl, const Context& t, std::string& out) {
+  for (GLenum pname : {GLenum(GL_TEXTURE_GEN_MODE), GLenum(GL_OBJECT_PLANE), GLenum(GL_EYE_PLANE)}) {
+    for (GLenum coord : {GLenum(GL_S), GLenum(GL_T), GLenum(GL_R), GLenum(GL_Q), GLenum(GL_Q + 1)}) {
+      const auto at = [pname, coord](const char* getter) {
+        return [pname, coord, getter] {
+          return getter + std::to_string(coord) + ", " + std::to_string(pname);
+        };
+      };
+      GLdouble exact[16];
+      for (auto& x : exact) x = 99;
+      if (!t.get_tex_gendv(coord, pname, exact)) {
+        out += at("glGetTexGendv(")() + "): tracker does not answer\n";
+        return;
+      }
+      const GLenum refused = t.get_error();
+      FieldInfo f{};
+      f.pname = pname;
+      f.pname_name = "texgen";
+      f.count = pname == GL_TEXTURE_GEN_MODE ? 1 : 4;
+      if (pname == GL_EYE_PLANE && refused == GL_NO_ERROR) {
+        GLfloat fl[16];
+        GLint in[16];
+        mine_values<GLfloat>([&](GLenum p, GLfloat* v) { t.get_tex_genfv(coord, p, v); }, pname, fl);
+        mine_values<GLint>([&](GLenum p, GLint* v) { t.get_tex_geniv(coord, p, v); }, pname, in);
+        compare_approx<GLdouble>(at("glGetTexGendv("), f, exact, [&](GLenum p, GLdouble* v) { gl.glGetTexGendv(coord, p, v); },
+                                 exact, out);
+        compare_approx<GLfloat>(at("glGetTexGenfv("), f, exact, [&](GLenum p, GLfloat* v) { gl.glGetTexGenfv(coord, p, v); },
+                                fl, out);
+        // glGetTexGeniv truncates: Mesa's value equal to the tracker's, or within one (and
+        // the tolerance) of the tracker's exact one (out of range both give INT_MIN).
+        GLint real_in[4] = {99, 99, 99, 99};
+        gl.glGetTexGeniv(coord, pname, real_in);
+        double scale = 1.0;
+        for (int i = 0; i < 4; ++i) scale = std::max(scale, std::fabs(exact[i]));
+        for (int i = 0; i < 4; ++i)
+          if (real_in[i] != in[i] && std::fabs(double(real_in[i]) - exact[i]) > 1.0 + 1e-4 * scale) {
+            out += at("glGetTexGeniv(")() + "): mesa [" + show_values(real_in, 4) + "] tracker [" + show_values(in, 4) +
+                   "]\n";
+            break;
+          }
+        t.get_error();
+      } else {
+        compare_one<GLdouble>(at("glGetTexGendv("), f, [&](GLenum p, GLdouble* v) { gl.glGetTexGendv(coord, p, v); },
+                              [&](GLenum p, GLdouble* v) { return t.get_tex_gendv(coord, p, v); }, out);
+        compare_errors(gl, t, at("glGetTexGendv("), out);
+        compare_one<GLfloat>(at("glGetTexGenfv("), f, [&](GLenum p, GLfloat* v) { gl.glGetTexGenfv(coord, p, v); },
+                             [&](GLenum p, GLfloat* v) { return t.get_tex_genfv(coord, p, v); }, out);
+        compare_errors(gl, t, at("glGetTexGenfv("), out);
+        compare_one<GLint>(at("glGetTexGeniv("), f, [&](GLenum p, GLint* v) { gl.glGetTexGeniv(coord, p, v); },
+                           [&](GLenum p, GLint* v) { return t.get_tex_geniv(coord, p, v); }, out);
+      }
+      compare_errors(gl, t, at("glGetTexGen*v("), out);
+    }
+  }
+}
+
+// The current value of every generic attribute (0: GL_INVALID_OPERATION, and the first
+// past GL_MAX_VERTEX_ATTRIBS: GL_INVALID_VALUE) through glGetVertexAttrib{f,i,d}v.
+void compare_vertex_attribs(const GlsDispatch& gl, const Context& t, std::string& out) {
+  const FieldInfo& f = kFields[field_for_vertex_attrib_pname(GL_CURRENT_VERTEX_ATTRIB)];
+  for (GLuint i = 0; i <= t.unit_limit(kUnits_vertex_attrib) && out.size() < 2000; ++i) {
+    const auto at = [i](const char* getter) {
+      return [i, getter] { return getter + std::to_string(i) + ", GL_CURRENT_VERTEX_ATTRIB"; };
+    };
+    compare_one<GLfloat>(at("glGetVertexAttribfv("), f, [&](GLenum p, GLfloat* v) { gl.glGetVertexAttribfv(i, p, v); },
+                         [&](GLenum p, GLfloat* v) { return t.get_vertex_attribfv(i, p, v); }, out);
+    compare_errors(gl, t, at("glGetVertexAttribfv("), out);
+    compare_one<GLint>(at("glGetVertexAttribiv("), f, [&](GLenum p, GLint* v) { gl.glGetVertexAttribiv(i, p, v); },
+                       [&](GLenum p, GLint* v) { return t.get_vertex_attribiv(i, p, v); }, out);
+    compare_errors(gl, t, at("glGetVertexAttribiv("), out);
+    compare_one<GLdouble>(at("glGetVertexAttribdv("), f, [&](GLenum p, GLdouble* v) { gl.glGetVertexAttribdv(i, p, v); },
+                          [&](GLenum p, GLdouble* v) { return t.get_vertex_attribdv(i, p, v); }, out);
+    compare_errors(gl, t, at("glGetVertexAttribdv("), out);
+  }
+}
+
 std::string compare_state(const GlsDispatch& gl, const Context& t) {
   std::string out;
+  compare_vertex_attribs(gl, t, out);
+  compare_tex_gen(gl, t, out);
+  compare_tex_env(gl, t, out);
+  compare_clip_planes(gl, t, out);
   compare_derived(gl, t, out);
   compare_lights(gl, t, out);
+  compare_materials(gl, t, out);
   for (const FieldInfo& f : kFields) {
     if (f.indexed) compare_indexed(gl, t, f, out);
     if (!f.plain) continue;

@@ -3,7 +3,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # and blobs included), messages, names, the
 # decoder on hostile input, the opcode table's append-only rule; the libFuzzer target
 # when GLS_BUILD_FUZZERS is on (clang only, see docs/wire-protocol.md §8).
-add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp)
+add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp run_test.cpp)
 target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker GTest::gtest_main)
 # The generated recorder/random-call code for ~2000 commands: -O1 keeps its build short.
 target_compile_options(glstream_wire_tests PRIVATE -O1 -g1)
@@ -34,7 +34,8 @@ endif()
 # Client-side memory (packer/client_memory, unpacker/client_memory) against real Mesa:
 # uploads/readbacks under random pixel stores, client arrays drawn natively and through
 # the wire, map shadows. OSMesa is opened with dlopen (tests/state/osmesa_gl.cpp).
-add_executable(glstream_client_memory_tests client_pixels_test.cpp client_arrays_test.cpp
+add_executable(glstream_client_memory_tests client_pixels_test.cpp client_arrays_test.cpp client_gets_test.cpp
+               client_readbacks_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/state/osmesa_gl.cpp)
 target_link_libraries(glstream_client_memory_tests PRIVATE glstream_client_memory glstream_client_memory_layer
                       glstream_unpacker GTest::gtest_main ${CMAKE_DL_LIBS})

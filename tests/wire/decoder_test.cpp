@@ -21,7 +21,8 @@ PackContext& context() {
   return ctx;
 }
 
-// Packs a few typical records (scalars, a pname-sized array, a typed name array, a string).
+// Packs a few typical records (scalars, a pname-sized array, a typed name array, a string,
+// a run).
 std::vector<uint64_t> sample_stream(size_t* bytes, std::vector<size_t>* boundaries) {
   fill_recorder(&recording);
   set_pack_context_provider(context);
@@ -38,6 +39,10 @@ std::vector<uint64_t> sample_stream(size_t* bytes, std::vector<size_t>* boundari
   packing.glCallLists(3, GL_UNSIGNED_BYTE, lists); mark();
   packing.glBindAttribLocation(7, 2, "position"); mark();
   packing.glClearDepth(0.5); mark();
+  // A wire.Run (three calls; only its end is a record boundary).
+  packing.glVertex3f(1, 2, 3);
+  packing.glVertex3f(4, 5, 6);
+  packing.glVertex3f(7, 8, 9); mark();
   *bytes = context().writer.size();
   std::vector<uint64_t> copy((*bytes + 7) / 8);
   std::memcpy(copy.data(), context().writer.data(), *bytes);
@@ -56,8 +61,8 @@ TEST(Decoder, DecodesAValidStream) {
   recorder().calls.clear();
   auto r = decode(s, n);
   ASSERT_TRUE(r) << r.error().message;
-  EXPECT_EQ(r.value(), 5u);
-  EXPECT_EQ(recorder().calls.size(), 5u);
+  EXPECT_EQ(r.value(), 8u);
+  EXPECT_EQ(recorder().calls.size(), 8u);
 }
 
 TEST(Decoder, EveryTruncationIsAnErrorOrAWholeRecordPrefix) {

@@ -6,6 +6,7 @@
 
 #include "fuzz_message.h"
 #include "glstream/wire_pack.h"
+#include "glstream/wire_run.h"
 #include "wire_test_support.h"
 
 using namespace gls::wire;
@@ -55,7 +56,9 @@ int main(int argc, char** argv) {
   };
   for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn) {
     if (!gls_wire_function_info[fn].packable) continue;
-    test::random_call(fn, rng, recording, packing);
+    // Every fourth command that may form runs three times in a row: wire.Run seeds too.
+    const int calls = run_block_bytes(gls_wire_function_info[fn].opcode) && fn % 4 == 0 ? 3 : 1;
+    for (int i = 0; i < calls; ++i) test::random_call(fn, rng, recording, packing);
     if ((++in_file == 64 || context().writer.blob_count() > 0) && !flush()) return 1;
   }
   if (in_file && !flush()) return 1;

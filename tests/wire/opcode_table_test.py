@@ -48,8 +48,15 @@ rel = os.path.relpath(opcodes, os.path.dirname(repo))
 git = subprocess.run(["git", "-C", os.path.dirname(repo), "show", f"HEAD:{rel}"], capture_output=True, text=True)
 if git.returncode == 0:
     committed = git.stdout.splitlines(keepends=True)
-    if lines[:len(committed)] != committed:
-        first = next(i for i, (x, y) in enumerate(zip(lines, committed)) if x != y) if len(lines) >= len(committed) else len(lines)
+
+    # A reserved transport slot may be given its meaning (wire.Reserved9 -> wire.Run): the
+    # number was never used by anything else, so no peer can misread it.
+    def same_entry(now, then):
+        number, name = then.split()[0], then.split()[1]
+        return now == then or (name == f"wire.Reserved{number}" and now.split()[0] == number
+                               and now.split()[1].startswith("wire."))
+    if len(lines) < len(committed) or not all(same_entry(x, y) for x, y in zip(lines, committed)):
+        first = next((i for i, (x, y) in enumerate(zip(lines, committed)) if not same_entry(x, y)), len(lines))
         failures.append(f"{opcodes}: line {first + 1} differs from the committed table: opcodes are append-only")
 else:
     print("note: no committed opcode table to compare with (not in git yet)")

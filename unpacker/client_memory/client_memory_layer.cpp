@@ -5,6 +5,8 @@
 #include <array>
 #include <algorithm>
 #include <atomic>
+#include <climits>
+#include <cstdint>
 #include <cstring>
 #include <mutex>
 #include <vector>
@@ -269,7 +271,7 @@ bool no_copy_in_use(const char* draw) {
   for (LiveCopy& c : live_copies) {
     GLuint divisor;
     if (c.live && copy_in_use(c, &divisor)) {
-      refuse(fmt::format("{}: a transform-feedback draw with client array {} {}", draw,
+      refuse(fmt::format("{}: a draw whose vertex count is on the server, with client array {} {}", draw,
                          enum_name(c.array, "GlsClientArray"), c.index));
       return false;
     }
@@ -456,6 +458,12 @@ void GLAPIENTRY PixelPackOffset(GLuint opcode, GLenum target, GLint level, GLint
   void* p = reinterpret_cast<void*>(uintptr_t(offset));
   if (opcode == OP_glReadPixels) return next->glReadPixels(x, y, w, h, format, type, p);
   if (opcode == OP_glGetTexImage) return next->glGetTexImage(target, level, format, type, p);
+  if (opcode == OP_glGetPolygonStipple) return next->glGetPolygonStipple(static_cast<GLubyte*>(p));
+  if (opcode == OP_glGetCompressedTexImage) return next->glGetCompressedTexImage(target, level, p);
+  // glGetPixelMap*: the map travels in `target`.
+  if (opcode == OP_glGetPixelMapfv) return next->glGetPixelMapfv(target, static_cast<GLfloat*>(p));
+  if (opcode == OP_glGetPixelMapuiv) return next->glGetPixelMapuiv(target, static_cast<GLuint*>(p));
+  if (opcode == OP_glGetPixelMapusv) return next->glGetPixelMapusv(target, static_cast<GLushort*>(p));
   refuse(fmt::format("glsPixelPackOffset: opcode {} ({}) is not a readback", opcode, function_of(opcode)));
 }
 
@@ -488,6 +496,260 @@ void GLAPIENTRY GetTexImage(GLenum target, GLint level, GLenum format, GLenum ty
   next->glGetTexImage(target, level, format, type, pixels);
 }
 
+// ---------------------------------------------------------------- offsets and uniforms
+
+void* at_offset(GLuint64 offset) { return reinterpret_cast<void*>(uintptr_t(offset)); }
+
+// The application's glGetQueryObject*v with a QUERY_BUFFER bound: params is an offset.
+void GLAPIENTRY GetQueryObjectOffset(GLuint opcode, GLuint id, GLenum pname, GLuint64 offset) {
+  if (!buffer_bound(GL_QUERY_BUFFER_BINDING, "glsGetQueryObjectOffset", "GL_QUERY_BUFFER")) return;
+  switch (opcode) {
+    case OP_glGetQueryObjectiv: return next->glGetQueryObjectiv(id, pname, static_cast<GLint*>(at_offset(offset)));
+    case OP_glGetQueryObjectuiv: return next->glGetQueryObjectuiv(id, pname, static_cast<GLuint*>(at_offset(offset)));
+    case OP_glGetQueryObjecti64v:
+      return next->glGetQueryObjecti64v(id, pname, static_cast<GLint64*>(at_offset(offset)));
+    case OP_glGetQueryObjectui64v:
+      return next->glGetQueryObjectui64v(id, pname, static_cast<GLuint64*>(at_offset(offset)));
+    default:
+      return refuse(fmt::format("glsGetQueryObjectOffset: opcode {} ({}) is not a glGetQueryObject*v", opcode,
+                                function_of(opcode)));
+  }
+}
+
+// The application's indirect draw with its commands in the bound DRAW_INDIRECT_BUFFER.
+void GLAPIENTRY DrawIndirect(GLuint opcode, GLenum mode, GLenum type, GLuint64 indirect, GLint64 drawcount,
+                             GLsizei max, GLsizei stride) {
+  const char* draw = function_of(opcode);
+  if (!buffer_bound(GL_DRAW_INDIRECT_BUFFER_BINDING, "glsDrawIndirect", "GL_DRAW_INDIRECT_BUFFER")) return;
+  const bool counted = opcode == OP_glMultiDrawArraysIndirectCount || opcode == OP_glMultiDrawElementsIndirectCount;
+  if (counted && !buffer_bound(GL_PARAMETER_BUFFER_BINDING, "glsDrawIndirect", "GL_PARAMETER_BUFFER")) return;
+  if (!no_copy_in_use(draw)) return;
+  const void* p = at_offset(indirect);
+  const GLsizei n = GLsizei(std::clamp<GLint64>(drawcount, INT32_MIN, INT32_MAX));
+  switch (opcode) {
+    case OP_glDrawArraysIndirect: return next->glDrawArraysIndirect(mode, p);
+    case OP_glDrawElementsIndirect: return next->glDrawElementsIndirect(mode, type, p);
+    case OP_glMultiDrawArraysIndirect: return next->glMultiDrawArraysIndirect(mode, p, n, stride);
+    case OP_glMultiDrawElementsIndirect: return next->glMultiDrawElementsIndirect(mode, type, p, n, stride);
+    case OP_glMultiDrawArraysIndirectCount:
+      return next->glMultiDrawArraysIndirectCount(mode, p, GLintptr(drawcount), max, stride);
+    case OP_glMultiDrawElementsIndirectCount:
+      return next->glMultiDrawElementsIndirectCount(mode, type, p, GLintptr(drawcount), max, stride);
+    default:
+      return refuse(fmt::format("glsDrawIndirect: opcode {} ({}) is not an indirect draw", opcode, draw));
+  }
+}
+
+// glGetUniform*v / glGetnUniform*v: params is the reply's 128 bytes (the largest uniform).
+void GLAPIENTRY GetUniform(GLuint opcode, GLuint program, GLint location, GLsizei buf_size, GLsizei* written,
+                           void* params) {
+  if (!written || !params) return refuse("glsGetUniform: without its outputs");
+  // How much GL writes depends on the uniform's type, and GL writes nothing when it
+  // raises an error (which can depend on the type, too): the call is made twice, into
+  // bytes of 0x00 and of 0xFF; GL writes a prefix, and exactly its bytes agree. The
+  // second call raises the same error as the first, which GL then already holds.
+  const GLsizei robust_size = std::min<GLsizei>(buf_size, 128);
+  uint8_t runs[2][128];
+  for (int run = 0; run < 2; ++run) {
+    void* p = runs[run];
+    std::memset(p, run ? 0xFF : 0x00, 128);
+    switch (opcode) {
+      case OP_glGetUniformfv: next->glGetUniformfv(program, location, static_cast<GLfloat*>(p)); break;
+      case OP_glGetUniformiv: next->glGetUniformiv(program, location, static_cast<GLint*>(p)); break;
+      case OP_glGetUniformuiv: next->glGetUniformuiv(program, location, static_cast<GLuint*>(p)); break;
+      case OP_glGetUniformdv: next->glGetUniformdv(program, location, static_cast<GLdouble*>(p)); break;
+      case OP_glGetnUniformfv: next->glGetnUniformfv(program, location, robust_size, static_cast<GLfloat*>(p)); break;
+      case OP_glGetnUniformiv: next->glGetnUniformiv(program, location, robust_size, static_cast<GLint*>(p)); break;
+      case OP_glGetnUniformuiv: next->glGetnUniformuiv(program, location, robust_size, static_cast<GLuint*>(p)); break;
+      case OP_glGetnUniformdv: next->glGetnUniformdv(program, location, robust_size, static_cast<GLdouble*>(p)); break;
+      default:
+        *written = 0;
+        return refuse(fmt::format("glsGetUniform: opcode {} ({}) is not a glGet(n)Uniform*v", opcode,
+                                  function_of(opcode)));
+    }
+  }
+  GLsizei n = 0;
+  while (n < 128 && runs[0][n] == runs[1][n]) ++n;
+  n -= n % 4;  // whole values (4 or 8 bytes; a double's bytes all agree or none do)
+  std::memcpy(params, runs[0], size_t(n));
+  *written = n;
+}
+
+// ---------------------------------------------------------------- sized readbacks
+
+// glGetMap*v: the values for (target, query) from the server's maps; 0 for no map.
+int64_t map_values(GLenum target, GLenum query) {
+  const bool two_d = target >= GL_MAP2_COLOR_4 && target <= GL_MAP2_VERTEX_4;
+  int k = 0;
+  switch (target) {
+    case GL_MAP1_INDEX: case GL_MAP2_INDEX: case GL_MAP1_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_1: k = 1; break;
+    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_2: k = 2; break;
+    case GL_MAP1_VERTEX_3: case GL_MAP2_VERTEX_3: case GL_MAP1_NORMAL: case GL_MAP2_NORMAL:
+    case GL_MAP1_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_3: k = 3; break;
+    case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_4: case GL_MAP1_COLOR_4: case GL_MAP2_COLOR_4:
+    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP2_TEXTURE_COORD_4: k = 4; break;
+    default: return 0;
+  }
+  if (query == GL_ORDER) return two_d ? 2 : 1;
+  if (query == GL_DOMAIN) return two_d ? 4 : 2;
+  if (query != GL_COEFF) return 0;
+  GLint order[2] = {0, 1};
+  next->glGetMapiv(target, GL_ORDER, order);
+  if (!two_d) order[1] = 1;
+  return order[0] > 0 && order[1] > 0 ? int64_t(order[0]) * order[1] * k : 0;
+}
+
+// What a glsPixelReadback of `opcode` must carry, from the server's own state: the bytes
+// GL writes in the normal layout (0 when GL writes nothing: an error it raises itself).
+int64_t readback_bytes(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type) {
+  auto level_param = [&](GLenum pname) {
+    GLint v = 0;
+    if (texture) next->glGetTextureLevelParameteriv(texture, level, pname, &v);
+    else next->glGetTexLevelParameteriv(target, level, pname, &v);
+    return v;
+  };
+  switch (opcode) {
+    case OP_glGetPolygonStipple: case OP_glGetnPolygonStipple:
+      return normal_size(32, 32, 1, GL_COLOR_INDEX, GL_BITMAP);
+    case OP_glGetPixelMapfv: case OP_glGetPixelMapuiv: case OP_glGetnPixelMapfv: case OP_glGetnPixelMapuiv:
+    case OP_glGetPixelMapusv: case OP_glGetnPixelMapusv: {
+      if (target < GL_PIXEL_MAP_I_TO_I || target > GL_PIXEL_MAP_A_TO_A) return 0;
+      const int64_t n = std::max(query(target - GL_PIXEL_MAP_I_TO_I + GL_PIXEL_MAP_I_TO_I_SIZE, 0), 0);
+      return n * (opcode == OP_glGetPixelMapusv || opcode == OP_glGetnPixelMapusv ? 2 : 4);
+    }
+    case OP_glGetCompressedTexImage: case OP_glGetnCompressedTexImage: case OP_glGetCompressedTextureImage:
+      if (!level_param(GL_TEXTURE_COMPRESSED)) return 0;
+      return std::max(level_param(GL_TEXTURE_COMPRESSED_IMAGE_SIZE), 0);
+    // glGetMap*v: the map travels in `target`, the query in `format`.
+    case OP_glGetMapiv: case OP_glGetMapfv: case OP_glGetnMapiv: case OP_glGetnMapfv:
+      return map_values(target, format) * 4;
+    case OP_glGetMapdv: case OP_glGetnMapdv: return map_values(target, format) * 8;
+    default: return -1;
+  }
+}
+
+void read_into(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type, GLsizei b,
+               void* p);
+
+void GLAPIENTRY PixelReadback(GLuint opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type,
+                              GLsizei buf_size, GLsizeiptr bytes, GLsizeiptr* written, void* pixels) {
+  if (!written) return refuse("glsPixelReadback: without its written output");
+  *written = 0;
+  const char* fn = function_of(opcode);
+  const int64_t need = readback_bytes(opcode, texture, target, level, format, type);
+  if (need < 0) return refuse(fmt::format("glsPixelReadback: opcode {} ({}) is not a sized readback", opcode, fn));
+  const bool robust = opcode == OP_glGetnPolygonStipple || opcode == OP_glGetnPixelMapfv ||
+                      opcode == OP_glGetnPixelMapuiv || opcode == OP_glGetnPixelMapusv ||
+                      opcode == OP_glGetnCompressedTexImage || opcode == OP_glGetCompressedTextureImage ||
+                      opcode == OP_glGetnMapiv ||
+                      opcode == OP_glGetnMapfv || opcode == OP_glGetnMapdv;
+  const bool is_map = opcode == OP_glGetMapiv || opcode == OP_glGetMapfv || opcode == OP_glGetMapdv || opcode == OP_glGetnMapiv ||
+                      opcode == OP_glGetnMapfv || opcode == OP_glGetnMapdv;
+  // A robust call whose buffer is too small travels with no bytes; GL raises its error.
+  // (For images the application's layout may be larger than the normal one: the client
+  // decided; the server only passes GL a bufSize that can never exceed the reply.)
+  const bool too_small = robust && bytes == 0 && need > 0;
+  if (!pixels || (bytes != need && !too_small))
+    return refuse(fmt::format("glsPixelReadback({}): a reply of {} bytes but the server's state needs {}", fn, bytes,
+                              need));
+  if (!is_map && query(GL_PIXEL_PACK_BUFFER_BINDING, 0) != 0)  // maps are not pixel transfers
+    return refuse(fmt::format("glsPixelReadback({}): a pixel pack buffer is bound", fn));
+  if (!is_map && !default_store(true, "glsPixelReadback")) return;
+  // GL may write `need` bytes; with too small a buffer it gets bufSize (< need) and writes
+  // nothing, raising the error the application would see.
+  const GLsizei b = too_small ? std::min<GLsizei>(buf_size, GLsizei(std::min<int64_t>(need - 1, INT32_MAX)))
+                              : GLsizei(std::min<int64_t>(need, INT32_MAX));
+  uint8_t none[8];
+  if (!robust || too_small) {
+    read_into(opcode, texture, target, level, format, type, b, bytes ? pixels : none);
+    *written = too_small ? 0 : bytes;
+    return;
+  }
+  // A robust call GL may still refuse (its own reasons): it then writes nothing, which
+  // two runs into 0x00 and 0xFF bytes tell apart (GL writes all of it or nothing).
+  std::vector<uint8_t> other(size_t(bytes) + 8, 0xFF);
+  std::memset(pixels, 0, size_t(bytes));
+  read_into(opcode, texture, target, level, format, type, b, pixels);
+  read_into(opcode, texture, target, level, format, type, b, other.data());
+  *written = std::memcmp(pixels, other.data(), size_t(bytes)) == 0 ? bytes : 0;
+}
+
+void read_into(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type, GLsizei b,
+               void* p) {
+  switch (opcode) {
+    case OP_glGetPolygonStipple: return next->glGetPolygonStipple(static_cast<GLubyte*>(p));
+    case OP_glGetnPolygonStipple: return next->glGetnPolygonStipple(b, static_cast<GLubyte*>(p));
+    case OP_glGetPixelMapfv: return next->glGetPixelMapfv(target, static_cast<GLfloat*>(p));
+    case OP_glGetPixelMapuiv: return next->glGetPixelMapuiv(target, static_cast<GLuint*>(p));
+    case OP_glGetPixelMapusv: return next->glGetPixelMapusv(target, static_cast<GLushort*>(p));
+    case OP_glGetnPixelMapfv: return next->glGetnPixelMapfv(target, b, static_cast<GLfloat*>(p));
+    case OP_glGetnPixelMapuiv: return next->glGetnPixelMapuiv(target, b, static_cast<GLuint*>(p));
+    case OP_glGetnPixelMapusv: return next->glGetnPixelMapusv(target, b, static_cast<GLushort*>(p));
+    case OP_glGetCompressedTexImage: return next->glGetCompressedTexImage(target, level, p);
+    case OP_glGetnCompressedTexImage: return next->glGetnCompressedTexImage(target, level, b, p);
+    case OP_glGetCompressedTextureImage: return next->glGetCompressedTextureImage(texture, level, b, p);
+    case OP_glGetMapiv: return next->glGetMapiv(target, format, static_cast<GLint*>(p));
+    case OP_glGetMapfv: return next->glGetMapfv(target, format, static_cast<GLfloat*>(p));
+    case OP_glGetMapdv: return next->glGetMapdv(target, format, static_cast<GLdouble*>(p));
+    case OP_glGetnMapiv: return next->glGetnMapiv(target, format, b, static_cast<GLint*>(p));
+    case OP_glGetnMapfv: return next->glGetnMapfv(target, format, b, static_cast<GLfloat*>(p));
+    case OP_glGetnMapdv: return next->glGetnMapdv(target, format, b, static_cast<GLdouble*>(p));
+    default: return;
+  }
+}
+
+// ---------------------------------------------------------------- feedback and selection
+
+// The buffers the server's GL writes in feedback/selection mode, per decoding thread (a
+// stream's contexts share them: a known limit when two contexts of one stream both use
+// feedback at once). They must outlive the mode, so they are replaced only outside it.
+constexpr GLsizei kMostRenderValues = 1 << 24;
+thread_local std::vector<GLfloat> feedback_values;
+thread_local std::vector<GLuint> selection_values;
+
+void GLAPIENTRY RenderBuffer(GLuint opcode, GLsizei size, GLenum type) {
+  if (size > kMostRenderValues)
+    return refuse(fmt::format("glsRenderBuffer: {} values (at most {})", size, kMostRenderValues));
+  const GLint mode = query(GL_RENDER_MODE, GL_RENDER);
+  // A negative size, or a call in the mode, is GL's error: GL gets it with a buffer that
+  // is never written (the current one, or none).
+  if (opcode == OP_glFeedbackBuffer) {
+    if (size < 0 || mode == GL_FEEDBACK) return next->glFeedbackBuffer(size, type, feedback_values.data());
+    feedback_values.assign(size_t(size), 0.0f);
+    return next->glFeedbackBuffer(size, type, feedback_values.data());
+  }
+  if (opcode == OP_glSelectBuffer) {
+    if (size < 0 || mode == GL_SELECT) return next->glSelectBuffer(size, selection_values.data());
+    selection_values.assign(size_t(size), 0u);
+    return next->glSelectBuffer(size, selection_values.data());
+  }
+  refuse(fmt::format("glsRenderBuffer: opcode {} ({}) is not glFeedbackBuffer/glSelectBuffer", opcode,
+                     function_of(opcode)));
+}
+
+// Leaves feedback/selection mode: the reply is GL's answer and the values it wrote.
+GLint GLAPIENTRY RenderMode(GLenum mode, GLsizeiptr bytes, GLint* written, void* values) {
+  const GLint leaving = query(GL_RENDER_MODE, GL_RENDER);
+  const bool feedback = leaving == GL_FEEDBACK;
+  const size_t size = feedback ? feedback_values.size() : selection_values.size();
+  if (!written || !values || (leaving != GL_FEEDBACK && leaving != GL_SELECT) || uint64_t(bytes) != size * 4) {
+    refuse(fmt::format("glsRenderMode: a reply of {} bytes while in mode {} with a buffer of {} values", bytes,
+                       enum_name(GLenum(leaving), "RenderingMode"), size));
+    return 0;
+  }
+  const GLint ret = next->glRenderMode(mode);
+  size_t n = size;  // a negative answer: the buffer overflowed, all of it is written
+  if (ret >= 0 && feedback) n = std::min(size, size_t(ret));
+  if (ret >= 0 && !feedback) {  // hit records: {names, zmin, zmax, names...}
+    n = 0;
+    for (GLint hit = 0; hit < ret && n < size; ++hit) n += 3 + size_t(selection_values[n]);
+    n = std::min(n, size);
+  }
+  std::memcpy(values, feedback ? static_cast<const void*>(feedback_values.data()) : selection_values.data(), n * 4);
+  *written = GLint(n);
+  return ret;
+}
+
 class Layer final : public ClientMemoryLayer {
  public:
   explicit Layer(const GlsDispatch& n) : table_(n) {
@@ -499,6 +761,19 @@ class Layer final : public ClientMemoryLayer {
     table_.glsPixelPackOffset = PixelPackOffset;
     table_.glsReadPixels = ReadPixels;
     table_.glsGetTexImage = GetTexImage;
+    table_.glsGetQueryObjectOffset = GetQueryObjectOffset;
+    table_.glsDrawIndirect = DrawIndirect;
+    table_.glsGetUniform = GetUniform;
+    table_.glsPixelReadback = PixelReadback;
+    table_.glsRenderBuffer = RenderBuffer;
+    table_.glsRenderMode = RenderMode;
+    // The sync is the server's (the decoder translated the client's id).
+    table_.glsObjectPtrLabel = [](GLsync sync, GLsizei length, const GLchar* label) {
+      next->glObjectPtrLabel(sync, length, label);
+    };
+    table_.glsGetObjectPtrLabel = [](GLsync sync, GLsizei buf_size, GLsizei* length, GLchar* label) {
+      next->glGetObjectPtrLabel(sync, buf_size, length, label);
+    };
     // Array draws that reach the arrays as the application left them: checked against
     // the copies before GL reads them.
     table_.glDrawArrays = DrawArrays;

@@ -65,6 +65,14 @@ class OutMessage {
 };
 
 // Builds one message: records in part 0 (growable, 8-aligned), blobs in parts 1..n.
+//
+// Runs (wire_run.h, docs/wire-protocol.md §2a): when a record is followed by one of the
+// same opcode whose calls may form runs, the two become one wire.Run record, and later
+// calls of that opcode join it. The writer does this itself, so the generated pack
+// functions stay "reserve a plain record, fill it in": a record is folded into the run
+// before it once it is complete, i.e. at the next reserve() or when part 0 is looked at
+// (data(), size(), pending_parts(), take_message()). Every record comes from its own
+// reserve() call; a region holding anything but exactly one record is left as it is.
 class Writer {
  public:
   uint64_t max_record_bytes = kDefaultMaxRecordBytes;
@@ -77,14 +85,20 @@ class Writer {
   // `bytes` (a multiple of 8) zeroed bytes at the end of part 0; the pointer is valid
   // until the next reserve(). Zeroing means padding never leaks memory contents.
   uint8_t* reserve(uint64_t bytes);
-  // Part 0 so far.
-  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(words_.get()); }
-  size_t size() const { return size_; }
+  // Part 0 so far (runs formed).
+  const uint8_t* data() const {
+    seal();
+    return reinterpret_cast<const uint8_t*>(words_.get());
+  }
+  size_t size() const {
+    seal();
+    return size_;
+  }
   // Copies `bytes` bytes into a new part; returns its part number (1..n).
   uint32_t add_blob(const void* data, uint64_t bytes);
   size_t blob_count() const { return blobs_.size(); }
   // Part 0 and the blobs' bytes, pending since the last take_message()/clear().
-  size_t pending_bytes() const { return size_ + blob_bytes_; }
+  size_t pending_bytes() const { return size() + blob_bytes_; }
   // The pending message, viewed in place (valid until the next change of the writer).
   std::vector<std::span<const uint8_t>> pending_parts() const;
   // Moves the pending records and blobs out; the writer is left empty.
@@ -93,11 +107,24 @@ class Writer {
   void clear();
 
  private:
+  static constexpr size_t kNone = ~size_t{0};
+  // Folds the record reserved last into the run (or plain record) before it, when it can.
+  // Logically const: part 0 holds the same calls before and after, only shorter.
+  void seal() const;
+  void reset_runs() const { last_at_ = run_at_ = kNone; }
+
   std::unique_ptr<uint64_t[]> words_;
   size_t capacity_ = 0;  // bytes
-  size_t size_ = 0;
+  mutable size_t size_ = 0;
   std::vector<std::unique_ptr<PartBuffer>> blobs_;
   size_t blob_bytes_ = 0;
+  // Run forming: the record reserved last (maybe still being filled in), and the record
+  // that ends where it starts, when calls of its opcode may join it: a plain record
+  // (run_count_ 1) or a wire.Run of run_count_ calls of run_opcode_.
+  mutable size_t last_at_ = kNone;
+  mutable size_t run_at_ = kNone;
+  mutable uint32_t run_opcode_ = 0;
+  mutable uint32_t run_count_ = 0;
 };
 
 struct PackContext {

@@ -17,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <string>
 #include <unordered_map>
 
 #include "glstream/gl_api.h"
@@ -60,7 +61,9 @@ class Decoder {
   // Decodes part 0 from `offset` (a record boundary: 0 or a value decode returned). Each
   // query record is executed and its reply passed to reply(user, payload). Returns the
   // offset reached: the end of part 0, or less when pause() was called while the last
-  // record executed.
+  // record executed. A pause during a call inside a wire.Run returns the offset of the
+  // run's next call (inside the run, maybe not 8-aligned); decoding the same part 0 from
+  // that offset continues the run there. It is valid only for the message it came from.
   Result<size_t> decode(const InMessage& message, size_t offset, ReplyFn reply, void* user);
 
   // Called (by a SPU of the target chain, during a record's execution) to stop decode()
@@ -78,6 +81,20 @@ class Decoder {
   RecordContext record_;
   bool pause_requested_ = false;
   uint64_t records_ = 0;
+
+  // Expands the wire.Run record r (its header checked against the buffer) from call
+  // `first`. Returns a protocol error's reason, or "" with *next = the index of the call
+  // after the one that paused, or the run's count when none did.
+  std::string decode_run(const uint8_t* r, uint32_t len, uint32_t first, uint32_t* next);
+  // Where a pause inside a run left off: the part 0 it was in, the offset decode()
+  // returned, the run's offset and the next call's index.
+  struct RunResume {
+    const uint8_t* data = nullptr;
+    size_t offset = 0;
+    size_t run_at = 0;
+    uint32_t next = 0;
+  };
+  RunResume resume_;
 };
 
 }  // namespace gls::wire

@@ -10,13 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "glstream/net/gl_constants.h"
 #include "glstream/result.h"
 
 namespace gls::net {
 
 constexpr uint32_t kHelloMagic = 0x534C4720;  // "GLS "
 // Bumped on any change to the record/message format (wire-protocol §1-§3) or to this file.
-constexpr uint32_t kProtocolVersion = 1;
+// 2: the HelloReply carries the server's constant GL state (gl_constants.h).
+// 3: wire.Run (opcode 9) shares one header among consecutive scalar-only calls (wire-protocol §2a).
+constexpr uint32_t kProtocolVersion = 3;
 constexpr uint32_t kMaxPeerNameBytes = 1024;
 
 struct Limits {
@@ -37,6 +40,8 @@ struct Hello {
   // they share contexts, windows and object names. 0 in a HelloReply.
   uint64_t process_token = 0;
   std::string peer_name;  // "glxgears[1234]@host thread 2" / "server 'render' on host"
+  // HelloReply only: the server's strings and implementation limits, after the name.
+  GlConstants constants;
 };
 
 // This build's Hello with the given name and token (limits from wire_format.h).

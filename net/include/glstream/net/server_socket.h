@@ -18,6 +18,7 @@
 #include <zmq.hpp>
 
 #include "glstream/net/curve_keys.h"
+#include "glstream/net/gl_constants.h"
 #include "glstream/net/handshake.h"
 #include "glstream/net/heartbeat.h"
 #include "glstream/result.h"
@@ -32,6 +33,7 @@ struct ServerOptions {
   std::string server_name = "server";  // sent in the HelloReply
   Heartbeat heartbeat;
   CurveServerKeys curve;
+  GlConstants constants;  // sent in every HelloReply (the server's GL, gl_constants.h)
   uint64_t max_part_bytes = 1ull << 30;  // a bigger part closes the connection (ZMQ_MAXMSGSIZE)
   size_t max_parts = 4096;               // parts per message
   std::function<void(const std::string&)> log;  // one line per event worth logging
@@ -49,6 +51,7 @@ struct ServerEvent {
   uint64_t sequence = 0;                // Message
   std::vector<zmq::message_t> parts;    // Message: part 0 (records) and the blobs
   std::string reason;                   // Closed
+  bool goodbye = false;                 // Closed: the client said goodbye (a clean close)
 };
 
 class ServerSocket {

@@ -11,7 +11,11 @@
 //     applied here; pixel-buffer offsets travel as numbers (pixel_layout.h);
 //   - buffer maps: a client shadow, fetched for reads, sent on flush/unmap;
 //   - the queries whose answer is that client state (pixel-store pnames of glGet*,
-//     glGetPointerv / glGetVertexAttribPointerv, buffer map state).
+//     glGetPointerv / glGetVertexAttribPointerv, buffer map state, the debug callback);
+//   - pointers that may be buffer offsets or whose answer's size is server state
+//     (docs/wire-protocol.md §5c): glGetQueryObject*v, indirect draws, glGetUniform*v,
+//     glGetPolygonStipple / glGetPixelMap* / glGetCompressedTexImage / glGetMap*v,
+//     feedback and selection buffers, glObjectPtrLabel.
 //
 // fill_client_memory_dispatch() must run AFTER fill_pack_dispatch() on the same table:
 // it keeps a copy of the table as it finds it and packs through those entries

@@ -39,6 +39,14 @@ struct Limits {
   int max_viewport_dims[2] = {16384, 16384};
   int stencil_bits = 8;
   float max_point_size = 255.0f;  // GL_POINT_SIZE_MAX starts here
+  int material_faces = 2;         // front and back (not a GL limit: the material units)
+  float max_shininess = 128.0f;   // GL_SHININESS is refused above it (Mesa's MaxShininess)
+  int max_clip_planes = 8;
+  int max_vertex_attribs = 16;
+  // Texture environment extensions (llvmpipe has them all).
+  bool ext_texture_env_dot3 = true;
+  bool ati_texture_env_combine3 = true;
+  bool nv_texture_env_combine4 = true;
   // The draw framebuffer has fixed-point color: GL_FIXED_ONLY clamping applies to the
   // clear/blend/fog colors that glGet returns.
   bool fixed_point_color = true;
@@ -117,6 +125,35 @@ class Context {
   // then too, left to it); a light past GL_MAX_LIGHTS records GL_INVALID_ENUM.
   bool get_lightfv(GLenum light, GLenum pname, GLfloat* out) const;
   bool get_lightiv(GLenum light, GLenum pname, GLint* out) const;
+  // glGetMaterialfv/glGetMaterialiv (colors normalized, shininess and color indexes
+  // rounded, as Mesa): false if pname is not a material parameter the tracker covers; a
+  // face other than GL_FRONT or GL_BACK records GL_INVALID_ENUM.
+  bool get_materialfv(GLenum face, GLenum pname, GLfloat* out) const;
+  bool get_materialiv(GLenum face, GLenum pname, GLint* out) const;
+  // glGetClipPlane: the plane in eye coordinates; false (nothing recorded) for a plane
+  // past GL_MAX_CLIP_PLANES, GL's GL_INVALID_ENUM then too (left to it).
+  bool get_clip_plane(GLenum plane, GLdouble* equation) const;
+  // glGetTexEnvfv/glGetTexEnviv for the active unit, and the same for any unit
+  // (glGetMultiTexEnv{f,i}vEXT's `texunit` - GL_TEXTURE0), as Mesa: false for a target
+  // or pname not covered; a pname of another target records GL_INVALID_ENUM;
+  // GL_TEXTURE_ENV on a unit past GL_MAX_TEXTURE_COORDS writes nothing, raises nothing;
+  // GL_COORD_REPLACE there records GL_INVALID_OPERATION.
+  bool get_tex_envfv(GLenum target, GLenum pname, GLfloat* out) const;
+  bool get_tex_enviv(GLenum target, GLenum pname, GLint* out) const;
+  bool get_multi_tex_envfv(unsigned unit, GLenum target, GLenum pname, GLfloat* out) const;
+  bool get_multi_tex_enviv(unsigned unit, GLenum target, GLenum pname, GLint* out) const;
+  // glGetTexGenfv/iv/dv for the active unit, as Mesa: false for a pname not covered; a
+  // unit past GL_MAX_TEXTURE_COORDS records GL_INVALID_OPERATION, a bad coordinate
+  // GL_INVALID_ENUM (nothing written).
+  bool get_tex_genfv(GLenum coord, GLenum pname, GLfloat* out) const;
+  bool get_tex_geniv(GLenum coord, GLenum pname, GLint* out) const;
+  bool get_tex_gendv(GLenum coord, GLenum pname, GLdouble* out) const;
+  // glGetVertexAttribfv/iv/dv for the covered pnames (GL_CURRENT_VERTEX_ATTRIB), as
+  // Mesa: false for others; index 0 records GL_INVALID_OPERATION (the position), an
+  // index past GL_MAX_VERTEX_ATTRIBS GL_INVALID_VALUE (nothing written).
+  bool get_vertex_attribfv(GLuint index, GLenum pname, GLfloat* out) const;
+  bool get_vertex_attribiv(GLuint index, GLenum pname, GLint* out) const;
+  bool get_vertex_attribdv(GLuint index, GLenum pname, GLdouble* out) const;
   static const GLfloat kIdentityMatrix[16];
   // The constant strings of the destination's GL (from its handshake). Until they are
   // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
@@ -207,6 +244,27 @@ class Context {
   template <typename T, typename Convert>
   bool read_indexed_components(GLenum pname, GLuint index, T* out, Convert convert,
                                bool floats_unanswered = false) const;
+  // glMaterialfv with the values as floats (materials.cpp): validates as Mesa, leaves
+  // the attributes GL_COLOR_MATERIAL tracks alone while it is on.
+  void material(GLenum face, GLenum pname, const GLfloat* p);
+  // While GL_COLOR_MATERIAL is on: the attributes glColorMaterial selects take the
+  // current color (called after glColor*, glColorMaterial and glEnable).
+  void color_material_follow();
+  // glTexEnvfv for the active unit (texture_env.cpp), validated as Mesa.
+  void tex_env(GLenum target, GLenum pname, const GLfloat* p);
+  // The field of a glGetTexEnv pname, or nullptr (not covered; GL_INVALID_ENUM for a
+  // pname of another covered target is recorded): shared by the two getters.
+  const FieldInfo* tex_env_field(unsigned unit, GLenum target, GLenum pname, const uint8_t** data) const;
+  // glTexGenfv for the active unit (planes.cpp), validated as Mesa.
+  void tex_gen(GLenum coord, GLenum pname, const GLfloat* p);
+  // The glGetTexGen field of (coord, pname) for the active unit; nullptr if pname is not
+  // covered; `*data` nullptr when refused (error recorded).
+  const FieldInfo* tex_gen_field(GLenum coord, GLenum pname, const uint8_t** data) const;
+  // glClipPlane (planes.cpp): the equation times the inverse of the modelview.
+  void clip_plane(GLenum plane, const GLdouble* equation);
+  // `p` (a plane, a row vector) times the inverse of the modelview top, into `out`, as
+  // Mesa's _mesa_transform_vector with the matrix's inverse (the identity if singular).
+  void to_eye_plane(const GLfloat* p, GLfloat* out) const;
   // glBindTransformFeedback: keeps the indexed bindings of the object unbound and loads
   // those of `id` (zero for an object not seen before).
   void switch_transform_feedback_object(GLuint id);
@@ -274,10 +332,22 @@ Tracking& current_tracking();
 // Points the setter slots of `table` at the tracking entries (other slots untouched).
 void install_tracking(GlsDispatch* table);
 // Points glGet{Boolean,Integer,Integer64,Float,Double}v, their i_v forms,
-// glGetLight{f,i}v, glIsEnabled, glIsEnabledi, glGetString and glGetStringi (once the
+// glGetLight{f,i}v, glGetMaterial{f,i}v, glGetClipPlane, glGetTexEnv{f,i}v, glGetTexGen{f,i,d}v,
+// glGetVertexAttrib{f,i,d}v, glIsEnabled, glIsEnabledi, glGetString and glGetStringi (once the
 // context has server strings) at entries that answer covered pnames from the tracked
 // context and pass the others to the child.
-// (glGetError is not merged yet: errors of covered setters stay in Context::get_error.)
+// (glGetError stays the child's: install_local_error_query merges the tracker's errors.)
 void install_local_queries(GlsDispatch* table);
+// glGetError for a table with local queries (not installed by install_local_queries, to
+// keep its behaviour). GL keeps the first error; the tracker knows those of the setters
+// it covers, the real GL also those the tracker cannot know (object names, framebuffer
+// completeness, draws, memory; state_tracker/README.md "Errors").
+//   with_child: asks the child too (one round trip) and returns its error if it has one
+//     (the same error as the tracker's, or an earlier one the tracker cannot know, which
+//     GL's first-error rule puts first), else the tracker's; both flags end cleared.
+//   tracker_only: the tracker's error or GL_NO_ERROR, never the child (no round trip;
+//     untracked errors stay in the child until a with_child glGetError).
+enum class ErrorSource { with_child, tracker_only };
+void install_local_error_query(GlsDispatch* table, ErrorSource source);
 
 }  // namespace gls::state

@@ -1,0 +1,376 @@
+#include "local_state.h"
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "glstream/gl_api_info.h"
+#include "glstream/state/context.h"
+
+namespace gls::send {
+namespace {
+
+struct AppContext {
+  bool attributes_ok = true;  // created without version/profile/flags attributes
+  int stencil_bits = -1;      // GLS_STENCIL_SIZE of its visual; -1: not given
+  bool started = false;       // made current once
+  std::unique_ptr<state::Context> state;      // null: state queries go to the server
+  const net::GlConstants* constants = nullptr;  // null: limits go to the server
+  bool in_sync = true;        // false once a call the tracker cannot follow passed
+  GLenum query_error = GL_NO_ERROR;  // raised by a query answered locally
+};
+
+const GlsHost* host = nullptr;
+GlsDispatch forward{};         // the sending table, as it was before local answers
+GlsDispatch server_queries{};  // forward, with the server's constant limits answered (the tracker's child)
+GlsDispatch local_entries{};   // the tracker's query entries
+GlsDispatch follow_lost{};     // original slots of the calls the tracker cannot follow
+std::function<const net::GlConstants&()> constants_of_thread;
+std::function<uint64_t()> round_trips_of_thread;
+
+std::mutex mutex;  // contexts and window_sizes (contexts are used by one thread at a time)
+std::map<GLuint, std::unique_ptr<AppContext>> contexts;
+std::map<GLuint, std::pair<GLint, GLint>> window_sizes;
+std::atomic<uint64_t> local_answers{0}, untracked{0}, lost_sync{0};
+std::atomic<const char*> first_lost_sync{nullptr};
+thread_local AppContext* current = nullptr;
+
+void point_tracking() {
+  AppContext* a = current;
+  state::current_tracking() = {a && a->state && a->in_sync ? a->state.get() : nullptr, &server_queries};
+}
+
+// The attribute list's value for `name`, if present (GLS_* pairs ending in 0).
+template <class F>
+void each_attribute(const GLint* attribs, F f) {
+  for (int i = 0; attribs && attribs[i] != GLS_NONE && i < 256; i += 2) f(attribs[i], attribs[i + 1]);
+}
+
+int limit_int(const net::GlConstants& c, GLenum pname, int fallback, int component = 0) {
+  const net::GlConstantLimit* l = c.find(pname);
+  return l && int(l->values.size()) > component ? l->values[component].integer : fallback;
+}
+float limit_float(const net::GlConstants& c, GLenum pname, float fallback, int component) {
+  const net::GlConstantLimit* l = c.find(pname);
+  return l && int(l->values.size()) > component ? l->values[component].float_value : fallback;
+}
+
+// The tracker's limits as the server's GL has them (defaults: llvmpipe's, for a limit
+// the server did not report).
+state::Limits limits_from(const net::GlConstants& c, int stencil_bits) {
+  state::Limits l;
+  l.max_combined_texture_image_units = limit_int(c, GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, l.max_combined_texture_image_units);
+  l.max_texture_units = limit_int(c, GL_MAX_TEXTURE_UNITS, l.max_texture_units);
+  l.max_texture_coords = limit_int(c, GL_MAX_TEXTURE_COORDS, l.max_texture_coords);
+  l.max_program_matrices = limit_int(c, GL_MAX_PROGRAM_MATRICES_ARB, l.max_program_matrices);
+  l.max_lights = limit_int(c, GL_MAX_LIGHTS, l.max_lights);
+  l.max_draw_buffers = limit_int(c, GL_MAX_DRAW_BUFFERS, l.max_draw_buffers);
+  l.max_viewports = limit_int(c, GL_MAX_VIEWPORTS, l.max_viewports);
+  l.max_uniform_buffer_bindings = limit_int(c, GL_MAX_UNIFORM_BUFFER_BINDINGS, l.max_uniform_buffer_bindings);
+  l.max_shader_storage_buffer_bindings = limit_int(c, GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, l.max_shader_storage_buffer_bindings);
+  l.max_atomic_counter_buffer_bindings = limit_int(c, GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, l.max_atomic_counter_buffer_bindings);
+  l.max_transform_feedback_buffers = limit_int(c, GL_MAX_TRANSFORM_FEEDBACK_BUFFERS, l.max_transform_feedback_buffers);
+  l.max_sample_mask_words = limit_int(c, GL_MAX_SAMPLE_MASK_WORDS, l.max_sample_mask_words);
+  l.uniform_buffer_offset_alignment = limit_int(c, GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, l.uniform_buffer_offset_alignment);
+  l.shader_storage_buffer_offset_alignment =
+      limit_int(c, GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, l.shader_storage_buffer_offset_alignment);
+  l.viewport_bounds[0] = limit_float(c, GL_VIEWPORT_BOUNDS_RANGE, l.viewport_bounds[0], 0);
+  l.viewport_bounds[1] = limit_float(c, GL_VIEWPORT_BOUNDS_RANGE, l.viewport_bounds[1], 1);
+  l.max_patch_vertices = limit_int(c, GL_MAX_PATCH_VERTICES, l.max_patch_vertices);
+  l.max_viewport_dims[0] = limit_int(c, GL_MAX_VIEWPORT_DIMS, l.max_viewport_dims[0], 0);
+  l.max_viewport_dims[1] = limit_int(c, GL_MAX_VIEWPORT_DIMS, l.max_viewport_dims[1], 1);
+  // Mesa starts GL_POINT_SIZE_MAX at the larger of the aliased and smooth maximum.
+  l.max_point_size = std::max(limit_float(c, GL_ALIASED_POINT_SIZE_RANGE, l.max_point_size, 1),
+                              limit_float(c, GL_POINT_SIZE_RANGE, 0.0f, 1));
+  if (stencil_bits >= 0) l.stencil_bits = stencil_bits;
+  return l;
+}
+
+state::ServerStrings strings_from(const net::GlConstants& c) {
+  state::ServerStrings s;
+  s.vendor = c.vendor;
+  s.renderer = c.renderer;
+  s.version = c.version;
+  s.shading_language_version = c.shading_language_version;
+  s.extensions_string = c.extensions_string;
+  s.extensions = c.extensions;
+  return s;
+}
+
+// The first make-current: decide whether this context is answered locally.
+void start(AppContext* a, GLuint draw) {
+  a->started = true;
+  if (!a->attributes_ok) {
+    untracked++;
+    return;
+  }
+  const net::GlConstants& c = constants_of_thread();
+  if (!c.present) {
+    untracked++;
+    return;
+  }
+  std::pair<GLint, GLint> size{-1, -1};
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = window_sizes.find(draw); it != window_sizes.end()) size = it->second;
+  }
+  a->constants = &c;
+  if (size.first < 0 || size.second < 0) {
+    untracked++;  // the initial viewport would be a guess
+    return;
+  }
+  a->state = std::make_unique<state::Context>(1u, limits_from(c, a->stencil_bits));
+  a->state->set_server_strings(strings_from(c));
+  a->state->set_initial_drawable(size.first, size.second);
+}
+
+// --- the window-system commands ---
+void GLAPIENTRY context_create(GLuint id, GLuint share, const GLint* attribs) {
+  auto a = std::make_unique<AppContext>();
+  each_attribute(attribs, [&](GLint name, GLint value) {
+    if (name == GLS_CONTEXT_MAJOR_VERSION || name == GLS_CONTEXT_MINOR_VERSION || name == GLS_CONTEXT_PROFILE_CORE ||
+        (name == GLS_CONTEXT_FLAGS && value != 0))
+      a->attributes_ok = false;
+    if (name == GLS_STENCIL_SIZE) a->stencil_bits = value;
+  });
+  {
+    std::lock_guard lock(mutex);
+    contexts[id] = std::move(a);
+  }
+  forward.glsContextCreate(id, share, attribs);
+}
+
+void GLAPIENTRY context_destroy(GLuint id) {
+  forward.glsContextDestroy(id);
+  std::lock_guard lock(mutex);
+  auto it = contexts.find(id);
+  if (it == contexts.end()) return;
+  if (current == it->second.get()) {
+    current = nullptr;
+    point_tracking();
+  }
+  contexts.erase(it);
+}
+
+void GLAPIENTRY make_current(GLuint draw, GLuint read, GLuint context) {
+  forward.glsMakeCurrent(draw, read, context);
+  AppContext* a = nullptr;
+  if (context) {
+    std::lock_guard lock(mutex);
+    if (auto it = contexts.find(context); it != contexts.end()) a = it->second.get();
+  }
+  if (a && !a->started) start(a, draw);
+  current = a;
+  point_tracking();
+}
+
+void GLAPIENTRY window_create(GLuint id, GLuint64 native, const GLchar* display, const GLint* attribs) {
+  std::pair<GLint, GLint> size{-1, -1};
+  each_attribute(attribs, [&](GLint name, GLint value) {
+    if (name == GLS_WINDOW_WIDTH) size.first = value;
+    if (name == GLS_WINDOW_HEIGHT) size.second = value;
+  });
+  {
+    std::lock_guard lock(mutex);
+    window_sizes[id] = size;
+  }
+  forward.glsWindowCreate(id, native, display, attribs);
+}
+
+void GLAPIENTRY window_size(GLuint id, GLint width, GLint height) {
+  {
+    std::lock_guard lock(mutex);
+    window_sizes[id] = {width, height};
+  }
+  forward.glsWindowSize(id, width, height);
+}
+
+void GLAPIENTRY window_destroy(GLuint id) {
+  {
+    std::lock_guard lock(mutex);
+    window_sizes.erase(id);
+  }
+  forward.glsWindowDestroy(id);
+}
+
+// --- the server's constants (the tracker's child for the pnames it does not cover) ---
+const net::GlConstantLimit* constant(GLenum pname) {
+  AppContext* a = current;
+  return a && a->constants ? a->constants->find(pname) : nullptr;
+}
+
+#define GLS_CONSTANT_ENTRY(Name, Type, field)                          \
+  void GLAPIENTRY constant_##Name(GLenum pname, Type* out) {          \
+    if (const net::GlConstantLimit* l = constant(pname)) {            \
+      for (size_t k = 0; k < l->values.size(); ++k) out[k] = static_cast<Type>(l->values[k].field); \
+      return;                                                         \
+    }                                                                 \
+    forward.gl##Name(pname, out);                                     \
+  }
+GLS_CONSTANT_ENTRY(GetBooleanv, GLboolean, boolean)
+GLS_CONSTANT_ENTRY(GetIntegerv, GLint, integer)
+GLS_CONSTANT_ENTRY(GetInteger64v, GLint64, integer64)
+GLS_CONSTANT_ENTRY(GetFloatv, GLfloat, float_value)
+GLS_CONSTANT_ENTRY(GetDoublev, GLdouble, double_value)
+#undef GLS_CONSTANT_ENTRY
+
+// --- the app's queries: the tracker, then the constants, then the server ---
+// Errors: a tracked setter's error is raised by the server's GL too (it executes every
+// call), so the tracker's copy is dropped; an error a locally answered query raised
+// (an index out of range) exists only here and is kept for glGetError.
+template <class F>
+void answer(F ask) {
+  AppContext* a = current;
+  if (!a) return ask();
+  if (a->state) a->state->get_error();
+  uint64_t before = round_trips_of_thread();
+  ask();
+  if (a->state)
+    if (GLenum e = a->state->get_error(); e != GL_NO_ERROR && a->query_error == GL_NO_ERROR) a->query_error = e;
+  if (round_trips_of_thread() == before) local_answers++;
+}
+
+#define GLS_QUERY(Name, Params, Args) \
+  void GLAPIENTRY query_##Name Params { answer([&] { local_entries.gl##Name Args; }); }
+#define GLS_QUERY_RETURNING(Type, Name, Params, Args)      \
+  Type GLAPIENTRY query_##Name Params {                    \
+    Type r{};                                              \
+    answer([&] { r = local_entries.gl##Name Args; });      \
+    return r;                                              \
+  }
+GLS_QUERY(GetBooleanv, (GLenum p, GLboolean* o), (p, o))
+GLS_QUERY(GetIntegerv, (GLenum p, GLint* o), (p, o))
+GLS_QUERY(GetInteger64v, (GLenum p, GLint64* o), (p, o))
+GLS_QUERY(GetFloatv, (GLenum p, GLfloat* o), (p, o))
+GLS_QUERY(GetDoublev, (GLenum p, GLdouble* o), (p, o))
+GLS_QUERY(GetBooleani_v, (GLenum p, GLuint i, GLboolean* o), (p, i, o))
+GLS_QUERY(GetIntegeri_v, (GLenum p, GLuint i, GLint* o), (p, i, o))
+GLS_QUERY(GetInteger64i_v, (GLenum p, GLuint i, GLint64* o), (p, i, o))
+GLS_QUERY(GetFloati_v, (GLenum p, GLuint i, GLfloat* o), (p, i, o))
+GLS_QUERY(GetDoublei_v, (GLenum p, GLuint i, GLdouble* o), (p, i, o))
+GLS_QUERY(GetLightfv, (GLenum l, GLenum p, GLfloat* o), (l, p, o))
+GLS_QUERY(GetLightiv, (GLenum l, GLenum p, GLint* o), (l, p, o))
+GLS_QUERY_RETURNING(GLboolean, IsEnabled, (GLenum c), (c))
+GLS_QUERY_RETURNING(GLboolean, IsEnabledi, (GLenum c, GLuint i), (c, i))
+GLS_QUERY_RETURNING(const GLubyte*, GetString, (GLenum n), (n))
+GLS_QUERY_RETURNING(const GLubyte*, GetStringi, (GLenum n, GLuint i), (n, i))
+#undef GLS_QUERY
+#undef GLS_QUERY_RETURNING
+
+// glGetError always asks the server: it executes calls the tracker does not cover.
+GLenum GLAPIENTRY query_GetError() {
+  GLenum e = forward.glGetError();
+  if (AppContext* a = current) {
+    if (e == GL_NO_ERROR) e = a->query_error;
+    a->query_error = GL_NO_ERROR;
+  }
+  return e;
+}
+
+// --- calls the tracker cannot follow ---
+void lose_sync(void*, const GlsCall* call) {
+  if (AppContext* a = current; a && a->state && a->in_sync) {
+    a->in_sync = false;
+    lost_sync++;
+    const char* expected = nullptr;
+    first_lost_sync.compare_exchange_strong(expected, gls_function_table[call->function].name);
+    point_tracking();
+  }
+  host->forward(&follow_lost, call);
+}
+
+// The command without its type suffix: glColor3ub, glColor4fv -> glColor.
+std::string family(const std::string& name) {
+  static const std::regex suffix("([1-4])?(i64|ub|us|ui|b|s|i|f|d|x)?(_v|v)?(ARB|EXT|NV|SGIS|OES|MESA|ATI|IBM)?$");
+  return std::regex_replace(name, suffix, "");
+}
+
+// Untracked commands that change state the tracker answers: untracked variants of a
+// tracked setter (same family), and these, which change tracked state as a side effect.
+const std::regex kSideEffects(
+    "gl(CallLists?|NewList|EndList|PopAttrib|PopClientAttrib|ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
+    "RasterPos.*|WindowPos.*|Bitmap|Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
+    "BindImageTextures?|BindVertexBuffers?|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
+    "RenderbufferStorage.*|NamedRenderbufferStorage.*|DrawBuffers?|ReadBuffer|"
+    "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
+    "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax)");
+
+std::vector<std::string> unfollowed_commands() {
+  GlsDispatch tracked{};
+  state::install_tracking(&tracked);
+  auto* slots = reinterpret_cast<void* const*>(&tracked);
+  static_assert(sizeof(GlsDispatch) == GLS_FUNCTION_COUNT * sizeof(void*), "a GlsDispatch is one slot per function");
+  std::set<std::string> tracked_families;
+  for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn)
+    if (slots[fn]) tracked_families.insert(family(gls_function_table[fn].name));
+  std::vector<std::string> out;
+  for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn) {
+    std::string name = gls_function_table[fn].name;
+    if (slots[fn] || name.rfind("gls", 0) == 0 || name.rfind("glGet", 0) == 0 || name.rfind("glIs", 0) == 0) continue;
+    if (tracked_families.count(family(name)) || std::regex_match(name, kSideEffects)) out.push_back(name);
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::function<const net::GlConstants&()> constants,
+                                 std::function<uint64_t()> round_trips) {
+  host = h;
+  constants_of_thread = std::move(constants);
+  round_trips_of_thread = std::move(round_trips);
+  forward = *self;
+  server_queries = forward;
+  server_queries.glGetBooleanv = constant_GetBooleanv;
+  server_queries.glGetIntegerv = constant_GetIntegerv;
+  server_queries.glGetInteger64v = constant_GetInteger64v;
+  server_queries.glGetFloatv = constant_GetFloatv;
+  server_queries.glGetDoublev = constant_GetDoublev;
+
+  std::vector<std::string> names = unfollowed_commands();
+  std::vector<const char*> list;
+  for (const auto& n : names) list.push_back(n.c_str());
+  list.push_back(nullptr);
+  if (list.size() > 1 && host->intercept(self, list.data(), lose_sync, nullptr, &follow_lost) < 0)
+    return Error{"cannot intercept the calls the state tracker does not follow"};
+
+  state::install_tracking(self);
+  state::install_local_queries(&local_entries);
+  // Queries the tracker answers that are not wrapped below are answered by it directly.
+  state::install_local_queries(self);
+  self->glGetBooleanv = query_GetBooleanv;
+  self->glGetIntegerv = query_GetIntegerv;
+  self->glGetInteger64v = query_GetInteger64v;
+  self->glGetFloatv = query_GetFloatv;
+  self->glGetDoublev = query_GetDoublev;
+  self->glGetBooleani_v = query_GetBooleani_v;
+  self->glGetIntegeri_v = query_GetIntegeri_v;
+  self->glGetInteger64i_v = query_GetInteger64i_v;
+  self->glGetFloati_v = query_GetFloati_v;
+  self->glGetDoublei_v = query_GetDoublei_v;
+  self->glGetLightfv = query_GetLightfv;
+  self->glGetLightiv = query_GetLightiv;
+  self->glIsEnabled = query_IsEnabled;
+  self->glIsEnabledi = query_IsEnabledi;
+  self->glGetString = query_GetString;
+  self->glGetStringi = query_GetStringi;
+  self->glGetError = query_GetError;
+  self->glsContextCreate = context_create;
+  self->glsContextDestroy = context_destroy;
+  self->glsMakeCurrent = make_current;
+  self->glsWindowCreate = window_create;
+  self->glsWindowSize = window_size;
+  self->glsWindowDestroy = window_destroy;
+  return {};
+}
+
+LocalStats local_stats() {
+  return {local_answers.load(), untracked.load(), lost_sync.load(), first_lost_sync.load()};
+}
+
+}  // namespace gls::send

@@ -1,0 +1,168 @@
+// state_queries: sets state with calls the state tracker follows, then prints the answers
+// of state and constant queries (glGet* in every form, glGet*i_v, glIsEnabled,
+// glGetLight*, glGetString, glGetStringi), one line each. The oracle of
+// net.send_answers_queries_locally: through configs/send.toml the lines equal the native
+// run's and the send SPU reports 0 round trips. No glGetError, glFinish or readback: those
+// ask the server by design.
+#include <cinttypes>
+#include <cstdio>
+#include <string>
+
+#include "app_common.h"
+
+namespace {
+
+using GetInteger64v = void (*)(GLenum, GLint64*);
+using GetIntegeri_v = void (*)(GLenum, GLuint, GLint*);
+using GetFloati_v = void (*)(GLenum, GLuint, GLfloat*);
+using GetStringi = const GLubyte* (*)(GLenum, GLuint);
+using IsEnabledi = GLboolean (*)(GLenum, GLuint);
+
+struct Pname {
+  GLenum pname;
+  const char* name;
+  int count;
+};
+
+#define P(name, count) {name, #name, count}
+// State the tracker covers, and constants the server reports in its handshake.
+const Pname kPnames[] = {
+    P(GL_VIEWPORT, 4), P(GL_SCISSOR_BOX, 4), P(GL_COLOR_CLEAR_VALUE, 4), P(GL_DEPTH_CLEAR_VALUE, 1),
+    P(GL_BLEND_SRC_RGB, 1), P(GL_BLEND_DST_ALPHA, 1), P(GL_BLEND_COLOR, 4), P(GL_DEPTH_FUNC, 1),
+    P(GL_DEPTH_WRITEMASK, 1), P(GL_COLOR_WRITEMASK, 4), P(GL_CULL_FACE_MODE, 1), P(GL_FRONT_FACE, 1),
+    P(GL_LINE_WIDTH, 1), P(GL_POINT_SIZE, 1), P(GL_POLYGON_MODE, 2), P(GL_POLYGON_OFFSET_FACTOR, 1),
+    P(GL_STENCIL_FUNC, 1), P(GL_STENCIL_REF, 1), P(GL_STENCIL_VALUE_MASK, 1), P(GL_STENCIL_WRITEMASK, 1),
+    P(GL_UNPACK_ALIGNMENT, 1), P(GL_PACK_ROW_LENGTH, 1), P(GL_MATRIX_MODE, 1), P(GL_MODELVIEW_MATRIX, 16),
+    P(GL_PROJECTION_MATRIX, 16), P(GL_MODELVIEW_STACK_DEPTH, 1), P(GL_CURRENT_COLOR, 4), P(GL_CURRENT_NORMAL, 3),
+    P(GL_SHADE_MODEL, 1), P(GL_FOG_COLOR, 4), P(GL_FOG_DENSITY, 1), P(GL_LIGHT_MODEL_AMBIENT, 4),
+    P(GL_ACTIVE_TEXTURE, 1), P(GL_DEPTH_RANGE, 2),
+    // constants
+    P(GL_MAX_TEXTURE_SIZE, 1), P(GL_MAX_VIEWPORT_DIMS, 2), P(GL_ALIASED_LINE_WIDTH_RANGE, 2),
+    P(GL_POINT_SIZE_RANGE, 2), P(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, 1), P(GL_MAX_LIGHTS, 1),
+    P(GL_MAX_TEXTURE_UNITS, 1), P(GL_MAX_DRAW_BUFFERS, 1), P(GL_MAX_VERTEX_ATTRIBS, 1),
+    P(GL_MAX_UNIFORM_BLOCK_SIZE, 1), P(GL_MAX_TEXTURE_LOD_BIAS, 1), P(GL_MAX_TEXTURE_MAX_ANISOTROPY, 1),
+    P(GL_MAJOR_VERSION, 1), P(GL_MINOR_VERSION, 1), P(GL_NUM_EXTENSIONS, 1), P(GL_CONTEXT_PROFILE_MASK, 1),
+    P(GL_SUBPIXEL_BITS, 1), P(GL_MAX_ELEMENTS_VERTICES, 1), P(GL_MAX_SAMPLES, 1),
+};
+const Pname kCaps[] = {P(GL_DEPTH_TEST, 1), P(GL_BLEND, 1), P(GL_CULL_FACE, 1), P(GL_LIGHTING, 1),
+                       P(GL_LIGHT0, 1), P(GL_LIGHT1, 1), P(GL_FOG, 1), P(GL_SCISSOR_TEST, 1),
+                       P(GL_STENCIL_TEST, 1), P(GL_NORMALIZE, 1)};
+#undef P
+
+void set_state(int width, int height) {
+  glViewport(3, 5, width - 10, height - 20);
+  glScissor(1, 2, 30, 40);
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(0.25f, 0.5f, 0.75f, 1.0f);
+  glClearDepth(0.5);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_FRONT);
+  glFrontFace(GL_CW);
+  glLineWidth(2.5f);
+  glPointSize(4.0f);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  glPolygonOffset(1.5f, 2.0f);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_NOTEQUAL, 3, 0x0F);
+  glStencilMask(0xF0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 17);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(-1, 1, -2, 2, 0.5, 10);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glTranslatef(0.5f, -0.25f, -3.0f);
+  glRotatef(30.0f, 0.0f, 1.0f, 0.0f);
+  glPushMatrix();
+  glScalef(2.0f, 2.0f, 2.0f);
+  glColor4f(0.1f, 0.2f, 0.3f, 0.4f);
+  glNormal3f(0.0f, 0.6f, 0.8f);
+  glShadeModel(GL_FLAT);
+  glEnable(GL_FOG);
+  const GLfloat fog[4] = {0.3f, 0.3f, 0.4f, 1.0f};
+  glFogfv(GL_FOG_COLOR, fog);
+  glFogf(GL_FOG_DENSITY, 0.35f);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT1);
+  const GLfloat diffuse[4] = {0.9f, 0.8f, 0.7f, 1.0f}, position[4] = {1.0f, 2.0f, 3.0f, 0.0f};
+  glLightfv(GL_LIGHT1, GL_DIFFUSE, diffuse);
+  glLightfv(GL_LIGHT1, GL_POSITION, position);
+  const GLfloat ambient[4] = {0.05f, 0.1f, 0.15f, 1.0f};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glActiveTexture(GL_TEXTURE2);
+  glDepthRange(0.1, 0.9);
+}
+
+void print_queries() {
+  auto get_integer64v = apps::proc<GetInteger64v>("glGetInteger64v");
+  auto get_integeri_v = apps::proc<GetIntegeri_v>("glGetIntegeri_v");
+  auto get_floati_v = apps::proc<GetFloati_v>("glGetFloati_v");
+  auto get_stringi = apps::proc<GetStringi>("glGetStringi");
+  auto is_enabledi = apps::proc<IsEnabledi>("glIsEnabledi");
+  for (const Pname& p : kPnames) {
+    GLint i[16] = {};
+    GLint64 l[16] = {};
+    GLfloat f[16] = {};
+    GLdouble d[16] = {};
+    GLboolean b[16] = {};
+    glGetIntegerv(p.pname, i);
+    get_integer64v(p.pname, l);
+    glGetFloatv(p.pname, f);
+    glGetDoublev(p.pname, d);
+    glGetBooleanv(p.pname, b);
+    std::printf("%s:", p.name);
+    for (int k = 0; k < p.count; ++k)
+      std::printf(" [i %d l %" PRId64 " f %.9g d %.17g b %d]", i[k], static_cast<int64_t>(l[k]), f[k], d[k], b[k]);
+    std::printf("\n");
+  }
+  for (const Pname& c : kCaps) std::printf("glIsEnabled(%s): %d\n", c.name, glIsEnabled(c.pname));
+  for (GLuint index : {0u, 1u, 3u}) {
+    GLint v[4] = {};
+    GLfloat f[4] = {};
+    get_integeri_v(GL_VIEWPORT, index, v);
+    get_floati_v(GL_VIEWPORT, index, f);
+    std::printf("GL_VIEWPORT[%u]: %d %d %d %d / %.9g %.9g %.9g %.9g\n", index, v[0], v[1], v[2], v[3], f[0], f[1], f[2], f[3]);
+    std::printf("glIsEnabledi(GL_SCISSOR_TEST, %u): %d\n", index, is_enabledi(GL_SCISSOR_TEST, index));
+  }
+  GLfloat light[4] = {};
+  glGetLightfv(GL_LIGHT1, GL_DIFFUSE, light);
+  std::printf("glGetLightfv(GL_LIGHT1, GL_DIFFUSE): %.9g %.9g %.9g %.9g\n", light[0], light[1], light[2], light[3]);
+  GLint light_i[4] = {};
+  glGetLightiv(GL_LIGHT1, GL_POSITION, light_i);
+  std::printf("glGetLightiv(GL_LIGHT1, GL_POSITION): %d %d %d %d\n", light_i[0], light_i[1], light_i[2], light_i[3]);
+  for (GLenum name : {GL_VENDOR, GL_RENDERER, GL_VERSION, GL_SHADING_LANGUAGE_VERSION, GL_EXTENSIONS}) {
+    const GLubyte* s = glGetString(name);
+    std::printf("glGetString(%#x): %s\n", name, s ? reinterpret_cast<const char*>(s) : "(null)");
+  }
+  GLint extensions = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+  for (GLint k = 0; k < extensions; ++k) {
+    const GLubyte* s = get_stringi(GL_EXTENSIONS, GLuint(k));
+    std::printf("glGetStringi(GL_EXTENSIONS, %d): %s\n", k, s ? reinterpret_cast<const char*>(s) : "(null)");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  apps::Options options = apps::parse_options(argc, argv, "state_queries");
+  apps::Window window;
+  std::string error;
+  if (!apps::create_legacy_window(options, "state_queries", window, error)) {
+    std::fprintf(stderr, "state_queries: %s\n", error.c_str());
+    return 1;
+  }
+  print_queries();  // the defaults
+  set_state(window.width, window.height);
+  print_queries();
+  std::fflush(stdout);
+  apps::destroy_window(window);
+  return 0;
+}
