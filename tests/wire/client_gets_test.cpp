@@ -10,61 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "client_memory_gl.h"
-#include "client_memory_loop.h"
+#include "client_memory_fixture.h"
 
 namespace gls::client_memory::test {
 namespace {
 
-class ClientGets : public ::testing::Test {
- protected:
-  void SetUp() override {
-    MesaTarget& t = MesaTarget::get();
-    ASSERT_TRUE(t.mesa && t.layer) << t.error;
-    gl = &t.gl;
-    layer = t.layer.get();
-    loop = std::make_unique<ClientLoop>(t.gl, t.layer->dispatch(), /*round_trips=*/true);
-    static GLuint next_context = 2000;
-    loop->app().glsMakeCurrent(0, 0, ++next_context);
-  }
-  void TearDown() override {
-    if (!gl) return;
-    EXPECT_TRUE(loop->errors.empty()) << loop->errors.front();
-    EXPECT_TRUE(loop->unpackable.empty()) << loop->unpackable.front() << " was not packed";
-    EXPECT_EQ(layer->take_error(), "");
-    EXPECT_EQ(gl->glGetError(), GLenum(GL_NO_ERROR));
-  }
-  std::vector<uint8_t> frame() {
-    std::vector<uint8_t> pixels(size_t(state::test::OsMesa::kWidth) * state::test::OsMesa::kHeight * 4);
-    gl->glFinish();
-    gl->glReadPixels(0, 0, state::test::OsMesa::kWidth, state::test::OsMesa::kHeight, GL_RGBA, GL_UNSIGNED_BYTE,
-                     pixels.data());
-    return pixels;
-  }
-  template <class Scene>
-  void expect_same_image(Scene scene) {
-    auto clear = [](const GlsDispatch& t) {
-      t.glClearColor(0.05f, 0.05f, 0.1f, 1);
-      t.glClear(GL_COLOR_BUFFER_BIT);
-    };
-    clear(*gl);
-    scene(*gl);
-    auto native = frame();
-    clear(loop->app());
-    scene(loop->app());
-    auto through = frame();
-    size_t lit = 0, differ = 0;
-    for (size_t i = 0; i < native.size(); i += 4) {
-      lit += native[i] > 20 || native[i + 1] > 20;
-      differ += std::memcmp(&native[i], &through[i], 4) != 0;
-    }
-    EXPECT_GT(lit, 50u) << "the scene drew nothing: the comparison would prove nothing";
-    EXPECT_EQ(differ, 0u) << "pixels differ from the native drawing";
-  }
-  const GlsDispatch* gl = nullptr;
-  ClientMemoryLayer* layer = nullptr;
-  std::unique_ptr<ClientLoop> loop;
-};
+class ClientGets : public ClientMemoryTest {};
 
 // ---------------------------------------------------------------- uniforms
 

@@ -7,8 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "client_memory_gl.h"
-#include "client_memory_loop.h"
+#include "client_memory_fixture.h"
 #include "glstream/pixel_layout.h"
 
 namespace gls::client_memory::test {
@@ -77,17 +76,11 @@ std::vector<uint8_t> texture_image(const GlsDispatch& gl, GLenum target, int w, 
   return out;
 }
 
-class ClientPixels : public ::testing::Test {
+class ClientPixels : public ClientMemoryTest {
  protected:
   void SetUp() override {
-    MesaTarget& t = MesaTarget::get();
-    ASSERT_TRUE(t.mesa && t.layer) << t.error;
-    gl = &t.gl;
-    layer = t.layer.get();
-    loop = std::make_unique<ClientLoop>(t.gl, t.layer->dispatch(), /*round_trips=*/true);
-    static GLuint next_context = 100;
-    loop->app().glsMakeCurrent(0, 0, ++next_context);  // fresh client state per test
-    gl->glGenTextures(2, textures);
+    ClientMemoryTest::SetUp();
+    if (!HasFatalFailure()) gl->glGenTextures(2, textures);
   }
   void TearDown() override {
     if (!gl) return;
@@ -95,10 +88,7 @@ class ClientPixels : public ::testing::Test {
     // The next test starts a new client context on the same Mesa context.
     set_store(*gl, false, kNormalStore);
     set_store(*gl, true, kNormalStore);
-    EXPECT_TRUE(loop->errors.empty()) << loop->errors.front();
-    EXPECT_TRUE(loop->unpackable.empty()) << loop->unpackable.front() << " was not packed";
-    EXPECT_EQ(layer->take_error(), "");
-    EXPECT_EQ(gl->glGetError(), GLenum(GL_NO_ERROR));
+    ClientMemoryTest::TearDown();
   }
   // The server's unpack/pack state is the default after every transfer from client memory.
   void expect_server_store_default() {
@@ -112,9 +102,6 @@ class ClientPixels : public ::testing::Test {
     EXPECT_EQ(v[2], 0);
     EXPECT_EQ(v[3], 4);
   }
-  const GlsDispatch* gl = nullptr;
-  ClientMemoryLayer* layer = nullptr;
-  std::unique_ptr<ClientLoop> loop;
   GLuint textures[2] = {0, 0};
 };
 

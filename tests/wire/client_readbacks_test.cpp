@@ -8,30 +8,13 @@
 #include <cstring>
 #include <vector>
 
-#include "client_memory_gl.h"
-#include "client_memory_loop.h"
+#include "client_memory_fixture.h"
 
 namespace gls::client_memory::test {
 namespace {
 
-class ClientReadbacks : public ::testing::Test {
+class ClientReadbacks : public ClientMemoryTest {
  protected:
-  void SetUp() override {
-    MesaTarget& t = MesaTarget::get();
-    ASSERT_TRUE(t.mesa && t.layer) << t.error;
-    gl = &t.gl;
-    layer = t.layer.get();
-    loop = std::make_unique<ClientLoop>(t.gl, t.layer->dispatch(), /*round_trips=*/true);
-    static GLuint next_context = 3000;
-    loop->app().glsMakeCurrent(0, 0, ++next_context);
-  }
-  void TearDown() override {
-    if (!gl) return;
-    EXPECT_TRUE(loop->errors.empty()) << loop->errors.front();
-    EXPECT_TRUE(loop->unpackable.empty()) << loop->unpackable.front() << " was not packed";
-    EXPECT_EQ(layer->take_error(), "");
-    EXPECT_EQ(gl->glGetError(), GLenum(GL_NO_ERROR));
-  }
   // Runs `f` natively and through the loop; the byte vectors it returns must be equal.
   template <class F>
   void expect_same(F f) {
@@ -44,16 +27,6 @@ class ClientReadbacks : public ::testing::Test {
     for (size_t i = 0; i < want.size(); ++i)
       ASSERT_EQ(int(want[i]), int(got[i])) << "byte " << i << " of " << want.size() << " differs";
   }
-  std::vector<uint8_t> frame() {
-    std::vector<uint8_t> pixels(size_t(state::test::OsMesa::kWidth) * state::test::OsMesa::kHeight * 4);
-    gl->glFinish();
-    gl->glReadPixels(0, 0, state::test::OsMesa::kWidth, state::test::OsMesa::kHeight, GL_RGBA, GL_UNSIGNED_BYTE,
-                     pixels.data());
-    return pixels;
-  }
-  const GlsDispatch* gl = nullptr;
-  ClientMemoryLayer* layer = nullptr;
-  std::unique_ptr<ClientLoop> loop;
 };
 
 template <class T>
