@@ -5,6 +5,7 @@
 #include <X11/Xlib.h>
 
 #include <cmath>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -64,10 +65,19 @@ struct Result {
   std::string error;
 };
 
+// Window and context creation and teardown, one thread at a time. A native run (no
+// glstream in the process) once aborted in CI with heap corruption
+// ("malloc_consolidate(): unaligned fastbin chunk"); the suspect is Mesa 22.3's GLX/DRI
+// set-up running on two displays at once. Drawing, the part under test, stays concurrent.
+std::mutex window_setup;
+
 void render_thread(const apps::Options& options, int index, Result& result) {
   apps::Window window;
   std::string title = std::string(kProgram) + "-" + std::to_string(index);
-  if (!apps::create_legacy_window(options, title.c_str(), window, result.error)) return;
+  {
+    std::lock_guard<std::mutex> one_at_a_time(window_setup);
+    if (!apps::create_legacy_window(options, title.c_str(), window, result.error)) return;
+  }
   std::string out = options.out.empty() ? "" : apps::with_suffix(options.out, "-" + std::to_string(index));
   glViewport(0, 0, options.width, options.height);
   glMatrixMode(GL_PROJECTION);
@@ -81,6 +91,7 @@ void render_thread(const apps::Options& options, int index, Result& result) {
     if (!apps::end_frame(options, window, frame, out, result.error)) return;
   }
   if (!apps::check_gl_errors(title.c_str(), result.error)) return;
+  std::lock_guard<std::mutex> one_at_a_time(window_setup);
   apps::destroy_window(window);
   result.status = 0;
 }
