@@ -2,10 +2,8 @@
 // right after a record that blocked the stream (a barrier or semaphore) and resume there
 // later, and sends each query's reply back through `reply`.
 //
-// Adapter between the server and the unpacker: with the unpacker's gls::wire::Decoder
-// (glstream/wire_decoder.h: blobs, replies, name translation per client process) it
-// forwards to it; with an unpacker that only has decode_buffer it decodes record by
-// record (no blobs, no replies). Chosen at compile time, in record_decoder.cpp only.
+// A thin wrapper over the unpacker's gls::wire::Decoder (blobs, replies, name translation
+// per client process), so that server code does not include the unpacker's headers.
 #pragma once
 #include <cstddef>
 #include <cstdint>
