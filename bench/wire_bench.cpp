@@ -5,8 +5,9 @@
 //
 // 1. A glVertex3f stream packed through the generated packing entry (the path an
 //    application's call takes after the interposer), in messages of send's default
-//    flush size (1 MiB, cleared and reused as a transport would hand them on), then the
-//    same messages decoded into a no-op table.
+//    flush size (1 MiB, cleared and reused as a transport would hand them on), with
+//    record_done called once a message is full (as loopback has it) and after every
+//    call (as send has it), then the same messages decoded into a no-op table.
 // 2. For each recording (bench/record-mix.sh makes them): its messages decoded into a
 //    no-op table; the decoded sink calls re-packed into 1 MiB messages (as the send SPU
 //    would batch them: runs formed), and those decoded again. Queries and creates are
@@ -86,6 +87,9 @@ void use_sink(Sink& s) {
   sink = &s;
   s.ctx.fallback = &noop;
   s.ctx.record_done = flush_at_threshold;
+  // As loopback: told only once a message is full (send is told of every record; the
+  // glVertex3f stream is also timed that way).
+  s.ctx.record_done_bytes = kMessageBytes;
   s.ctx.unpackable = count_refused;
   gls::wire::set_pack_context_provider(sink_context);
 }
@@ -169,6 +173,9 @@ void vertex_stream(uint64_t calls, int rounds, GlsDispatch& packing) {
   s.keep = false;
   const uint64_t bytes = s.wire_bytes;
   const double pack_s = median_seconds(rounds, pack);
+  s.ctx.record_done_bytes = 0;
+  const double pack_every_s = median_seconds(rounds, pack);
+  s.ctx.record_done_bytes = kMessageBytes;
   const Messages messages = spans_of(s.kept);
   const double copy_s = memcpy_seconds(rounds, every_part(messages));
   gls::wire::Decoder d(noop);
@@ -178,6 +185,7 @@ void vertex_stream(uint64_t calls, int rounds, GlsDispatch& packing) {
               (unsigned long long)calls, (unsigned long long)bytes, messages.size(), double(bytes) / calls);
   header();
   row("pack glVertex3f (entry -> Writer, runs)", calls, bytes, pack_s, copy_s);
+  row("pack glVertex3f, record_done every call", calls, bytes, pack_every_s, copy_s);
   row("unpack glVertex3f (Decoder -> no-op)", decoded, bytes, unpack_s, copy_s);
 }
 
@@ -255,7 +263,7 @@ void recording(const char* path, int rounds, GlsDispatch& packing) {
               batched_spans.size(), (unsigned long long)sinks, (unsigned long long)repack_bytes,
               double(repack_bytes) / sinks, (unsigned long long)not_repacked, (unsigned long long)refused_calls);
   header();
-  row("unpack recording (one message per call)", calls, file_part_bytes, unpack_s, copy_s);
+  row("unpack recording (messages as recorded)", calls, file_part_bytes, unpack_s, copy_s);
   row("decode + re-pack into 1 MiB messages", sinks, repack_bytes, repack_s, repack_copy_s);
   row("unpack re-packed messages", batched_calls, repack_bytes, batched_unpack_s, repack_copy_s);
 }

@@ -376,6 +376,30 @@ def layout(w):
     return fields, align(off, 8)
 
 
+# The widest argument block a wire.Run may hold: kMaxRunBlockBytes in
+# packer/include/glstream/wire_run.h (the generated packer checks that they agree).
+MAX_RUN_BLOCK = 120
+
+
+def run_block(w):
+    """E, the bytes of one call's argument block in a wire.Run (docs/wire-protocol.md §2a),
+    or 0 when the command's calls never form runs: only packable sinks whose parameters
+    are all scalars (no pointers, no GLsync, no return value, no created name), and at
+    least one, since anything else has arrays, a reply, a created name or nothing to carry.
+    A block holds the plain record's fields from its offset 8 on, at the same offsets, and
+    is padded to a multiple of its widest field (at least 4), so that every field of every
+    block of a run (whose blocks start 8-aligned) stays naturally aligned."""
+    c = w.cmd
+    if not w.packable or w.cls != "sink" or c.ret != "void" or w.create or w.extra or not c.params:
+        return 0
+    if any(p.pointer or is_sync(p) for p in c.params):
+        return 0
+    fields, _ = layout(w)
+    end = max(off + size for _, off, size in fields) - 8
+    e = align(end, max([4] + [size for _, _, size in fields]))
+    return e if e <= MAX_RUN_BLOCK else 0
+
+
 def elem_size_expr(p):
     return "1" if p.base == "void" else f"sizeof({p.base})"
 
@@ -481,10 +505,33 @@ def counted_bytes(w, p, target, on_fail, indent):
             f"{indent}  if (gls_n < 0 || !checked_bytes(gls_n, {elem_size_expr(p)}, &{target})) {on_fail} }}"]
 
 
+def emit_run_append(w, o):
+    """append_<command>: the call's argument block written straight into the open wire.Run
+    of its calls (Writer::run_block), false when there is none with room. Inlined into the
+    packing entry and the pack function: the per-call fast path of immediate mode."""
+    c = w.cmd
+    block = run_block(w)
+    fields, _ = layout(w)
+    o.append(f"[[gnu::always_inline]] static inline bool append_{c.name}(Writer& gls_w{''.join(', ' + p.ctype + ' ' + p.name for p in c.params)}) {{")
+    o.append(f"  uint8_t* gls_b = gls_w.run_block(OP_{c.name}, {block});")
+    o.append("  if (!gls_b) return false;")
+    covered = sum(size for _, _, size in fields)
+    if covered != block:  # gaps between fields or after the last: zero, never stale bytes
+        o.append(f"  std::memset(gls_b, 0, {block});")
+    for p, off, size in fields:
+        o.append(f"  std::memcpy(gls_b + {off - 8}, &{p.name}, {size});")
+    o.append("  return true;")
+    o.append("}")
+
+
 def emit_pack_function(w, o):
     c = w.cmd
     fields, fixed = layout(w)
+    if run_block(w):
+        emit_run_append(w, o)
     o.append(f"bool pack_{c.name}(Writer& gls_w{''.join(', ' + p.ctype + ' ' + p.name for p in wire_params(w))}) {{")
+    if run_block(w):
+        o.append(f"  if (append_{c.name}(gls_w, {', '.join(p.name for p in c.params)})) return true;")
     o.append(f"  uint64_t gls_total = {fixed};")
     for idx, (p, off, _) in enumerate(fields):
         if not p.pointer:
@@ -537,6 +584,8 @@ def emit_pack_function(w, o):
             cond = f"{p.name} && !gls_blob_{p.name}" if blob_param(idx, p) else p.name
             o.append(f"  if ({cond}) {{ gls_at = align8(gls_at); std::memcpy(gls_r + gls_at, {p.name}, gls_bytes_{p.name}); gls_at += gls_bytes_{p.name}; }}")
     o.append("  (void)gls_at;")
+    if run_block(w):
+        o.append("  gls_w.finish_record();  // the next call may append to the run in place")
     o.append("  return true;")
     o.append("}")
     o.append("")
@@ -577,8 +626,33 @@ def emit_reply_functions(w, o):
     o.append("}")
 
 
+def emit_run_entry(w, o):
+    """The entry of a command that may form runs: the fast path (append to the open run,
+    record_packed) and nothing else, so that it needs no stack frame and its calls are
+    tail calls; the plain record and the fallback are in slow_<command>."""
+    c = w.cmd
+    decl = ", ".join(f"{p.ctype} {p.name}" for p in c.params)
+    names = ", ".join(p.name for p in c.params)
+    o.append(f"[[gnu::noinline]] void slow_{c.name}(PackContext& gls_ctx, {decl}) {{")
+    o.append(f"  if (pack_{c.name}(gls_ctx.writer, {names})) gls_ctx.record_packed();")
+    o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); gls_ctx.fallback->{c.name}({c.args()}); }}")
+    o.append("}")
+    o.append(f"void GLAPIENTRY entry_{c.name}({decl}) {{")
+    o.append("  PackContext& gls_ctx = current_pack_context();")
+    o.append(f"  if (append_{c.name}(gls_ctx.writer, {names})) [[likely]] return gls_ctx.record_packed();")
+    o.append(f"  return slow_{c.name}(gls_ctx, {names});")
+    o.append("}")
+
+
+# Sinks whose entry does more than pack (glsContextCreate, glsMakeCurrent): the plain form.
+ENTRY_HOOKS = ("glsContextCreate", "glsMakeCurrent")
+
+
 def emit_entry(w, o):
     c = w.cmd
+    if run_block(w) and c.name not in ENTRY_HOOKS:
+        emit_run_entry(w, o)
+        return
     decl = ", ".join(f"{p.ctype} {p.name}" for p in c.params) or "void"
     args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params])
     o.append(f"{c.ret} GLAPIENTRY entry_{c.name}({decl}) {{")
@@ -589,7 +663,7 @@ def emit_entry(w, o):
     if w.cls not in QUERY_CLASSES:
         if c.name == "glsContextCreate":
             o.append("  ClientNames::process().groups().context_created(context, shareContext);")
-        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_packed();")
         o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); gls_ctx.fallback->{c.name}({c.args()}); }}")
         if c.name == "glsMakeCurrent":
             o.append("  gls_ctx.current_context = context;")
@@ -657,7 +731,7 @@ def emit_create_entry(w, o):
         o.append(f"    for (int64_t gls_i = 0; gls_i < gls_n; ++gls_i) {arr}[gls_i] = gls_first ? gls_first + (GLuint)gls_i : 0;")
         o.append("  }")
         args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params])
-        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_packed();")
         o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); {fallback_call}; }}")
         o.append("}")
         return
@@ -666,14 +740,14 @@ def emit_create_entry(w, o):
         n = "range" if c.name == "glGenLists" else "1"
         o.append(f"  const GLuint gls_name = ClientNames::process().allocate(gls_ctx.current_context, NameType::{w.create[1]}, {n});")
         args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params] + ["gls_name"])
-        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+        o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_packed();")
         o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); return {fallback_call}; }}")
         o.append("  return gls_name;")
         o.append("}")
         return
     o.append("  const GLuint64 gls_sync = ClientNames::process().allocate_sync();")
     args = ", ".join(["gls_ctx.writer"] + [p.name for p in c.params] + ["gls_sync"])
-    o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_done(gls_ctx);")
+    o.append(f"  if (pack_{c.name}({args})) gls_ctx.record_packed();")
     o.append(f"  else {{ gls_ctx.unpackable(gls_ctx, GLS_FN_{c.name}); return {fallback_call}; }}")
     o.append("  return reinterpret_cast<GLsync>(static_cast<uintptr_t>(gls_sync));")
     o.append("}")
@@ -683,8 +757,9 @@ def emit_pack(wires):
     o = ["/* Generated by glapi/gen_wire.py. Do not edit. */",
          '#include "glstream/wire_names.h"', '#include "glstream/wire_pack_records.h"', '#include "glstream/wire_sizes.h"',
          "#include <cstring>",
-         "#include <span>", "#include <string>", "",
-         "namespace gls::wire {", ""]
+         "#include <span>", "#include <string>", '#include "glstream/wire_run.h"', "",
+         "namespace gls::wire {", "",
+         f"static_assert(kMaxRunBlockBytes == {MAX_RUN_BLOCK}, \"gen_wire.py's MAX_RUN_BLOCK and wire_run.h disagree\");", ""]
     for w in wires:
         if w.packable:
             emit_pack_function(w, o)
@@ -720,16 +795,7 @@ def emit_decode_case(w, o):
     o.append(f"      if (gls_len < {fixed}) return short_record(\"{c.name}\", gls_len, {fixed});")
     blob_mask = sum(1 << i for i, (p, _, _) in enumerate(fields) if blob_param(i, p))
     o.append(f"      if (gls_rc.blob_mask & ~0x{blob_mask:X}u) return stray_blob(\"{c.name}\", gls_rc.blob_mask & ~0x{blob_mask:X}u);")
-    for p, off, size in fields:
-        if p.pointer:
-            o.append(f"      const uint32_t gls_bytes_{p.name} = get_u32(gls_r + {off});")
-        elif is_sync(p):
-            o.append(f"      const GLsync {p.name} = gls_rc.sync(get_u64(gls_r + {off}));")
-        else:
-            o.append(f"      {p.base} {p.name}; std::memcpy(&{p.name}, gls_r + {off}, {size});")
-            t = translated_type(w, p)
-            if t:
-                o.append(f"      {p.name} = gls_rc.name(NameType::{t}, {p.name});")
+    o += scalar_loads(w, "gls_r", 0, "      ")
     o.append(f"      uint64_t gls_at = {fixed};")
     ri = ret_info(w)
     if query:
@@ -810,12 +876,7 @@ def emit_decode_case(w, o):
         o.append("    }")
         return
     if not query:
-        o.append(f"      gls_d.{c.name}({c.args()});")
-        hook = {"glsContextCreate": "gls_rc.context_created(context, shareContext);",
-                "glsContextDestroy": "gls_rc.context_destroyed(context);",
-                "glsMakeCurrent": "gls_rc.make_current(context);"}.get(c.name)
-        if hook:
-            o.append(f"      {hook}")
+        o += sink_call(w, "      ")
         o.append("      return {};")
         o.append("    }")
         return
@@ -842,6 +903,53 @@ def emit_decode_case(w, o):
     o.append("      gls_rc.send_reply(gls_rep_at);")
     o.append("      return {};")
     o.append("    }")
+
+
+def scalar_loads(w, base, shift, indent):
+    """The record's fields read from `base` (a plain record, or a run's block with shift
+    -8: a block holds the fields from the record's offset 8 on), names translated."""
+    fields, _ = layout(w)
+    o = []
+    for p, off, size in fields:
+        at = off + shift
+        if p.pointer:
+            o.append(f"{indent}const uint32_t gls_bytes_{p.name} = get_u32({base} + {at});")
+        elif is_sync(p):
+            o.append(f"{indent}const GLsync {p.name} = gls_rc.sync(get_u64({base} + {at}));")
+        else:
+            o.append(f"{indent}{p.base} {p.name}; std::memcpy(&{p.name}, {base} + {at}, {size});")
+            t = translated_type(w, p)
+            if t:
+                o.append(f"{indent}{p.name} = gls_rc.name(NameType::{t}, {p.name});")
+    return o
+
+
+def sink_call(w, indent):
+    """A sink's call into the table, and what the decoder must note after it."""
+    c = w.cmd
+    o = [f"{indent}gls_d.{c.name}({c.args()});"]
+    hook = {"glsContextCreate": "gls_rc.context_created(context, shareContext);",
+            "glsContextDestroy": "gls_rc.context_destroyed(context);",
+            "glsMakeCurrent": "gls_rc.make_current(context);"}.get(c.name)
+    if hook:
+        o.append(f"{indent}{hook}")
+    return o
+
+
+def emit_run_case(w, o):
+    """A wire.Run's calls straight from its blocks: the run's header (count, length, no
+    blobs before it) was checked by the Decoder, and a block of only scalars needs no
+    other check, so this is the plain record's case without its length checks."""
+    c = w.cmd
+    block = run_block(w)
+    o.append(f"    case OP_{c.name}:")
+    o.append("      for (uint32_t gls_i = gls_first; gls_i < gls_count; ++gls_i) {")
+    o.append(f"        const uint8_t* gls_b = gls_blocks + uint64_t{{gls_i}} * {block};")
+    o += scalar_loads(w, "gls_b", -8, "        ")
+    o += sink_call(w, "        ")
+    o.append("        if (gls_pause) return gls_i + 1;")
+    o.append("      }")
+    o.append("      return gls_count;")
 
 
 def translated_type(w, p):
@@ -898,6 +1006,16 @@ def emit_unpack(wires):
     o.append("  }")
     o.append("}")
     o.append("")
+    o.append("uint32_t decode_run_calls(uint32_t gls_op, const uint8_t* gls_blocks, uint32_t gls_first, uint32_t gls_count,")
+    o.append("                          const GlsDispatch& gls_d, RecordContext& gls_rc, const bool& gls_pause) {")
+    o.append("  switch (gls_op) {")
+    for w in wires:
+        if run_block(w):
+            emit_run_case(w, o)
+    o.append("    default: return gls_first;")
+    o.append("  }")
+    o.append("}")
+    o.append("")
     o.append("}  // namespace gls::wire")
     return "\n".join(o) + "\n"
 
@@ -923,6 +1041,9 @@ def emit_model(wires, opcode_names, table_hash):
     h.append("extern const GlsWireFunctionInfo gls_wire_function_info[];")
     h.append("/* GLS_WIRE_OPCODE_COUNT entries: the function of an opcode, or -1 (transport/retired/none). */")
     h.append("extern const int32_t gls_wire_opcode_function[];")
+    h.append("/* GLS_WIRE_OPCODE_COUNT entries: E, the bytes of one call in a wire.Run of the opcode, or 0")
+    h.append(" * when its calls never form runs (gen_wire.py run_block; use run_block_bytes()). */")
+    h.append("extern const uint8_t gls_wire_run_block_bytes[];")
     h.append("extern const char* const gls_wire_class_names[];")
     h.append("extern const char gls_wire_opcode_table_hash_text[];")
     h.append("#ifdef __cplusplus\n}\n#endif")
@@ -945,6 +1066,12 @@ def emit_model(wires, opcode_names, table_hash):
     row = ["-1"] + [str(fn_of.get(op, -1)) for op in range(1, len(opcode_names) + 1)]
     for i in range(0, len(row), 16):
         c.append("  " + ", ".join(row[i:i + 16]) + ",")
+    c.append("};")
+    block_of = {w.opcode: run_block(w) for w in wires if w.opcode}
+    c.append("const uint8_t gls_wire_run_block_bytes[] = {")
+    row = ["0"] + [str(block_of.get(op, 0)) for op in range(1, len(opcode_names) + 1)]
+    for i in range(0, len(row), 32):
+        c.append("  " + ", ".join(row[i:i + 32]) + ",")
     c.append("};")
     c.append("const char* const gls_wire_class_names[] = {" + ", ".join(f'"{x}"' for x in CLASSES) + "};")
     c.append(f'const char gls_wire_opcode_table_hash_text[] = "{table_hash}";')

@@ -164,9 +164,12 @@
       <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
       <param len="bytes">const void *<name>indices</name></param>
     </command>
+    <!-- `texture` names the texture of the DSA uploads (glTextureSubImage*,
+         glCompressedTextureSubImage*; `target` is then 0), 0 for the others. -->
     <command>
       <proto>void <name>glsPixelUpload</name></proto>
       <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param class="texture"><ptype>GLuint</ptype> <name>texture</name></param>
       <param><ptype>GLenum</ptype> <name>target</name></param>
       <param><ptype>GLint</ptype> <name>level</name></param>
       <param><ptype>GLint</ptype> <name>internalformat</name></param>
@@ -191,37 +194,19 @@
     <command>
       <proto>void <name>glsPixelPackOffset</name></proto>
       <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param class="texture"><ptype>GLuint</ptype> <name>texture</name></param>
       <param><ptype>GLenum</ptype> <name>target</name></param>
       <param><ptype>GLint</ptype> <name>level</name></param>
       <param><ptype>GLint</ptype> <name>x</name></param>
       <param><ptype>GLint</ptype> <name>y</name></param>
+      <param><ptype>GLint</ptype> <name>z</name></param>
       <param><ptype>GLsizei</ptype> <name>width</name></param>
       <param><ptype>GLsizei</ptype> <name>height</name></param>
+      <param><ptype>GLsizei</ptype> <name>depth</name></param>
       <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
       <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
       <param><ptype>GLuint64</ptype> <name>offset</name></param>
-    </command>
-    <!-- Readbacks into client memory: the server reads with the default pack state and
-         replies with `bytes` tightly packed bytes; the client applies its pack state. -->
-    <command>
-      <proto>void <name>glsReadPixels</name></proto>
-      <param><ptype>GLint</ptype> <name>x</name></param>
-      <param><ptype>GLint</ptype> <name>y</name></param>
-      <param><ptype>GLsizei</ptype> <name>width</name></param>
-      <param><ptype>GLsizei</ptype> <name>height</name></param>
-      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
-      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
-      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
-      <param len="bytes">void *<name>pixels</name></param>
-    </command>
-    <command>
-      <proto>void <name>glsGetTexImage</name></proto>
-      <param><ptype>GLenum</ptype> <name>target</name></param>
-      <param><ptype>GLint</ptype> <name>level</name></param>
-      <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
-      <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
-      <param><ptype>GLsizeiptr</ptype> <name>bytes</name></param>
-      <param len="bytes">void *<name>pixels</name></param>
     </command>
     <!-- Queries and draws whose pointer argument is an offset into a bound buffer
          (packer/client_memory sends these instead of the application's call while the
@@ -258,18 +243,30 @@
       <param><ptype>GLsizei</ptype> <name>maxdrawcount</name></param>
       <param><ptype>GLsizei</ptype> <name>stride</name></param>
     </command>
-    <!-- Readbacks whose size the server's state decides (glGetPolygonStipple,
-         glGetPixelMap*, glGetCompressedTexImage, glGetTextureImage and their robust
-         glGetn* forms): the client asks the size first and the record carries it; the
-         server checks it against its own state. `texture` names the texture of the DSA
-         commands (0 otherwise); bufSize is the robust commands' (-1 otherwise).
-         `written`: the bytes GL wrote, `bytes` or 0 (a robust call GL refused). -->
+    <!-- Readbacks into client memory (glReadPixels, glGetTexImage, glGetPolygonStipple,
+         glGetPixelMap*, glGetCompressedTexImage, glGetMap*v, their robust glGetn* forms
+         and the DSA glGetTexture(Sub)Image, glGetCompressed*Texture*Image): the client
+         computes the size (asking the server's state where it decides it: level sizes,
+         map sizes) and the record carries it; the server recomputes it from its own
+         state and refuses a mismatch. Data travels in the normal layout (the server's
+         pack state is the default); the client applies its pack state. `texture` names
+         the texture of the DSA commands (0 otherwise), x..depth the region of
+         glReadPixels and the sub-image commands; bufSize is the robust commands'
+         (-1 otherwise). `written`: the bytes GL wrote, `bytes` or 0 (a robust call GL
+         refused). glsPixelPackOffset carries the same call with a GL_PIXEL_PACK_BUFFER
+         offset instead of data. -->
     <command>
       <proto>void <name>glsPixelReadback</name></proto>
       <param><ptype>GLuint</ptype> <name>opcode</name></param>
       <param class="texture"><ptype>GLuint</ptype> <name>texture</name></param>
       <param><ptype>GLenum</ptype> <name>target</name></param>
       <param><ptype>GLint</ptype> <name>level</name></param>
+      <param><ptype>GLint</ptype> <name>x</name></param>
+      <param><ptype>GLint</ptype> <name>y</name></param>
+      <param><ptype>GLint</ptype> <name>z</name></param>
+      <param><ptype>GLsizei</ptype> <name>width</name></param>
+      <param><ptype>GLsizei</ptype> <name>height</name></param>
+      <param><ptype>GLsizei</ptype> <name>depth</name></param>
       <param group="PixelFormat"><ptype>GLenum</ptype> <name>format</name></param>
       <param group="PixelType"><ptype>GLenum</ptype> <name>type</name></param>
       <param><ptype>GLsizei</ptype> <name>bufSize</name></param>

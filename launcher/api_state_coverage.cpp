@@ -25,6 +25,36 @@ bool in_group(const char* groups, const char* group) {
   return false;
 }
 
+// glGetTexParameter*/glGetTextureParameter*: the pnames answered per texture object
+// against gl.xml's GetTextureParameter group (and those answered outside it).
+void texture_parameter_coverage() {
+  std::vector<const char*> covered, missing, extra;
+  uint64_t last = ~uint64_t{0};
+  for (size_t i = 0; i < gls_enum_count; ++i) {
+    const GlsEnumInfo& e = gls_enum_table[i];
+    if (!in_group(e.groups, "GetTextureParameter") || e.value == last) continue;
+    last = e.value;
+    (state::Context::tex_parameter_component_count(GLenum(e.value)) ? covered : missing).push_back(e.name);
+  }
+  for (size_t k = 0; k < state::kTexParameterPnameCount; ++k) {
+    bool listed = false;
+    for (size_t i = 0; i < gls_enum_count; ++i)
+      listed = listed || (gls_enum_table[i].value == state::kTexParameterPnames[k].pname &&
+                          in_group(gls_enum_table[i].groups, "GetTextureParameter"));
+    if (!listed) extra.push_back(state::kTexParameterPnames[k].name);
+  }
+  std::printf("\ntexture parameters (glGetTexParameter*, glGetTextureParameter*; level parameters are "
+              "forwarded): %zu of %zu pnames of gl.xml group GetTextureParameter answered locally, %zu more\n",
+              covered.size(), covered.size() + missing.size(), extra.size());
+  std::printf("  covered:");
+  for (const char* n : covered) std::printf(" %s", n);
+  std::printf("\n  covered, not in GetTextureParameter:");
+  for (const char* n : extra) std::printf(" %s", n);
+  std::printf("\n  not covered (forwarded):");
+  for (const char* n : missing) std::printf(" %s", n);
+  std::printf("\n");
+}
+
 }  // namespace
 
 int state_coverage(bool summary_only) {
@@ -72,6 +102,7 @@ int state_coverage(bool summary_only) {
   for (const state::FieldInfo* f : extra) std::printf("  %s\n", f->pname_name);
   std::printf("\nnot covered (%zu): forwarded to the real GL\n", missing.size());
   for (const GlsEnumInfo* e : missing) std::printf("  %s\n", e->name);
+  texture_parameter_coverage();
   return kExitOk;
 }
 

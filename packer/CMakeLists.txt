@@ -36,14 +36,15 @@ add_dependencies(glstream_wire_model glstream_wire_generated)
 target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)
 
-add_library(glstream_packer STATIC writer.cpp ${wire_gen_dir}/wire_pack.cpp)
-# Generated code: line tables are enough to debug it, and full debug info of 60,000
-# generated lines costs a third of the build time of this file.
-set_source_files_properties(${wire_gen_dir}/wire_pack.cpp PROPERTIES COMPILE_OPTIONS "-g1")
+add_library(glstream_packer STATIC writer.cpp part_pool.cpp ${wire_gen_dir}/wire_pack.cpp)
 target_link_libraries(glstream_packer PUBLIC glstream_wire_model glstream_common)
-# Thousands of small generated functions: -O1 builds them in a fraction of -O2's time
-# and they are memcpy sequences either way.
-set_source_files_properties(${wire_gen_dir}/wire_pack.cpp PROPERTIES COMPILE_OPTIONS "-O1")
+# Generated code, one set of options (a second set_source_files_properties would replace
+# the first): line tables are enough to debug it (full debug info of 60,000 generated
+# lines costs a third of this file's build time); thousands of small functions, so -O1
+# builds them in a fraction of -O2's time, and they are memcpy sequences either way;
+# sibling calls: the run entries' record_done and slow path are tail calls, so their
+# fast path needs no stack frame.
+set_source_files_properties(${wire_gen_dir}/wire_pack.cpp PROPERTIES COMPILE_OPTIONS "-O1;-g1;-foptimize-sibling-calls")
 if(GLS_BUILD_FUZZERS)
   target_compile_options(glstream_wire_model PUBLIC -fsanitize=fuzzer-no-link)
 endif()

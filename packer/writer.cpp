@@ -4,15 +4,19 @@
 
 #include "glstream/wire_pack.h"
 #include "glstream/wire_run.h"
+#include "glstream/wire_part_pool.h"
 
 namespace gls::wire {
 
 namespace {
+// A blob's part, in a block from the part pool (glstream/wire_part_pool.h): reused
+// blocks are already mapped, a fresh multi-MiB block faults on every page.
 std::unique_ptr<PartBuffer> new_part(size_t bytes) {
   auto p = std::make_unique<PartBuffer>();
   // Uninitialised on purpose: the packer writes every byte (records are zeroed by
   // reserve(), blobs are copied over whole).
-  p->words.reset(new uint64_t[(bytes + 7) / 8]);
+  p->words = part_pool::take(bytes);
+  p->pooled_block = part_pool::block_bytes(bytes);
   p->bytes = bytes;
   return p;
 }
@@ -32,11 +36,13 @@ Writer& Writer::operator=(Writer&& o) noexcept {
   run_at_ = std::exchange(o.run_at_, kNone);
   run_opcode_ = o.run_opcode_;
   run_count_ = o.run_count_;
+  open_opcode_ = std::exchange(o.open_opcode_, 0);
+  run_end_ = o.run_end_;
+  run_room_ = o.run_room_;
   return *this;
 }
 
-void Writer::seal() const {
-  if (last_at_ == kNone) return;
+void Writer::fold_last() const {
   const size_t at = std::exchange(last_at_, kNone);
   uint8_t* base = reinterpret_cast<uint8_t*>(words_.get());
   const uint32_t opcode = get_u32(base + at);
@@ -47,8 +53,10 @@ void Writer::seal() const {
     run_at_ = kNone;
     return;
   }
-  const uint64_t limit = std::min<uint64_t>(max_record_bytes, UINT32_MAX - 7);  // a length is a u32
-  const bool joins = run_at_ != kNone && run_opcode_ == opcode && run_count_ < UINT32_MAX &&
+  // A run's length is a u32. With blocks of at least 4 bytes this also keeps its count
+  // far below 2^32.
+  const uint64_t limit = std::min<uint64_t>(max_record_bytes, UINT32_MAX - 7);
+  const bool joins = run_at_ != kNone && run_opcode_ == opcode &&
                      kRunHeaderBytes + (uint64_t{run_count_} + 1) * block <= limit;
   if (!joins) {  // it may start a run with the next record
     run_at_ = at;
@@ -65,8 +73,7 @@ void Writer::seal() const {
   }
   // This record's arguments follow the run's blocks. The copy runs forward, 4 bytes at a
   // time (blocks are multiples of 4): the destination lies at least 8 bytes before the
-  // source (the run ends where this record starts), so overlapping is safe, and this
-  // per-call path needs no library call.
+  // source (the run ends where this record starts), so overlapping is safe.
   uint8_t* dst = run + kRunHeaderBytes + uint64_t{run_count_} * block;
   const uint8_t* src = base + at + kHeaderBytes;
   for (uint32_t i = 0; i < block; i += 4) {
@@ -75,18 +82,26 @@ void Writer::seal() const {
     std::memcpy(dst + i, &word, 4);
   }
   ++run_count_;
-  const uint64_t content = kRunHeaderBytes + uint64_t{run_count_} * block;
-  const uint64_t run_length = align8(content);
-  put_header(run, kOpRun, static_cast<uint32_t>(run_length));
-  put_u32(run + 12, run_count_);
+  // The run is open: later calls append in place (run_block) while there is room.
+  open_opcode_ = opcode;
+  run_end_ = run_at_ + kRunHeaderBytes + size_t{run_count_} * block;
+  run_room_ = static_cast<size_t>(std::min<uint64_t>(capacity_, run_at_ + limit));
+  size_ = static_cast<size_t>(align8(run_end_));
+  write_run_header();
+}
+
+void Writer::write_run_header() const {
+  uint8_t* base = reinterpret_cast<uint8_t*>(words_.get());
+  put_header(base + run_at_, kOpRun, static_cast<uint32_t>(size_ - run_at_));
+  put_u32(base + run_at_ + 12, run_count_);
   // Padding after the last block (0 or 4 bytes: blocks are multiples of 4) is zero,
-  // never leftovers of the moved record.
-  if (run_length != content) put_u32(run + content, 0);
-  size_ = run_at_ + run_length;
+  // never leftovers of a moved record or of the uninitialised buffer.
+  if (size_ != run_end_) put_u32(base + run_end_, 0);
 }
 
 uint8_t* Writer::reserve(uint64_t bytes) {
   seal();
+  open_opcode_ = 0;  // this record follows the run: nothing may be appended to it in place
   if (size_ + bytes > capacity_) {
     size_t want = std::max<size_t>(size_ + bytes, capacity_ * 2 + 512);
     want = (want + 7) / 8 * 8;
@@ -171,6 +186,10 @@ void* OutMessage::release(size_t i) {
 
 void OutMessage::free_part(void*, void* owner) { delete static_cast<PartBuffer*>(owner); }
 
+PartBuffer::~PartBuffer() {
+  if (pooled_block) part_pool::give_back(std::move(words), pooled_block);
+}
+
 const GLubyte* cached_string(PackContext& ctx, const std::string& key) {
   auto it = ctx.returned_strings.find(key);
   return it == ctx.returned_strings.end() ? nullptr : reinterpret_cast<const GLubyte*>(it->second.c_str());
@@ -185,10 +204,25 @@ const GLubyte* remember_string(PackContext& ctx, const std::string& key, std::sp
 }
 
 namespace {
-PackContextProvider provider = nullptr;
+std::atomic<PackContextProvider> provider{nullptr};
 }
 
-void set_pack_context_provider(PackContextProvider p) { provider = p; }
-PackContext& current_pack_context() { return provider(); }
+namespace detail {
+thread_local constinit ThreadPackContext thread_pack_context;
+std::atomic<uint32_t> provider_generation{0};
+
+PackContext& ask_provider() {
+  // The generation first: a provider set while we ask is asked again at the next call.
+  const uint32_t generation = provider_generation.load(std::memory_order_acquire);
+  PackContext& c = provider.load(std::memory_order_acquire)();
+  thread_pack_context = {&c, generation};
+  return c;
+}
+}  // namespace detail
+
+void set_pack_context_provider(PackContextProvider p) {
+  provider.store(p, std::memory_order_release);
+  detail::provider_generation.fetch_add(1, std::memory_order_acq_rel);
+}
 
 }  // namespace gls::wire

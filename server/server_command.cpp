@@ -8,6 +8,7 @@
 #include "glstream/server_command.h"
 
 #include <fcntl.h>
+#include <malloc.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -77,7 +78,21 @@ Result<void> write_ready_file(const std::string& path, const std::string& endpoi
   return {};
 }
 
+// Received parts are ZeroMQ messages of a fresh heap block each (libzmq has no receive
+// allocator), and render's GL frees and allocates texture and buffer storage per upload.
+// With glibc's defaults, freed blocks at the top of a heap (beyond twice the largest
+// block freed so far) go back to the kernel and every byte of the next upload faults a
+// page in again: bulk uploads ran at a fraction of the copy speed. The server keeps up
+// to kKeepFreedBytes of freed memory mapped instead, and blocks up to 32 MiB (glibc's
+// most) come from the heap, not from mmap per block.
+void keep_freed_memory_mapped() {
+  constexpr int kKeepFreedBytes = 256 << 20;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, kKeepFreedBytes);
+}
+
 int serve(const ServerArgs& a) {
+  keep_freed_memory_mapped();
   auto node = server_node(a);
   if (!node) {
     error(node.error().message);

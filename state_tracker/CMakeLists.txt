@@ -21,6 +21,7 @@ add_library(glstream_state STATIC
   materials.cpp
   planes.cpp
   texture_env.cpp
+  texture_objects.cpp
   vertex_attribs.cpp
   matrix_stacks.cpp
   server_strings.cpp

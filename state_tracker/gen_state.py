@@ -349,8 +349,9 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
         g.append('static void GLAPIENTRY track_%s(%s) {' % (cmd.name, cmd.params))
         args = ', '.join(n for _, n in ps)
         g.append('  Tracking& t = t_tracking;')
-        g.append('  if (t.context) t.context->%s(%s);' % (cmd.name, args))
-        g.append("  if (t.child && t.child->%s) t.child->%s(%s);\n}" % (cmd.name, cmd.name, args))
+        to_context = '  if (t.context) t.context->%s(%s);' % (cmd.name, args)
+        to_child = "  if (t.child && t.child->%s) t.child->%s(%s);" % (cmd.name, cmd.name, args)
+        g += [to_child, to_context, '}'] if cmd.child_first else [to_context, to_child, '}']
     g.append('\nvoid install_tracking(GlsDispatch* table) {')
     for cmd in commands:
         g.append('  table->%s = track_%s;' % (cmd.name, cmd.name))
@@ -488,6 +489,16 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
     if kind == 'name':
         # Names are keyed by the previous argument (a texture's target).
         return '%s %s = rnd_.name("%s", GLenum(%s));' % (base, name, rest[0], prev)
+    if kind == 'any_name':  # a name of any key of the pool (a texture of any target)
+        return '%s %s = rnd_.any_name("%s");' % (base, name, rest[0])
+    if kind == 'names':  # a pointer to 4 names of any key of the pool
+        return ('%s %s_store[4]; for (auto& e : %s_store) e = rnd_.any_name("%s"); const %s* %s = %s_store;'
+                % (base, name, name, rest[0], base, name, name))
+    if kind == 'texparam_value':  # a value for the previous argument, a glTexParameter pname
+        return '%s %s = rnd_.tex_param_value<%s>(GLenum(%s));' % (base, name, base, prev)
+    if kind == 'texparam_vector':  # 4 values for the previous argument, a glTexParameter pname
+        return ('%s %s_store[4]; rnd_.tex_param_vector<%s>(GLenum(%s), %s_store); const %s* %s = %s_store;'
+                % (base, name, base, prev, name, base, name, name))
     if kind == 'texture_unit':
         return '%s %s = rnd_.texture_unit();' % (base, name)
     if kind in ('fv', 'iv', 'dv'):

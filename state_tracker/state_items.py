@@ -24,6 +24,8 @@
 #   inverse_guard (a well-conditioned modelview, see glClipPlane), flush_after (a query into
 #   Mesa after the call, see glMaterialfv).
 #   int:lo:hi  uint:lo:hi  float:lo:hi  double:lo:hi  bool   name:POOL (objects the test made)
+#   any_name:POOL (of any key)  names:POOL (a pointer to 4)  texparam_value / texparam_vector (one or 4
+#   values for the previous argument, a glTexParameter pname; RandomArgs::tex_param_value)
 #   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi  a pointer to N values.
 
 class F:
@@ -98,8 +100,11 @@ UNIT_KINDS = [
 
 
 class Cmd:
-    def __init__(self, name, params, gen, body):
+    # child_first: the tracking entry calls the child (the real GL) first and the setter
+    # after it, for commands whose outputs the setter reads (names glGenTextures returns).
+    def __init__(self, name, params, gen, body, child_first=False):
         self.name, self.params, self.gen, self.body = name, params, gen, body
+        self.child_first = child_first
 
 
 ENUM_LISTS = {
@@ -146,8 +151,8 @@ def item(name, group, fields, emit, units=None, invalidates=None, broadcast=None
     items.append(Item(name, group, fields, emit, units, invalidates, broadcast, manual))
 
 
-def cmd(name, params, gen, body):
-    commands.append(Cmd(name, params, gen, body))
+def cmd(name, params, gen, body, child_first=False):
+    commands.append(Cmd(name, params, gen, body, child_first))
 
 
 # --- Enables (glEnable/glDisable/glIsEnabled) -----------------------------------------
@@ -1137,14 +1142,65 @@ for target, pname in TEXTURE_TARGETS:
 item('sampler_binding', 'texture_binding', [F('GL_SAMPLER_BINDING', 'uint')], 'glBindSampler(%unit, *)', units='texture')
 # Restored last by Diff itself (the per-unit items above select units as they go).
 item('active_texture', 'texture', [F('GL_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')], '')
-# The tracker does not track texture objects yet: a name bound to a second target gives
-# GL_INVALID_OPERATION in GL but not here (the tests keep one name pool per target).
+# Texture objects (texture_objects.cpp): a name keeps the target of its first binding
+# (GL_INVALID_OPERATION for another). The random calls bind names of the target's pool
+# (Diff does not delete objects in a destination, where a name bound to another target
+# would stay so; StateTextures.* tests the error).
 cmd('glBindTexture', 'GLenum target, GLuint texture', 'enum:texture_target name:texture', '''
   const unsigned unit = active_unit();
+  if (texture_target_index(target) < 0) return error(GL_INVALID_ENUM);
+  if (!bind_texture_object(target, texture)) return;
   switch (target) {
 %s
     default: return error(GL_INVALID_ENUM);
   }''' % '\n'.join('    case %s: set_%s(unit, texture); return;' % (t, p[3:].lower()) for t, p in TEXTURE_TARGETS))
+# Generated names exist (as objects without a target, Mesa's Target 0) until bound: their
+# first binding gives multisample textures their own defaults, which a name never
+# generated does not get. Not in the random tests (new names): StateTextures.*.
+cmd('glGenTextures', 'GLsizei n, GLuint * textures', 'none', 'gen_textures(n, textures);', child_first=True)
+cmd('glDeleteTextures', 'GLsizei n, const GLuint * textures', 'int:-1:4 names:texture', 'delete_textures(n, textures);')
+# Texture parameters (texture_objects.cpp): the targets glTexParameter takes, and some it
+# refuses; the settable pnames, and some only glGetTexParameter takes. Values are drawn
+# per pname (RandomArgs::tex_param_value: mostly valid, sometimes any enum or number).
+ENUM_LISTS['tex_parameter_target'] = [t for t, _ in TEXTURE_TARGETS] + [
+    'GL_PROXY_TEXTURE_2D', 'GL_TEXTURE_CUBE_MAP_POSITIVE_X']
+ENUM_LISTS['tex_parameter_pname'] = ['GL_' + n for n in '''TEXTURE_MIN_FILTER TEXTURE_MAG_FILTER TEXTURE_WRAP_S
+  TEXTURE_WRAP_T TEXTURE_WRAP_R TEXTURE_BORDER_COLOR TEXTURE_PRIORITY TEXTURE_MIN_LOD TEXTURE_MAX_LOD
+  TEXTURE_BASE_LEVEL TEXTURE_MAX_LEVEL TEXTURE_MAX_ANISOTROPY TEXTURE_LOD_BIAS GENERATE_MIPMAP TEXTURE_COMPARE_MODE
+  TEXTURE_COMPARE_FUNC DEPTH_TEXTURE_MODE DEPTH_STENCIL_TEXTURE_MODE TEXTURE_SWIZZLE_R TEXTURE_SWIZZLE_G
+  TEXTURE_SWIZZLE_B TEXTURE_SWIZZLE_A TEXTURE_SWIZZLE_RGBA TEXTURE_SRGB_DECODE_EXT TEXTURE_REDUCTION_MODE_ARB
+  TEXTURE_CUBE_MAP_SEAMLESS TEXTURE_TILING_EXT TEXTURE_RESIDENT TEXTURE_IMMUTABLE_FORMAT TEXTURE_SPARSE_ARB
+  TEXTURE_TARGET'''.split()]
+for suffix, ctype in [('f', 'GLfloat param'), ('i', 'GLint param'), ('fv', 'const GLfloat * params'),
+                      ('iv', 'const GLint * params'), ('Iiv', 'const GLint * params'),
+                      ('Iuiv', 'const GLuint * params')]:
+    value = 'texparam_value' if suffix in ('f', 'i') else 'texparam_vector'
+    arg = 'param' if suffix in ('f', 'i') else 'params'
+    ref = '&param' if suffix in ('f', 'i') else 'params'
+    cmd('glTexParameter' + suffix, 'GLenum target, GLenum pname, ' + ctype,
+        'enum:tex_parameter_target enum:tex_parameter_pname ' + value,
+        'tex_parameter(texture_of_target(target), pname, TexParamForm::%s, %s, false);' % (suffix, ref))
+    cmd('glTextureParameter' + suffix, 'GLuint texture, GLenum pname, ' + ctype,
+        'any_name:texture enum:tex_parameter_pname ' + value,
+        'tex_parameter(texture_of_name(texture), pname, TexParamForm::%s, %s, true);' % (suffix, ref))
+# Immutable storage and views: the tracker does not validate them (formats, sizes), so
+# the object becomes opaque (its parameter queries go to GL; immutable levels clamp base
+# and max levels). Not in the random tests: StateTextures.ImmutableStorageIsLeftToGl.
+for name, params in [('glTexStorage1D', 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width'),
+                     ('glTexStorage2D', 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, '
+                                        'GLsizei height'),
+                     ('glTexStorage3D', 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, '
+                                        'GLsizei height, GLsizei depth'),
+                     ('glTexStorage2DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, '
+                                                   'GLsizei width, GLsizei height, GLboolean fixedsamplelocations'),
+                     ('glTexStorage3DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, '
+                                                   'GLsizei width, GLsizei height, GLsizei depth, '
+                                                   'GLboolean fixedsamplelocations')]:
+    cmd(name, params, 'none', 'texture_storage_bound(target);')
+    dsa = name.replace('glTexStorage', 'glTextureStorage')
+    cmd(dsa, params.replace('GLenum target', 'GLuint texture'), 'none', 'texture_storage_named(texture);')
+cmd('glTextureView', 'GLuint texture, GLenum target, GLuint origtexture, GLenum internalformat, GLuint minlevel, '
+    'GLuint numlevels, GLuint minlayer, GLuint numlayers', 'none', 'texture_storage_named(texture);')
 cmd('glBindSampler', 'GLuint unit, GLuint sampler', 'uint:0:200 name:sampler', '''
   if (unit >= GLuint(limits_.max_combined_texture_image_units)) return error(GL_INVALID_VALUE);
   set_sampler_binding(unit, sampler);''')

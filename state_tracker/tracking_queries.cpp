@@ -47,6 +47,13 @@ const GLubyte* GLAPIENTRY get_stringi(GLenum name, GLuint index) {
   return t.child ? t.child->glGetStringi(name, index) : nullptr;
 }
 
+GLboolean GLAPIENTRY is_texture(GLuint texture) {
+  Tracking& t = current_tracking();
+  GLboolean v = GL_FALSE;
+  if (t.context && t.context->is_texture(texture, &v)) return v;
+  return t.child ? t.child->glIsTexture(texture) : GL_FALSE;
+}
+
 GLboolean GLAPIENTRY is_enabled(GLenum cap) {
   Tracking& t = current_tracking();
   GLboolean v = GL_FALSE;
@@ -95,6 +102,15 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_vertex_attribfv, &GlsDispatch::glGetVertexAttribfv>(table);
   answer_locally<&Context::get_vertex_attribiv, &GlsDispatch::glGetVertexAttribiv>(table);
   answer_locally<&Context::get_vertex_attribdv, &GlsDispatch::glGetVertexAttribdv>(table);
+  answer_locally<&Context::get_tex_parameterfv, &GlsDispatch::glGetTexParameterfv>(table);
+  answer_locally<&Context::get_tex_parameteriv, &GlsDispatch::glGetTexParameteriv>(table);
+  answer_locally<&Context::get_tex_parameter_iiv, &GlsDispatch::glGetTexParameterIiv>(table);
+  answer_locally<&Context::get_tex_parameter_iuiv, &GlsDispatch::glGetTexParameterIuiv>(table);
+  answer_locally<&Context::get_texture_parameterfv, &GlsDispatch::glGetTextureParameterfv>(table);
+  answer_locally<&Context::get_texture_parameteriv, &GlsDispatch::glGetTextureParameteriv>(table);
+  answer_locally<&Context::get_texture_parameter_iiv, &GlsDispatch::glGetTextureParameterIiv>(table);
+  answer_locally<&Context::get_texture_parameter_iuiv, &GlsDispatch::glGetTextureParameterIuiv>(table);
+  table->glIsTexture = is_texture;
   table->glIsEnabled = is_enabled;
   table->glIsEnabledi = is_enabledi;
   table->glGetString = get_string;

@@ -149,24 +149,13 @@ std::string Decoder::decode_run(const uint8_t* r, uint32_t len, uint32_t first, 
   if (need != len)
     return fmt::format("wire.Run of {} x {} ({} bytes each) needs length {}, its length is {}", count, name, block, need,
                        len);
-  // Each call is decoded as the plain record it stands for, rebuilt in an aligned buffer:
-  // the generated case then checks it exactly as it checks a plain record.
-  const uint32_t plain = static_cast<uint32_t>(align8(kHeaderBytes + block));
-  uint64_t words[(kHeaderBytes + kMaxRunBlockBytes + 7) / 8] = {};
-  auto* record = reinterpret_cast<uint8_t*>(words);
-  put_header(record, inner, plain);
-  for (uint32_t i = first; i < count; ++i) {
-    std::memcpy(record + kHeaderBytes, r + kRunHeaderBytes + uint64_t{i} * block, block);
-    DecodeStatus s = decode_record(inner, record, plain, *target_, record_);
-    if (!s.ok()) return fmt::format("wire.Run call {} of {}: {}", i + 1, count, s.error);
-    ++records_;
-    if (pause_requested_ && i + 1 < count) {
-      pause_requested_ = false;
-      *next = i + 1;
-      return {};
-    }
-  }
-  *next = count;
+  // The length is exact, so every block lies inside the record; blocks of scalars need no
+  // other check. The generated loop calls the table straight from the blocks (names
+  // translated as in a plain record) and stops after a call that paused.
+  const uint32_t done = decode_run_calls(inner, r + kRunHeaderBytes, first, count, *target_, record_, pause_requested_);
+  records_ += done - first;
+  if (done < count) pause_requested_ = false;  // resumes inside the run; a pause at its last call ends it
+  *next = done;
   return {};
 }
 

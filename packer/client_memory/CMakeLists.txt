@@ -1,9 +1,10 @@
 # Client-side memory (include/glstream/client_memory.h): the packer entries for client
 # arrays, pixel transfers and buffer maps; pixel_layout is shared with the server's
 # layer (unpacker/client_memory), which checks byte counts with the same arithmetic.
-add_library(glstream_pixel_layout STATIC pixel_layout.cpp)
+# pixel_readbacks (the readback commands' sizes and calls) likewise.
+add_library(glstream_pixel_layout STATIC pixel_layout.cpp pixel_readbacks.cpp)
 target_include_directories(glstream_pixel_layout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(glstream_pixel_layout PUBLIC glstream_glapi)
+target_link_libraries(glstream_pixel_layout PUBLIC glstream_glapi glstream_wire_model)
 
 add_library(glstream_client_memory STATIC
   client_memory.cpp client_state.cpp client_tracking.cpp client_arrays.cpp

@@ -3,7 +3,9 @@
 // state is the default; readbacks are read by the server in the normal layout and the
 // client applies its pack state. A bound GL_PIXEL_UNPACK_BUFFER / GL_PIXEL_PACK_BUFFER
 // makes the pointer an offset: it travels as a number, and the server then needs the
-// application's pixel store, which is sent just before (glPixelStorei records).
+// application's pixel store, which is sent just before (glPixelStorei records). The DSA
+// uploads (glTextureSubImage*, glCompressedTextureSubImage*) are the same uploads with a
+// texture name instead of a target. Readbacks: client_readbacks.cpp.
 #include <cstring>
 #include <vector>
 
@@ -17,11 +19,6 @@ namespace {
 using namespace gls::wire;
 
 ContextState& st() { return current_state(); }
-
-PixelStore for_dimensions(PixelStore s, int dimensions) {
-  if (dimensions < 3) s.skip_images = 0, s.image_height = 0;  // GL ignores them below 3D
-  return s;
-}
 
 void store_param(PixelStore& s, GLenum pname, GLint v) {
   switch (pname) {
@@ -118,10 +115,11 @@ struct Upload {
   GLfloat xorig = 0, yorig = 0, xmove = 0, ymove = 0;
   const void* pixels = nullptr;
   int64_t raw_bytes = -1;  // data taken as is (compressed images, pixel maps)
+  GLuint texture = 0;      // the DSA uploads: the texture instead of a target
 };
 
 void send(const Upload& u, uint64_t offset, int64_t bytes, const void* data) {
-  packed.glsPixelUpload(u.opcode, u.target, u.level, u.internalformat, u.x, u.y, u.z, u.width, u.height, u.depth,
+  packed.glsPixelUpload(u.opcode, u.texture, u.target, u.level, u.internalformat, u.x, u.y, u.z, u.width, u.height, u.depth,
                         u.border, u.format, u.type, u.image_size, u.xorig, u.yorig, u.xmove, u.ymove, offset,
                         GLsizeiptr(bytes), data);
 }
@@ -136,6 +134,12 @@ void call_unpacked(const Upload& u) {
     case GLS_FN_glTexSubImage1D: return f.glTexSubImage1D(u.target, u.level, u.x, u.width, u.format, u.type, u.pixels);
     case GLS_FN_glTexSubImage2D: return f.glTexSubImage2D(u.target, u.level, u.x, u.y, u.width, u.height, u.format, u.type, u.pixels);
     case GLS_FN_glTexSubImage3D: return f.glTexSubImage3D(u.target, u.level, u.x, u.y, u.z, u.width, u.height, u.depth, u.format, u.type, u.pixels);
+    case GLS_FN_glTextureSubImage1D: return f.glTextureSubImage1D(u.texture, u.level, u.x, u.width, u.format, u.type, u.pixels);
+    case GLS_FN_glTextureSubImage2D:
+      return f.glTextureSubImage2D(u.texture, u.level, u.x, u.y, u.width, u.height, u.format, u.type, u.pixels);
+    case GLS_FN_glTextureSubImage3D:
+      return f.glTextureSubImage3D(u.texture, u.level, u.x, u.y, u.z, u.width, u.height, u.depth, u.format, u.type,
+                                   u.pixels);
     case GLS_FN_glDrawPixels: return f.glDrawPixels(u.width, u.height, u.format, u.type, u.pixels);
     default: return;  // bitmaps and stipples always have a layout
   }
@@ -201,6 +205,27 @@ void GLAPIENTRY TexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLin
   u.format = format, u.type = type, u.pixels = pixels;
   upload(u);
 }
+// The DSA forms: the same uploads, naming the texture instead of a target.
+void GLAPIENTRY TextureSubImage1D(GLuint texture, GLint level, GLint x, GLsizei w, GLenum format, GLenum type,
+                                  const void* pixels) {
+  Upload u{GLS_FN_glTextureSubImage1D, OP_glTextureSubImage1D, 1, 0, level};
+  u.x = x, u.width = w, u.format = format, u.type = type, u.pixels = pixels, u.texture = texture;
+  upload(u);
+}
+void GLAPIENTRY TextureSubImage2D(GLuint texture, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
+                                  GLenum format, GLenum type, const void* pixels) {
+  Upload u{GLS_FN_glTextureSubImage2D, OP_glTextureSubImage2D, 2, 0, level};
+  u.x = x, u.y = y, u.width = w, u.height = h, u.format = format, u.type = type, u.pixels = pixels;
+  u.texture = texture;
+  upload(u);
+}
+void GLAPIENTRY TextureSubImage3D(GLuint texture, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
+                                  GLsizei d, GLenum format, GLenum type, const void* pixels) {
+  Upload u{GLS_FN_glTextureSubImage3D, OP_glTextureSubImage3D, 3, 0, level};
+  u.x = x, u.y = y, u.z = z, u.width = w, u.height = h, u.depth = d;
+  u.format = format, u.type = type, u.pixels = pixels, u.texture = texture;
+  upload(u);
+}
 void GLAPIENTRY DrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void* pixels) {
   Upload u{GLS_FN_glDrawPixels, OP_glDrawPixels, 2};
   u.width = w, u.height = h, u.format = format, u.type = type, u.pixels = pixels;
@@ -262,6 +287,25 @@ void GLAPIENTRY CompressedTexSubImage3D(GLenum target, GLint level, GLint x, GLi
   compressed(u, size, data);
 }
 
+void GLAPIENTRY CompressedTextureSubImage1D(GLuint texture, GLint level, GLint x, GLsizei w, GLenum format,
+                                            GLsizei size, const void* data) {
+  Upload u{GLS_FN_glCompressedTextureSubImage1D, OP_glCompressedTextureSubImage1D, 1, 0, level};
+  u.x = x, u.width = w, u.format = format, u.texture = texture;
+  compressed(u, size, data);
+}
+void GLAPIENTRY CompressedTextureSubImage2D(GLuint texture, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
+                                            GLenum format, GLsizei size, const void* data) {
+  Upload u{GLS_FN_glCompressedTextureSubImage2D, OP_glCompressedTextureSubImage2D, 2, 0, level};
+  u.x = x, u.y = y, u.width = w, u.height = h, u.format = format, u.texture = texture;
+  compressed(u, size, data);
+}
+void GLAPIENTRY CompressedTextureSubImage3D(GLuint texture, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+                                            GLsizei h, GLsizei d, GLenum format, GLsizei size, const void* data) {
+  Upload u{GLS_FN_glCompressedTextureSubImage3D, OP_glCompressedTextureSubImage3D, 3, 0, level};
+  u.x = x, u.y = y, u.z = z, u.width = w, u.height = h, u.depth = d, u.format = format, u.texture = texture;
+  compressed(u, size, data);
+}
+
 // Pixel maps: mapsize values; only a bound unpack buffer matters.
 void pixel_map(GlsFunctionId fn, uint32_t opcode, GLenum map, GLsizei size, GLenum type, uint32_t value_bytes,
                const void* values) {
@@ -277,68 +321,6 @@ void GLAPIENTRY PixelMapuiv(GLenum map, GLsizei size, const GLuint* v) {
 }
 void GLAPIENTRY PixelMapusv(GLenum map, GLsizei size, const GLushort* v) {
   pixel_map(GLS_FN_glPixelMapusv, OP_glPixelMapusv, map, size, GL_UNSIGNED_SHORT, 2, v);
-}
-
-// ---------------------------------------------------------------- readbacks
-
-// Reads into `normal` (the normal layout) on the server: through the round trip when
-// the transport has one, else (loopback: records are executed as they are packed)
-// straight from the next table, whose pack state is the default here.
-void read_normal(bool tex_image, GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,
-                 GLenum type, std::vector<uint8_t>& normal) {
-  PackContext& ctx = current_pack_context();
-  sync_server_store(true, kNormalStore);
-  const GlsFunctionId fn = tex_image ? GLS_FN_glsGetTexImage : GLS_FN_glsReadPixels;
-  if (ctx.round_trip && gls_wire_function_info[fn].packable) {
-    if (tex_image) packed.glsGetTexImage(target, level, format, type, GLsizeiptr(normal.size()), normal.data());
-    else packed.glsReadPixels(x, y, w, h, format, type, GLsizeiptr(normal.size()), normal.data());
-    return;
-  }
-  if (tex_image) ctx.fallback->glGetTexImage(target, level, format, type, normal.data());
-  else ctx.fallback->glReadPixels(x, y, w, h, format, type, normal.data());
-}
-
-void GLAPIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* pixels) {
-  ContextState& s = st();
-  if (s.binding(GL_PIXEL_PACK_BUFFER) != 0) {
-    sync_server_store(true, s.pack);
-    return packed.glsPixelPackOffset(OP_glReadPixels, 0, 0, x, y, w, h, format, type,
-                                     uint64_t(reinterpret_cast<uintptr_t>(pixels)));
-  }
-  PixelStore app = for_dimensions(s.pack, 2);
-  auto to = pixel_layout(app, w, h, 1, format, type);
-  auto from = pixel_layout(kNormalStore, w, h, 1, format, type);
-  if (!from || !to) {
-    // A format/type this code cannot size: reported, and read by the next table as is.
-    return cannot_pack(GLS_FN_glReadPixels).fallback->glReadPixels(x, y, w, h, format, type, pixels);
-  }
-  if (!pixels || from->extent == 0) return;  // nothing to write
-  std::vector<uint8_t> normal(from->extent);
-  read_normal(false, 0, 0, x, y, w, h, format, type, normal);
-  convert_pixels(normal.data(), *from, kNormalStore, static_cast<uint8_t*>(pixels), *to, app);
-}
-
-void GLAPIENTRY GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
-  ContextState& s = st();
-  if (s.binding(GL_PIXEL_PACK_BUFFER) != 0) {
-    sync_server_store(true, s.pack);
-    return packed.glsPixelPackOffset(OP_glGetTexImage, target, level, 0, 0, 0, 0, format, type,
-                                     uint64_t(reinterpret_cast<uintptr_t>(pixels)));
-  }
-  GLint w = 0, h = 0, d = 0;
-  packed.glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &w);
-  packed.glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT, &h);
-  packed.glGetTexLevelParameteriv(target, level, GL_TEXTURE_DEPTH, &d);
-  const bool layered = target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY ||
-                       target == GL_TEXTURE_CUBE_MAP_ARRAY || target == GL_TEXTURE_1D_ARRAY;
-  PixelStore app = for_dimensions(s.pack, layered ? 3 : 2);
-  auto to = pixel_layout(app, w, h, d, format, type);
-  auto from = pixel_layout(kNormalStore, w, h, d, format, type);
-  if (!from || !to) return cannot_pack(GLS_FN_glGetTexImage).fallback->glGetTexImage(target, level, format, type, pixels);
-  if (!pixels || from->extent == 0) return;
-  std::vector<uint8_t> normal(from->extent);
-  read_normal(true, target, level, 0, 0, 0, 0, format, type, normal);
-  convert_pixels(normal.data(), *from, kNormalStore, static_cast<uint8_t*>(pixels), *to, app);
 }
 
 }  // namespace
@@ -361,6 +343,12 @@ void fill_pixel_entries(GlsDispatch* d) {
   d->glCompressedTexSubImage1D = CompressedTexSubImage1D;
   d->glCompressedTexSubImage2D = CompressedTexSubImage2D;
   d->glCompressedTexSubImage3D = CompressedTexSubImage3D;
+  d->glTextureSubImage1D = TextureSubImage1D;
+  d->glTextureSubImage2D = TextureSubImage2D;
+  d->glTextureSubImage3D = TextureSubImage3D;
+  d->glCompressedTextureSubImage1D = CompressedTextureSubImage1D;
+  d->glCompressedTextureSubImage2D = CompressedTextureSubImage2D;
+  d->glCompressedTextureSubImage3D = CompressedTextureSubImage3D;
   d->glPixelMapfv = PixelMapfv;
   d->glPixelMapuiv = PixelMapuiv;
   d->glPixelMapusv = PixelMapusv;
@@ -378,8 +366,6 @@ void fill_pixel_entries(GlsDispatch* d) {
                           GLenum format, GLenum type, const void* pixels) {
     TexImage3D(target, level, GLint(ifmt), w, h, dd, border, format, type, pixels);
   };
-  d->glReadPixels = ReadPixels;
-  d->glGetTexImage = GetTexImage;
 }
 
 }  // namespace gls::client_memory

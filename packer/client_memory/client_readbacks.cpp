@@ -1,16 +1,17 @@
-// Readbacks whose size is server state: glGetPolygonStipple (32x32 bits under the pack
-// store), glGetPixelMap*v (GL_PIXEL_MAP_*_SIZE values), glGetCompressedTexImage
-// (GL_TEXTURE_COMPRESSED_IMAGE_SIZE bytes), glGetMap*v (GL_ORDER), and their robust
-// glGetn* forms. The client asks the size first (packed queries), then sends
-// glsPixelReadback with it; the server checks it against its own state and replies with
-// the data in the normal layout, to which the client applies its pack state. With a
-// GL_PIXEL_PACK_BUFFER bound the pointer is an offset: glsPixelPackOffset, as for
-// glReadPixels (the DSA and robust forms are not sent that way yet: reported, passed on).
+// Readbacks into client memory: glReadPixels, glGetTexImage, glGetPolygonStipple,
+// glGetPixelMap*v, glGetCompressedTexImage, glGetMap*v, their robust glGetn* forms and
+// the DSA glGetTexture(Sub)Image / glGetCompressedTexture(Sub)Image. One path for all:
+// the client sizes the data in the normal layout (pixel_readbacks.h; level sizes, map
+// sizes and compressed sizes are asked with packed queries), sends glsPixelReadback with
+// that size, and applies its pack state to the reply (images; compressed data and maps
+// are copied as they are). The server recomputes the size from its own state and
+// refuses a mismatch. With a GL_PIXEL_PACK_BUFFER bound the pointer is an offset: the
+// call travels as glsPixelPackOffset, with the application's pack state synced first.
 #include <cstring>
-#include <functional>
 #include <vector>
 
 #include "entries.h"
+#include "glstream/pixel_readbacks.h"
 #include "glstream/wire_model.h"
 
 namespace gls::client_memory {
@@ -20,231 +21,216 @@ namespace {
 using namespace gls::wire;
 
 ContextState& st() { return current_state(); }
+PackContext& ctx() { return current_pack_context(); }
 uint64_t offset_of(const void* p) { return uint64_t(reinterpret_cast<uintptr_t>(p)); }
-bool pack_buffer_bound() { return st().binding(GL_PIXEL_PACK_BUFFER) != 0; }
-
-// Reads `out.size()` bytes on the server in the normal layout: glsPixelReadback through
-// the round trip, or (records executed as they are packed: loopback) `direct` on the
-// next table, whose pack store is the default here. Returns whether GL wrote them (a
-// robust call GL refuses writes nothing): only then may they reach the application.
-bool readback(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type, GLsizei buf_size,
-              std::vector<uint8_t>& out, const std::function<void(void*)>& direct) {
-  PackContext& ctx = current_pack_context();
-  sync_server_store(true, kNormalStore);
-  uint8_t none[64];
-  if (ctx.round_trip && gls_wire_function_info[GLS_FN_glsPixelReadback].packable) {
-    // Never NULL: nothing to read (GL writes nothing) is 0 bytes, not a NULL pointer.
-    GLsizeiptr written = 0;
-    packed.glsPixelReadback(opcode, texture, target, level, format, type, buf_size, GLsizeiptr(out.size()), &written,
-                            out.empty() ? none : out.data());
-    return written == GLsizeiptr(out.size());
-  }
-  direct(out.empty() ? none : out.data());
-  return true;
-}
 
 // The robust forms: GL writes nothing (and raises an error) when the data does not fit.
-bool fits(int64_t bytes, GLsizei buf_size) { return buf_size < 0 || bytes <= int64_t(buf_size); }
+bool fits(const PixelRead& r, int64_t bytes) {
+  return !is_robust_readback(r.opcode) || (r.buf_size >= 0 && bytes <= int64_t(r.buf_size));
+}
 
-// ---------------------------------------------------------------- polygon stipple
+// A call this code cannot size: reported, and made on the next table as is.
+void unpacked(GlsFunctionId fn, const PixelRead& r, void* data) {
+  call_readback(*cannot_pack(fn).fallback, r, r.buf_size, data);
+}
 
-void stipple(uint32_t opcode, GLsizei buf_size, GLubyte* mask,
-             const std::function<void(void*)>& direct) {
-  ContextState& s = st();
-  PixelStore app = s.pack;
-  app.skip_images = 0, app.image_height = 0;  // a 2D image
-  auto to = pixel_layout(app, 32, 32, 1, GL_COLOR_INDEX, GL_BITMAP);
-  auto from = pixel_layout(kNormalStore, 32, 32, 1, GL_COLOR_INDEX, GL_BITMAP);
-  if (!to || !from) return;
-  const bool ok = fits(int64_t(to->extent), buf_size);
+// `data` is an offset into the bound pack buffer: the server's GL writes there under the
+// application's pack state.
+void into_pack_buffer(const PixelRead& r, void* data) {
+  sync_server_store(true, st().pack);
+  packed.glsPixelPackOffset(r.opcode, r.texture, r.target, r.level, r.x, r.y, r.z, r.width, r.height, r.depth,
+                            r.format, r.type, r.buf_size, offset_of(data));
+}
+
+// Reads the `need` bytes of `r` in the normal layout into `out` (sized `need`, or empty
+// when the application's buffer is too small: `fits` false): glsPixelReadback through
+// the round trip, or (records executed as they are packed: loopback) the call on the
+// next table, whose pack store is the default here. Returns whether GL wrote them (a
+// robust call GL refuses writes nothing): only then may they reach the application.
+bool readback(const PixelRead& r, int64_t need, bool fits, std::vector<uint8_t>& out) {
+  PackContext& c = ctx();
+  sync_server_store(true, kNormalStore);
+  uint8_t none[8];
+  void* data = out.empty() ? none : out.data();  // never NULL: GL writing nothing is 0 bytes
+  if (c.round_trip && gls_wire_function_info[GLS_FN_glsPixelReadback].packable) {
+    GLsizeiptr written = 0;
+    packed.glsPixelReadback(r.opcode, r.texture, r.target, r.level, r.x, r.y, r.z, r.width, r.height, r.depth,
+                            r.format, r.type, r.buf_size, GLsizeiptr(out.size()), &written, data);
+    return written == GLsizeiptr(out.size());
+  }
+  call_readback(*c.fallback, r, normal_buf_size(r, need, fits), data);
+  return fits;
+}
+
+// GL applies the pack store's image height and image skips to the textures it reads as
+// three-dimensional (Mesa: _mesa_get_texture_dimensions of the texture's target).
+int pack_dimensions(const PixelRead& r) {
+  if (r.opcode == OP_glReadPixels || r.opcode == OP_glReadnPixels || r.opcode == OP_glGetPolygonStipple ||
+      r.opcode == OP_glGetnPolygonStipple)
+    return 2;
+  switch (r.target) {
+    case GL_TEXTURE_3D: case GL_TEXTURE_2D_ARRAY: case GL_TEXTURE_CUBE_MAP_ARRAY: case GL_TEXTURE_2D_MULTISAMPLE_ARRAY:
+      return 3;
+    default:
+      return 2;
+  }
+}
+
+// Pixel images (glReadPixels, glGetTex(ture)(Sub)Image, stipples): read in the normal
+// layout, written into the application's memory under its pack store.
+void read_pixels(PixelRead r, GlsFunctionId fn, void* pixels) {
+  if (st().binding(GL_PIXEL_PACK_BUFFER) != 0) return into_pack_buffer(r, pixels);
+  if (is_level_readback(r.opcode)) level_extent(packed, r, &r.width, &r.height, &r.depth);
+  if (r.width < 0 || r.height < 0 || r.depth < 0) {
+    // GL raises INVALID_VALUE and writes nothing: the server's GL does it.
+    std::vector<uint8_t> none;
+    readback(r, 0, true, none);
+    return;
+  }
+  PixelStore app = for_dimensions(st().pack, pack_dimensions(r));
+  auto to = pixel_layout(app, r.width, r.height, r.depth, r.format, r.type);
+  auto from = pixel_layout(kNormalStore, r.width, r.height, r.depth, r.format, r.type);
+  if (!from || !to) return unpacked(fn, r, pixels);
+  if (!pixels) return;  // nothing to write (GL reads nothing either)
+  const bool ok = fits(r, int64_t(to->extent));
   std::vector<uint8_t> normal(ok ? from->extent : 0);
-  const bool wrote = readback(opcode, 0, 0, 0, GL_COLOR_INDEX, GL_BITMAP, buf_size, normal, direct);
-  if (ok && wrote && mask) convert_pixels(normal.data(), *from, kNormalStore, mask, *to, app);
+  const bool wrote = readback(r, int64_t(from->extent), ok, normal);
+  if (ok && wrote && !normal.empty())
+    convert_pixels(normal.data(), *from, kNormalStore, static_cast<uint8_t*>(pixels), *to, app);
+}
+
+// Compressed images, pixel maps and evaluator maps: bytes copied as GL writes them.
+void read_bytes(const PixelRead& r, GlsFunctionId fn, void* data) {
+  // Evaluator maps are no pixel transfer: a pack buffer does not apply to them.
+  if (!is_map_readback(r.opcode) && st().binding(GL_PIXEL_PACK_BUFFER) != 0) return into_pack_buffer(r, data);
+  // Sizes as the application would ask them (glGetMapiv(GL_ORDER) is a client entry).
+  const int64_t need = readback_bytes(client_memory_entries, r);
+  if (need < 0) return unpacked(fn, r, data);
+  const bool ok = fits(r, need);
+  std::vector<uint8_t> out(ok ? size_t(need) : 0);
+  const bool wrote = readback(r, need, ok, out);
+  if (ok && wrote && data && !out.empty()) std::memcpy(data, out.data(), out.size());
+}
+
+// A DSA command carries its texture's target as the client tracks it (pixel_readbacks.h).
+PixelRead image(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type,
+                GLsizei buf_size) {
+  PixelRead r;
+  r.opcode = opcode, r.texture = texture, r.target = texture ? texture_target(texture) : target, r.level = level;
+  r.format = format, r.type = type, r.buf_size = buf_size;
+  return r;
+}
+PixelRead region(PixelRead r, GLint x, GLint y, GLint z, GLsizei w, GLsizei h, GLsizei d) {
+  r.x = x, r.y = y, r.z = z, r.width = w, r.height = h, r.depth = d;
+  return r;
+}
+
+// ---------------------------------------------------------------- images
+
+void GLAPIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, void* pixels) {
+  read_pixels(region(image(OP_glReadPixels, 0, 0, 0, format, type, -1), x, y, 0, w, h, 1), GLS_FN_glReadPixels,
+              pixels);
+}
+void GLAPIENTRY ReadnPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLsizei b,
+                            void* pixels) {
+  read_pixels(region(image(OP_glReadnPixels, 0, 0, 0, format, type, b), x, y, 0, w, h, 1), GLS_FN_glReadnPixels,
+              pixels);
+}
+void GLAPIENTRY GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void* pixels) {
+  read_pixels(image(OP_glGetTexImage, 0, target, level, format, type, -1), GLS_FN_glGetTexImage, pixels);
+}
+void GLAPIENTRY GetnTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLsizei b, void* pixels) {
+  read_pixels(image(OP_glGetnTexImage, 0, target, level, format, type, b), GLS_FN_glGetnTexImage, pixels);
+}
+void GLAPIENTRY GetTextureImage(GLuint texture, GLint level, GLenum format, GLenum type, GLsizei b, void* pixels) {
+  read_pixels(image(OP_glGetTextureImage, texture, 0, level, format, type, b), GLS_FN_glGetTextureImage, pixels);
+}
+void GLAPIENTRY GetTextureSubImage(GLuint texture, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
+                                   GLsizei d, GLenum format, GLenum type, GLsizei b, void* pixels) {
+  read_pixels(region(image(OP_glGetTextureSubImage, texture, 0, level, format, type, b), x, y, z, w, h, d),
+              GLS_FN_glGetTextureSubImage, pixels);
+}
+
+// A 32x32 bitmap under the pack store (bitmap bytes are written whole, the uncovered
+// bits 0, as Mesa does).
+PixelRead stipple(uint32_t opcode, GLsizei b) {
+  return region(image(opcode, 0, 0, 0, GL_COLOR_INDEX, GL_BITMAP, b), 0, 0, 0, 32, 32, 1);
 }
 void GLAPIENTRY GetPolygonStipple(GLubyte* mask) {
-  if (pack_buffer_bound()) {
-    sync_server_store(true, st().pack);
-    return packed.glsPixelPackOffset(OP_glGetPolygonStipple, 0, 0, 0, 0, 32, 32, GL_COLOR_INDEX, GL_BITMAP,
-                                     offset_of(mask));
-  }
-  stipple(OP_glGetPolygonStipple, -1, mask, [](void* p) {
-    current_pack_context().fallback->glGetPolygonStipple(static_cast<GLubyte*>(p));
-  });
+  read_pixels(stipple(OP_glGetPolygonStipple, -1), GLS_FN_glGetPolygonStipple, mask);
 }
-void GLAPIENTRY GetnPolygonStipple(GLsizei buf_size, GLubyte* mask) {
-  if (pack_buffer_bound())
-    return cannot_pack(GLS_FN_glGetnPolygonStipple).fallback->glGetnPolygonStipple(buf_size, mask);
-  stipple(OP_glGetnPolygonStipple, buf_size, mask, [buf_size](void* p) {
-    current_pack_context().fallback->glGetnPolygonStipple(buf_size, static_cast<GLubyte*>(p));
-  });
-}
-
-// ---------------------------------------------------------------- pixel maps
-
-// GL_PIXEL_MAP_I_TO_I .. GL_PIXEL_MAP_A_TO_A have their sizes 0x40 above them.
-int64_t pixel_map_values(GLenum map) {
-  if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) return 0;  // GL: INVALID_ENUM, writes nothing
-  GLint n = 0;
-  packed.glGetIntegerv(map - GL_PIXEL_MAP_I_TO_I + GL_PIXEL_MAP_I_TO_I_SIZE, &n);
-  return n > 0 ? n : 0;
-}
-void pixel_map(uint32_t opcode, GlsFunctionId fn, GLenum map, GLsizei buf_size, uint32_t value_bytes, void* values,
-               const std::function<void(void*)>& direct) {
-  if (pack_buffer_bound()) {
-    if (buf_size >= 0) {  // a robust form: not sent as an offset yet
-      cannot_pack(fn);
-      return direct(values);
-    }
-    return packed.glsPixelPackOffset(opcode, map, 0, 0, 0, 0, 0, 0, 0, offset_of(values));
-  }
-  const int64_t bytes = pixel_map_values(map) * value_bytes;
-  const bool ok = fits(bytes, buf_size);
-  std::vector<uint8_t> out(ok ? size_t(bytes) : 0);
-  const bool wrote = readback(opcode, 0, map, 0, 0, 0, buf_size, out, direct);
-  if (ok && wrote && values && !out.empty()) std::memcpy(values, out.data(), out.size());
-}
-PackContext& ctx() { return current_pack_context(); }
-void GLAPIENTRY GetPixelMapfv(GLenum map, GLfloat* v) {
-  pixel_map(OP_glGetPixelMapfv, GLS_FN_glGetPixelMapfv, map, -1, 4, v,
-            [map](void* p) { ctx().fallback->glGetPixelMapfv(map, static_cast<GLfloat*>(p)); });
-}
-void GLAPIENTRY GetPixelMapuiv(GLenum map, GLuint* v) {
-  pixel_map(OP_glGetPixelMapuiv, GLS_FN_glGetPixelMapuiv, map, -1, 4, v,
-            [map](void* p) { ctx().fallback->glGetPixelMapuiv(map, static_cast<GLuint*>(p)); });
-}
-void GLAPIENTRY GetPixelMapusv(GLenum map, GLushort* v) {
-  pixel_map(OP_glGetPixelMapusv, GLS_FN_glGetPixelMapusv, map, -1, 2, v,
-            [map](void* p) { ctx().fallback->glGetPixelMapusv(map, static_cast<GLushort*>(p)); });
-}
-void GLAPIENTRY GetnPixelMapfv(GLenum map, GLsizei b, GLfloat* v) {
-  pixel_map(OP_glGetnPixelMapfv, GLS_FN_glGetnPixelMapfv, map, b, 4, v,
-            [map, b](void* p) { ctx().fallback->glGetnPixelMapfv(map, b, static_cast<GLfloat*>(p)); });
-}
-void GLAPIENTRY GetnPixelMapuiv(GLenum map, GLsizei b, GLuint* v) {
-  pixel_map(OP_glGetnPixelMapuiv, GLS_FN_glGetnPixelMapuiv, map, b, 4, v,
-            [map, b](void* p) { ctx().fallback->glGetnPixelMapuiv(map, b, static_cast<GLuint*>(p)); });
-}
-void GLAPIENTRY GetnPixelMapusv(GLenum map, GLsizei b, GLushort* v) {
-  pixel_map(OP_glGetnPixelMapusv, GLS_FN_glGetnPixelMapusv, map, b, 2, v,
-            [map, b](void* p) { ctx().fallback->glGetnPixelMapusv(map, b, static_cast<GLushort*>(p)); });
+void GLAPIENTRY GetnPolygonStipple(GLsizei b, GLubyte* mask) {
+  read_pixels(stipple(OP_glGetnPolygonStipple, b), GLS_FN_glGetnPolygonStipple, mask);
 }
 
 // ---------------------------------------------------------------- compressed images
 
-// The level's compressed size (0 when it is not compressed: GL then raises the error).
-int64_t compressed_size(GLuint texture, GLenum target, GLint level) {
-  GLint compressed = 0, size = 0;
-  if (texture) packed.glGetTextureLevelParameteriv(texture, level, GL_TEXTURE_COMPRESSED, &compressed);
-  else packed.glGetTexLevelParameteriv(target, level, GL_TEXTURE_COMPRESSED, &compressed);
-  if (!compressed) return 0;
-  if (texture) packed.glGetTextureLevelParameteriv(texture, level, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &size);
-  else packed.glGetTexLevelParameteriv(target, level, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &size);
-  return size > 0 ? size : 0;
-}
-void compressed_image(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLsizei buf_size, void* img,
-                      const std::function<void(void*)>& direct) {
-  const int64_t bytes = compressed_size(texture, target, level);
-  const bool ok = fits(bytes, buf_size);
-  std::vector<uint8_t> out(ok ? size_t(bytes) : 0);
-  const bool wrote = readback(opcode, texture, target, level, 0, 0, buf_size, out, direct);
-  if (ok && wrote && img && !out.empty()) std::memcpy(img, out.data(), out.size());
-}
 void GLAPIENTRY GetCompressedTexImage(GLenum target, GLint level, void* img) {
-  if (pack_buffer_bound()) {
-    sync_server_store(true, st().pack);
-    return packed.glsPixelPackOffset(OP_glGetCompressedTexImage, target, level, 0, 0, 0, 0, 0, 0, offset_of(img));
-  }
-  compressed_image(OP_glGetCompressedTexImage, 0, target, level, -1, img,
-                   [=](void* p) { ctx().fallback->glGetCompressedTexImage(target, level, p); });
+  read_bytes(image(OP_glGetCompressedTexImage, 0, target, level, 0, 0, -1), GLS_FN_glGetCompressedTexImage, img);
 }
 void GLAPIENTRY GetnCompressedTexImage(GLenum target, GLint level, GLsizei b, void* img) {
-  if (pack_buffer_bound())
-    return cannot_pack(GLS_FN_glGetnCompressedTexImage).fallback->glGetnCompressedTexImage(target, level, b, img);
-  compressed_image(OP_glGetnCompressedTexImage, 0, target, level, b, img,
-                   [=](void* p) { ctx().fallback->glGetnCompressedTexImage(target, level, b, p); });
+  read_bytes(image(OP_glGetnCompressedTexImage, 0, target, level, 0, 0, b), GLS_FN_glGetnCompressedTexImage, img);
 }
 void GLAPIENTRY GetCompressedTextureImage(GLuint texture, GLint level, GLsizei b, void* img) {
-  if (pack_buffer_bound())
-    return cannot_pack(GLS_FN_glGetCompressedTextureImage).fallback->glGetCompressedTextureImage(texture, level, b, img);
-  compressed_image(OP_glGetCompressedTextureImage, texture, 0, level, b, img,
-                   [=](void* p) { ctx().fallback->glGetCompressedTextureImage(texture, level, b, p); });
+  read_bytes(image(OP_glGetCompressedTextureImage, texture, 0, level, 0, 0, b), GLS_FN_glGetCompressedTextureImage,
+             img);
+}
+void GLAPIENTRY GetCompressedTextureSubImage(GLuint texture, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+                                             GLsizei h, GLsizei d, GLsizei b, void* img) {
+  read_bytes(region(image(OP_glGetCompressedTextureSubImage, texture, 0, level, 0, 0, b), x, y, z, w, h, d),
+             GLS_FN_glGetCompressedTextureSubImage, img);
 }
 
-// ---------------------------------------------------------------- evaluator maps
+// ---------------------------------------------------------------- pixel and evaluator maps
 
-// Components of a control point, and whether `target` is a 2D map; 0 for no map.
-int map_components(GLenum target, bool* two_d) {
-  *two_d = target >= GL_MAP2_COLOR_4 && target <= GL_MAP2_VERTEX_4;
-  switch (target) {
-    case GL_MAP1_INDEX: case GL_MAP2_INDEX: case GL_MAP1_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_1: return 1;
-    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_2: return 2;
-    case GL_MAP1_VERTEX_3: case GL_MAP2_VERTEX_3: case GL_MAP1_NORMAL: case GL_MAP2_NORMAL:
-    case GL_MAP1_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_3:
-      return 3;
-    case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_4: case GL_MAP1_COLOR_4: case GL_MAP2_COLOR_4:
-    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP2_TEXTURE_COORD_4:
-      return 4;
-    default: return 0;
-  }
+// Pixel maps travel in `target` (GL_PIXEL_MAP_*_SIZE values), evaluator-map queries in
+// `format` (GL_ORDER, GL_DOMAIN or GL_COEFF: order(s) x components control points).
+void pixel_map(uint32_t opcode, GlsFunctionId fn, GLenum map, GLsizei b, void* v) {
+  read_bytes(image(opcode, 0, map, 0, 0, 0, b), fn, v);
+}
+void GLAPIENTRY GetPixelMapfv(GLenum m, GLfloat* v) { pixel_map(OP_glGetPixelMapfv, GLS_FN_glGetPixelMapfv, m, -1, v); }
+void GLAPIENTRY GetPixelMapuiv(GLenum m, GLuint* v) { pixel_map(OP_glGetPixelMapuiv, GLS_FN_glGetPixelMapuiv, m, -1, v); }
+void GLAPIENTRY GetPixelMapusv(GLenum m, GLushort* v) {
+  pixel_map(OP_glGetPixelMapusv, GLS_FN_glGetPixelMapusv, m, -1, v);
+}
+void GLAPIENTRY GetnPixelMapfv(GLenum m, GLsizei b, GLfloat* v) {
+  pixel_map(OP_glGetnPixelMapfv, GLS_FN_glGetnPixelMapfv, m, b, v);
+}
+void GLAPIENTRY GetnPixelMapuiv(GLenum m, GLsizei b, GLuint* v) {
+  pixel_map(OP_glGetnPixelMapuiv, GLS_FN_glGetnPixelMapuiv, m, b, v);
+}
+void GLAPIENTRY GetnPixelMapusv(GLenum m, GLsizei b, GLushort* v) {
+  pixel_map(OP_glGetnPixelMapusv, GLS_FN_glGetnPixelMapusv, m, b, v);
 }
 
-void GLAPIENTRY GetMapiv(GLenum target, GLenum query, GLint* v);
-
-// Values glGetMap*v(target, query) writes: the order (1 or 2), the domain (2 or 4), or the
-// control points (order(s) x components, the order asked first).
-int64_t map_values(GLenum target, GLenum query) {
-  bool two_d = false;
-  const int k = map_components(target, &two_d);
-  if (!k) return 0;  // GL: INVALID_ENUM, writes nothing
-  switch (query) {
-    case GL_ORDER: return two_d ? 2 : 1;
-    case GL_DOMAIN: return two_d ? 4 : 2;
-    case GL_COEFF: {
-      GLint order[2] = {0, 1};
-      GetMapiv(target, GL_ORDER, order);
-      if (!two_d) order[1] = 1;
-      return order[0] > 0 && order[1] > 0 ? int64_t(order[0]) * order[1] * k : 0;
-    }
-    default: return 0;
-  }
+void get_map(uint32_t opcode, GlsFunctionId fn, GLenum target, GLenum query, GLsizei b, void* v) {
+  read_bytes(image(opcode, 0, target, 0, query, 0, b), fn, v);
 }
-void get_map(uint32_t opcode, GLenum target, GLenum query, GLsizei buf_size, uint32_t value_bytes, void* v,
-             const std::function<void(void*)>& direct) {
-  const int64_t bytes = map_values(target, query) * value_bytes;
-  const bool ok = fits(bytes, buf_size);
-  std::vector<uint8_t> out(ok ? size_t(bytes) : 0);
-  const bool wrote = readback(opcode, 0, target, 0, query, 0, buf_size, out, direct);
-  if (ok && wrote && v && !out.empty()) std::memcpy(v, out.data(), out.size());
-}
-void GLAPIENTRY GetMapiv(GLenum target, GLenum query, GLint* v) {
-  get_map(OP_glGetMapiv, target, query, -1, 4, v,
-          [=](void* p) { ctx().fallback->glGetMapiv(target, query, static_cast<GLint*>(p)); });
-}
-void GLAPIENTRY GetMapfv(GLenum target, GLenum query, GLfloat* v) {
-  get_map(OP_glGetMapfv, target, query, -1, 4, v,
-          [=](void* p) { ctx().fallback->glGetMapfv(target, query, static_cast<GLfloat*>(p)); });
-}
-void GLAPIENTRY GetMapdv(GLenum target, GLenum query, GLdouble* v) {
-  get_map(OP_glGetMapdv, target, query, -1, 8, v,
-          [=](void* p) { ctx().fallback->glGetMapdv(target, query, static_cast<GLdouble*>(p)); });
-}
+void GLAPIENTRY GetMapiv(GLenum t, GLenum q, GLint* v) { get_map(OP_glGetMapiv, GLS_FN_glGetMapiv, t, q, -1, v); }
+void GLAPIENTRY GetMapfv(GLenum t, GLenum q, GLfloat* v) { get_map(OP_glGetMapfv, GLS_FN_glGetMapfv, t, q, -1, v); }
+void GLAPIENTRY GetMapdv(GLenum t, GLenum q, GLdouble* v) { get_map(OP_glGetMapdv, GLS_FN_glGetMapdv, t, q, -1, v); }
 // bufSize counts bytes.
-void GLAPIENTRY GetnMapiv(GLenum target, GLenum query, GLsizei b, GLint* v) {
-  get_map(OP_glGetnMapiv, target, query, b, 4, v,
-          [=](void* p) { ctx().fallback->glGetnMapiv(target, query, b, static_cast<GLint*>(p)); });
+void GLAPIENTRY GetnMapiv(GLenum t, GLenum q, GLsizei b, GLint* v) {
+  get_map(OP_glGetnMapiv, GLS_FN_glGetnMapiv, t, q, b, v);
 }
-void GLAPIENTRY GetnMapfv(GLenum target, GLenum query, GLsizei b, GLfloat* v) {
-  get_map(OP_glGetnMapfv, target, query, b, 4, v,
-          [=](void* p) { ctx().fallback->glGetnMapfv(target, query, b, static_cast<GLfloat*>(p)); });
+void GLAPIENTRY GetnMapfv(GLenum t, GLenum q, GLsizei b, GLfloat* v) {
+  get_map(OP_glGetnMapfv, GLS_FN_glGetnMapfv, t, q, b, v);
 }
-void GLAPIENTRY GetnMapdv(GLenum target, GLenum query, GLsizei b, GLdouble* v) {
-  get_map(OP_glGetnMapdv, target, query, b, 8, v,
-          [=](void* p) { ctx().fallback->glGetnMapdv(target, query, b, static_cast<GLdouble*>(p)); });
+void GLAPIENTRY GetnMapdv(GLenum t, GLenum q, GLsizei b, GLdouble* v) {
+  get_map(OP_glGetnMapdv, GLS_FN_glGetnMapdv, t, q, b, v);
 }
 
 }  // namespace
 
 void fill_readback_entries(GlsDispatch* d) {
+  d->glReadPixels = ReadPixels;
+  d->glReadnPixels = ReadnPixels;
+  d->glReadnPixelsARB = ReadnPixels;
+  d->glGetTexImage = GetTexImage;
+  d->glGetnTexImage = GetnTexImage;
+  d->glGetnTexImageARB = GetnTexImage;
+  d->glGetTextureImage = GetTextureImage;
+  d->glGetTextureSubImage = GetTextureSubImage;
   d->glGetMapiv = GetMapiv;
   d->glGetMapfv = GetMapfv;
   d->glGetMapdv = GetMapdv;
@@ -271,6 +257,7 @@ void fill_readback_entries(GlsDispatch* d) {
   d->glGetnCompressedTexImage = GetnCompressedTexImage;
   d->glGetnCompressedTexImageARB = GetnCompressedTexImage;
   d->glGetCompressedTextureImage = GetCompressedTextureImage;
+  d->glGetCompressedTextureSubImage = GetCompressedTextureSubImage;
 }
 
 }  // namespace gls::client_memory

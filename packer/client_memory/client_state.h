@@ -67,7 +67,15 @@ struct BufferInfo {
 struct ShareGroup {
   std::mutex mutex;
   std::unordered_map<GLuint, BufferInfo> buffers;
+  // A texture's target, fixed by its first glBindTexture or its glCreateTextures: the DSA
+  // readbacks need it (their layout and a cube map's six faces depend on it), and a
+  // compatibility context cannot be asked (GL_TEXTURE_TARGET is a core-profile query).
+  std::unordered_map<GLuint, GLenum> texture_targets;
 };
+
+// The target of `texture` in the current context's share group; 0 when none is known (a
+// texture never bound: GL refuses DSA calls on it).
+GLenum texture_target(GLuint texture);
 
 struct ClientAttribs {
   GLbitfield mask = 0;

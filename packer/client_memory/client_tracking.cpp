@@ -66,6 +66,31 @@ void GLAPIENTRY DeleteBuffers(GLsizei n, const GLuint* names) {
   packed.glDeleteBuffers(n, names);
 }
 
+void GLAPIENTRY BindTexture(GLenum target, GLuint texture) {
+  if (texture != 0) {
+    ContextState& s = current_state();
+    std::lock_guard lock(s.share->mutex);
+    s.share->texture_targets.try_emplace(texture, target);  // a second target is GL's error
+  }
+  packed.glBindTexture(target, texture);
+}
+
+void GLAPIENTRY CreateTextures(GLenum target, GLsizei n, GLuint* textures) {
+  packed.glCreateTextures(target, n, textures);
+  ContextState& s = current_state();
+  std::lock_guard lock(s.share->mutex);
+  for (GLsizei i = 0; textures && i < n; ++i) s.share->texture_targets[textures[i]] = target;
+}
+
+void GLAPIENTRY DeleteTextures(GLsizei n, const GLuint* textures) {
+  ContextState& s = current_state();
+  {
+    std::lock_guard lock(s.share->mutex);
+    for (GLsizei i = 0; textures && i < n; ++i) s.share->texture_targets.erase(textures[i]);
+  }
+  packed.glDeleteTextures(n, textures);
+}
+
 void GLAPIENTRY BindVertexArray(GLuint name) {
   current_state().bind_vertex_array(name);
   packed.glBindVertexArray(name);
@@ -228,11 +253,23 @@ void enable_client_state(GLenum array, bool enable) {
   else DisableClientState(array);
 }
 
+GLenum texture_target(GLuint texture) {
+  ContextState& s = current_state();
+  std::lock_guard lock(s.share->mutex);
+  auto it = s.share->texture_targets.find(texture);
+  return it == s.share->texture_targets.end() ? 0 : it->second;
+}
+
 void fill_state_entries(GlsDispatch* d) {
   d->glsContextCreate = ContextCreate;
   d->glsMakeCurrent = MakeCurrent;
   d->glsContextDestroy = ContextDestroy;
   d->glBindBuffer = BindBuffer;
+  d->glBindTexture = BindTexture;
+  d->glBindTextureEXT = BindTexture;
+  d->glCreateTextures = CreateTextures;
+  d->glDeleteTextures = DeleteTextures;
+  d->glDeleteTexturesEXT = DeleteTextures;
   d->glBindBufferARB = BindBufferARB;
   d->glBindBufferBase = BindBufferBase;
   d->glBindBufferRange = BindBufferRange;

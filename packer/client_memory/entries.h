@@ -38,6 +38,12 @@ bool has_client_arrays(const ContextState& s);
 // Makes the server's pack (or unpack) pixel store `want`, sending glPixelStorei records
 // for what differs (client_pixels.cpp).
 void sync_server_store(bool pack, const PixelStore& want);
+// The store as GL applies it to a transfer of `dimensions` (GL ignores the image height
+// and image skips below 3D).
+inline PixelStore for_dimensions(PixelStore s, int dimensions) {
+  if (dimensions < 3) s.skip_images = 0, s.image_height = 0;
+  return s;
+}
 // gl(En|Dis)ableClientState as the application's call would do it (tracked and packed).
 void enable_client_state(GLenum array, bool enable);
 

@@ -1,8 +1,11 @@
-// loopback: every call the packer handles is packed into a wire record and immediately
-// unpacked into the child, in the same process and thread: the whole wire protocol
-// exercised without a network (configs/loopback.toml = [loopback, render]). Sinks are
-// decoded record by record; a query's round trip decodes the pending message (blobs
-// included) with a reply sink that captures the payload, as a server would answer it.
+// loopback: every call the packer handles is packed into a wire record and unpacked into
+// the child, in the same process and thread: the whole wire protocol exercised without a
+// network (configs/loopback.toml = [loopback, render]). Records are batched into messages
+// as send batches them and decoded, in order, when the message reaches `batch_bytes`, at
+// the calls whose effects others wait for (swaps, glFlush, fences, context and window
+// changes, the parallel API), before any call that goes to the child directly, and at
+// every query: a query's round trip decodes the pending message (blobs included) with a
+// reply sink that captures the payload, as a server would answer it.
 //
 // Object names are allocated by the packer and translated by the decoder, as over a
 // network. Calls the packer does not handle yet (client state, maps, queries and
@@ -28,6 +31,9 @@ namespace {
 
 const GlsHost* host;
 const GlsDispatch* child;
+// Decode once the pending message has this many bytes (the `batch_bytes` option).
+uint64_t batch_bytes = 0;
+GlsDispatch packed;  // the packing entries, before the boundary wrappers below
 // Records decode into the client-memory layer, which forwards to the child (lives as
 // long as the process: app threads may still run while it exits).
 gls::client_memory::ClientMemoryLayer* memory_layer;
@@ -40,9 +46,13 @@ void report_once(GlsFunctionId fn, const std::string& why) {
   host->log(GLS_LOG_WARNING, "loopback", m.c_str());
 }
 
-// An unpacked command reached us through the interception closure.
+void decode_pending_now();
+
+// An unpacked command reached us through the interception closure. The records packed
+// before it are executed first: the child sees every call in the application's order.
 void pass_through(void*, const GlsCall* call) {
   report_once(call->function, gls_wire_function_info[call->function].reason);
+  decode_pending_now();
   host->forward(&forward_to, call);
 }
 
@@ -95,9 +105,16 @@ gls::Result<size_t> decode_pending(ThreadLoop& loop) {
   return r;
 }
 
-void decode_now(gls::wire::PackContext&) {
-  auto r = decode_pending(thread_loop());
+void decode_pending_now() {
+  ThreadLoop& loop = thread_loop();
+  if (!loop.pack.writer.size() && !loop.pack.writer.blob_count()) return;
+  auto r = decode_pending(loop);
   if (!r) log_decode_error(r.error().message);
+}
+
+// record_done: the packer calls it once the pending message has batch_bytes.
+void batch_full(gls::wire::PackContext& c) {
+  if (c.writer.pending_bytes() >= batch_bytes) decode_pending_now();
 }
 
 gls::Result<std::span<const uint8_t>> round_trip(gls::wire::PackContext&) {
@@ -111,15 +128,58 @@ gls::Result<std::span<const uint8_t>> round_trip(gls::wire::PackContext&) {
 
 void transport_failed(gls::wire::PackContext&, const gls::Error& e) { log_decode_error(e.message); }
 
+// Before the packer hands a call to the fallback (the child): the records before it first.
 void cannot_pack(gls::wire::PackContext&, GlsFunctionId fn) {
   report_once(fn, "this call's arguments: an enum the size tables lack, or a record over the size limit");
+  decode_pending_now();
+}
+
+// Calls whose effects the application (or another of its threads) may wait for: packed,
+// then everything pending is executed at once.
+void GLAPIENTRY swap_buffers(GLuint window) {
+  packed.glsSwapBuffers(window);
+  decode_pending_now();
+}
+void GLAPIENTRY flush() {
+  packed.glFlush();
+  decode_pending_now();
+}
+GLsync GLAPIENTRY fence_sync(GLenum condition, GLbitfield flags) {
+  GLsync s = packed.glFenceSync(condition, flags);  // another thread may wait on it
+  decode_pending_now();
+  return s;
+}
+void GLAPIENTRY make_current(GLuint draw, GLuint read, GLuint context) {
+  packed.glsMakeCurrent(draw, read, context);
+  decode_pending_now();
+}
+void GLAPIENTRY context_destroy(GLuint context) {
+  packed.glsContextDestroy(context);
+  decode_pending_now();
+}
+void GLAPIENTRY window_destroy(GLuint window) {
+  packed.glsWindowDestroy(window);
+  decode_pending_now();
+}
+void GLAPIENTRY barrier_exec(GLuint name) {
+  packed.glBarrierExecCR(name);
+  decode_pending_now();
+}
+void GLAPIENTRY semaphore_p(GLuint name) {
+  packed.glSemaphorePCR(name);
+  decode_pending_now();
+}
+void GLAPIENTRY semaphore_v(GLuint name) {
+  packed.glSemaphoreVCR(name);
+  decode_pending_now();
 }
 
 ThreadLoop& thread_loop() {
   thread_local ThreadLoop loop = [] {
     ThreadLoop l;
     l.pack.fallback = child;
-    l.pack.record_done = decode_now;
+    l.pack.record_done = batch_full;
+    l.pack.record_done_bytes = batch_bytes;
     l.pack.unpackable = cannot_pack;
     l.pack.round_trip = round_trip;
     l.pack.transport_failed = transport_failed;
@@ -137,6 +197,7 @@ int create(const GlsSpuCreateArgs* args, char* error, size_t error_size) {
   }
   host = args->host;
   child = args->child;
+  batch_bytes = static_cast<uint64_t>(host->option_int(args->options, "batch_bytes"));
   names = std::make_shared<gls::wire::NameSpaces>();
   if (const char* file = host->option_string(args->options, "record"); file && *file) {
     auto w = gls::wire::WireFileWriter::create(file, std::string("loopback record, node ") + args->node_name);
@@ -159,6 +220,16 @@ int create(const GlsSpuCreateArgs* args, char* error, size_t error_size) {
     std::snprintf(error, error_size, "cannot intercept the commands the packer does not handle");
     return 1;
   }
+  packed = *args->self;
+  args->self->glsSwapBuffers = swap_buffers;
+  args->self->glFlush = flush;
+  args->self->glFenceSync = fence_sync;
+  args->self->glsMakeCurrent = make_current;
+  args->self->glsContextDestroy = context_destroy;
+  args->self->glsWindowDestroy = window_destroy;
+  args->self->glBarrierExecCR = barrier_exec;
+  args->self->glSemaphorePCR = semaphore_p;
+  args->self->glSemaphoreVCR = semaphore_v;
   return 0;
 }
 
@@ -172,6 +243,13 @@ const GlsOptionDecl options[] = {
      .type = GLS_OPTION_STRING,
      .default_value = "\"\"",
      .help = "also write every wire message to this .glst file (glstream replay FILE plays it)"},
+    {.name = "batch_bytes",
+     .type = GLS_OPTION_INT,
+     .default_value = "65536",
+     .help = "decode the pending message once it has this many bytes (also at swaps, glFlush, fences, "
+             "context/window changes, queries and calls not packed); 0: every record at once",
+     .min_value = 0,
+     .max_value = 1 << 30},
 };
 
 const GlsSpuDescriptor descriptor = {

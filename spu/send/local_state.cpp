@@ -23,6 +23,9 @@ struct AppContext {
   const net::GlConstants* constants = nullptr;  // null: limits go to the server
   bool in_sync = true;        // false once a call the tracker cannot follow passed
   GLenum query_error = GL_NO_ERROR;  // raised by a query answered locally
+  // In a share group: its objects change where its tracker cannot see. Set by the thread
+  // creating a sharing context; the owning thread then leaves the objects to GL.
+  std::atomic<bool> shares_objects{false};
 };
 
 const GlsHost* host = nullptr;
@@ -127,6 +130,7 @@ void start(AppContext* a, GLuint draw) {
   a->state = std::make_unique<state::Context>(1u, limits_from(c, a->stencil_bits));
   a->state->set_server_strings(strings_from(c));
   a->state->set_initial_drawable(size.first, size.second);
+  if (a->shares_objects) a->state->leave_objects_to_gl();
 }
 
 // --- the window-system commands ---
@@ -140,6 +144,11 @@ void GLAPIENTRY context_create(GLuint id, GLuint share, const GLint* attribs) {
   });
   {
     std::lock_guard lock(mutex);
+    // Each tracker sees one context's calls: object queries of shared contexts go to GL.
+    if (auto s = contexts.find(share); share != 0 && s != contexts.end()) {
+      a->shares_objects = true;
+      s->second->shares_objects = true;
+    }
     contexts[id] = std::move(a);
   }
   forward.glsContextCreate(id, share, attribs);
@@ -228,6 +237,7 @@ void answer(F ask) {
   AppContext* a = current;
   if (!a) return ask();
   if (a->state) a->state->get_error();
+  if (a->state && a->shares_objects.load()) a->state->leave_objects_to_gl();
   uint64_t before = round_trips_of_thread();
   ask();
   if (a->state)
@@ -255,6 +265,15 @@ GLS_QUERY(GetFloati_v, (GLenum p, GLuint i, GLfloat* o), (p, i, o))
 GLS_QUERY(GetDoublei_v, (GLenum p, GLuint i, GLdouble* o), (p, i, o))
 GLS_QUERY(GetLightfv, (GLenum l, GLenum p, GLfloat* o), (l, p, o))
 GLS_QUERY(GetLightiv, (GLenum l, GLenum p, GLint* o), (l, p, o))
+GLS_QUERY(GetTexParameterfv, (GLenum t, GLenum p, GLfloat* o), (t, p, o))
+GLS_QUERY(GetTexParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetTexParameterIiv, (GLenum t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetTexParameterIuiv, (GLenum t, GLenum p, GLuint* o), (t, p, o))
+GLS_QUERY(GetTextureParameterfv, (GLuint t, GLenum p, GLfloat* o), (t, p, o))
+GLS_QUERY(GetTextureParameteriv, (GLuint t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetTextureParameterIiv, (GLuint t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetTextureParameterIuiv, (GLuint t, GLenum p, GLuint* o), (t, p, o))
+GLS_QUERY_RETURNING(GLboolean, IsTexture, (GLuint t), (t))
 GLS_QUERY_RETURNING(GLboolean, IsEnabled, (GLenum c), (c))
 GLS_QUERY_RETURNING(GLboolean, IsEnabledi, (GLenum c, GLuint i), (c, i))
 GLS_QUERY_RETURNING(const GLubyte*, GetString, (GLenum n), (n))
@@ -298,7 +317,9 @@ const std::regex kSideEffects(
     "BindImageTextures?|BindVertexBuffers?|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
     "RenderbufferStorage.*|NamedRenderbufferStorage.*|DrawBuffers?|ReadBuffer|"
     "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
-    "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax)");
+    "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax|"
+    // texture objects made or given storage by calls the tracker does not follow
+    "CreateTextures|EGLImageTarget.*|TexStorageMem.*|TextureStorageMem.*)");
 
 std::vector<std::string> unfollowed_commands() {
   GlsDispatch tracked{};
@@ -355,6 +376,15 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glGetDoublei_v = query_GetDoublei_v;
   self->glGetLightfv = query_GetLightfv;
   self->glGetLightiv = query_GetLightiv;
+  self->glGetTexParameterfv = query_GetTexParameterfv;
+  self->glGetTexParameteriv = query_GetTexParameteriv;
+  self->glGetTexParameterIiv = query_GetTexParameterIiv;
+  self->glGetTexParameterIuiv = query_GetTexParameterIuiv;
+  self->glGetTextureParameterfv = query_GetTextureParameterfv;
+  self->glGetTextureParameteriv = query_GetTextureParameteriv;
+  self->glGetTextureParameterIiv = query_GetTextureParameterIiv;
+  self->glGetTextureParameterIuiv = query_GetTextureParameterIuiv;
+  self->glIsTexture = query_IsTexture;
   self->glIsEnabled = query_IsEnabled;
   self->glIsEnabledi = query_IsEnabledi;
   self->glGetString = query_GetString;

@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "glstream/spu.h"
 #include "glstream/wire_model.h"
 #include "glstream/wire_pack.h"
+#include "glstream/wire_part_pool.h"
 #include "local_state.h"
 #include "send_options.h"
 #include "statistics.h"
@@ -158,6 +160,10 @@ int create(const GlsSpuCreateArgs* args, char* error, size_t error_size) {
   }
   settings = read.value();
   settings.connection.process_token = new_process_token();
+  // Blob blocks come back from ZeroMQ in bursts of up to max_bytes_in_flight: keep that
+  // many for reuse (wire_part_pool.h), so steady uploads never fault fresh pages in.
+  wire::part_pool::set_max_idle_bytes(static_cast<size_t>(
+      std::max<uint64_t>(settings.connection.max_bytes_in_flight, wire::part_pool::kDefaultMaxIdleBytes)));
   if (args->child)
     host->log(GLS_LOG_WARNING, "send", "send ends an app node's chain: the SPUs after it are not used (put them on the server node)");
 

@@ -361,7 +361,11 @@ struct Client {
     ctx.writer.clear();
     ASSERT_TRUE(connection->send(std::move(m)));
   }
-  void use() { packing = &ctx; }
+  // The packer keeps each thread's context until the provider is set again.
+  void use() {
+    packing = &ctx;
+    wire::set_pack_context_provider(packing_context);
+  }
 };
 
 struct SerializerTest : ::testing::Test {

@@ -1,6 +1,7 @@
 // state_queries: sets state with calls the state tracker follows, then prints the answers
 // of state and constant queries (glGet* in every form, glGet*i_v, glIsEnabled,
-// glGetLight*, glGetString, glGetStringi), one line each. The oracle of
+// glGetLight*, glGetTexParameter*, glGetTextureParameteriv, glIsTexture, glGetString,
+// glGetStringi), one line each. The oracle of
 // net.send_answers_queries_locally: through configs/send.toml the lines equal the native
 // run's and the send SPU reports 0 round trips. No glGetError, glFinish or readback: those
 // ask the server by design.
@@ -96,8 +97,36 @@ void set_state(int width, int height) {
   glLightfv(GL_LIGHT1, GL_POSITION, position);
   const GLfloat ambient[4] = {0.05f, 0.1f, 0.15f, 1.0f};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  // A texture object (a name never generated: the compatibility profile takes it).
+  glBindTexture(GL_TEXTURE_2D, 7);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 1);
+  glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 4.5f);
+  const GLfloat border[4] = {0.5f, 0.25f, 1.0f, 0.75f};
+  glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
   glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, 7);
   glDepthRange(0.1, 0.9);
+}
+
+// glGetTexParameter{iv,fv} of the active unit's 2D texture and glGetTextureParameteriv of
+// texture 7 (once it exists), glIsTexture of 7 and 8.
+void print_texture_queries() {
+  using GetTextureParameteriv = void (*)(GLuint, GLenum, GLint*);
+  auto get_texture_parameteriv = apps::proc<GetTextureParameteriv>("glGetTextureParameteriv");
+  const bool exists = glIsTexture(7);
+  std::printf("glIsTexture(7): %d glIsTexture(8): %d\n", exists, glIsTexture(8));
+  for (GLenum pname : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_BASE_LEVEL,
+                       GL_TEXTURE_MAX_LOD, GL_TEXTURE_BORDER_COLOR}) {
+    GLint i[4] = {}, dsa[4] = {};
+    GLfloat f[4] = {};
+    glGetTexParameteriv(GL_TEXTURE_2D, pname, i);
+    glGetTexParameterfv(GL_TEXTURE_2D, pname, f);
+    if (exists) get_texture_parameteriv(7, pname, dsa);
+    std::printf("glGetTexParameter(GL_TEXTURE_2D, %#x): i %d %d %d %d f %.9g %.9g %.9g %.9g texture 7: %d %d %d %d\n",
+                pname, i[0], i[1], i[2], i[3], f[0], f[1], f[2], f[3], dsa[0], dsa[1], dsa[2], dsa[3]);
+  }
 }
 
 void print_queries() {
@@ -131,6 +160,7 @@ void print_queries() {
     std::printf("GL_VIEWPORT[%u]: %d %d %d %d / %.9g %.9g %.9g %.9g\n", index, v[0], v[1], v[2], v[3], f[0], f[1], f[2], f[3]);
     std::printf("glIsEnabledi(GL_SCISSOR_TEST, %u): %d\n", index, is_enabledi(GL_SCISSOR_TEST, index));
   }
+  print_texture_queries();
   GLfloat light[4] = {};
   glGetLightfv(GL_LIGHT1, GL_DIFFUSE, light);
   std::printf("glGetLightfv(GL_LIGHT1, GL_DIFFUSE): %.9g %.9g %.9g %.9g\n", light[0], light[1], light[2], light[3]);

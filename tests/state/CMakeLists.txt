@@ -8,15 +8,16 @@ add_executable(glstream_state_tests
   dirty_bits_test.cpp
   indexed_state_test.cpp
   material_test.cpp
-  server_strings_test.cpp)
+  server_strings_test.cpp
+  texture_objects_test.cpp)
 target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_glapi GTest::gtest_main ${CMAKE_DL_LIBS})
 gtest_discover_tests(glstream_state_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
-# The long randomized variant: ten times the sequences (about 100 s on a loaded 2-core
-# VM). Not in sanitizer builds, where it takes over 5 minutes and exercises no code the
+# The long randomized variant: ten times the sequences (about 140 s of CPU with the
+# texture object comparisons; several minutes on a loaded 2-core VM). Not in sanitizer builds, where it takes over 5 minutes and exercises no code the
 # quick variant misses.
 if(NOT GLS_SANITIZE)
   add_test(NAME state_differential_long COMMAND glstream_state_tests --gtest_filter=StateDifferential.*)
   set_tests_properties(state_differential_long PROPERTIES LABELS integration ENVIRONMENT GLS_STATE_SEQUENCES=300000
-    TIMEOUT 300)
+    TIMEOUT 900)
 endif()
 glstream_sanitizer_test_environment(LOADS_MESA)

@@ -32,6 +32,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   const long count = replay >= 0 ? 1 : env_or("GLS_STATE_SEQUENCES", 30000);
   const Context defaults = fresh_context();
   ASSERT_EQ(compare_state(gl, defaults), "") << "a fresh Mesa context differs from the tracker's defaults";
+  ASSERT_EQ(compare_texture_objects(gl, defaults, real.pools), "") << "a fresh Mesa context's textures differ";
 
   Context previous = fresh_context();
   long calls = 0;
@@ -48,9 +49,21 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
       const std::string reset = compare_state(gl, defaults);
       ASSERT_EQ(reset, "") << "Switch back to the defaults failed after sequence " << i - 1;
     }
+    // Texture objects are the real context's, kept from sequence to sequence: the
+    // tracker takes the previous one's, then both delete the pool textures and reset
+    // the default textures.
     Context t = fresh_context();
-    RandomArgs r(seed, real.pools);
+    t.copy_objects_from(previous);
     current_tracking() = {&t, &gl};
+    reset_texture_objects(tracking_table(), real.pools, t);
+    while (gl.glGetError() != GL_NO_ERROR) {
+    }
+    t.get_error();
+    if (i % 64 == 0) {
+      const std::string objects = compare_texture_objects(gl, t, real.pools);
+      ASSERT_EQ(objects, "") << "the texture objects differ after their reset, sequence " << i;
+    }
+    RandomArgs r(seed, real.pools);
     const int length = 1 + r.below(24);
     for (int k = 0; k < length; ++k) {
       random_call(r, tracking_table());
@@ -64,7 +77,8 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     }
     current_tracking() = {};
     if (std::getenv("GLS_STATE_TRACE")) std::printf("%s", replay_text(seed, r).c_str());
-    const std::string diff = compare_state(gl, t);
+    std::string diff = compare_state(gl, t);
+    if (diff.empty()) diff = compare_texture_objects(gl, t, real.pools);
     if (!diff.empty()) FAIL() << diff << replay_text(seed, r);
     previous = std::move(t);
   }

@@ -7,9 +7,12 @@
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "glstream/gl_api.h"
@@ -48,6 +51,41 @@ class RandomArgs {
     auto k = p->second.find(key);
     const std::vector<GLuint>& names = k != p->second.end() ? k->second : p->second.begin()->second;
     return names.empty() ? 0 : names[below(int(names.size()))];
+  }
+  // A name of any key of the pool (a texture of any target), or 0 now and then.
+  GLuint any_name(const std::string& pool) {
+    auto p = pools_.find(pool);
+    if (below(8) == 0 || p == pools_.end() || p->second.empty()) return 0;
+    auto k = p->second.begin();
+    std::advance(k, below(int(p->second.size())));
+    return k->second.empty() ? 0 : k->second[below(int(k->second.size()))];
+  }
+  // A value for glTexParameter's `pname`: mostly one it takes, sometimes any GL enum or a
+  // small number; floats for integer pnames now and then off the integer (rounding).
+  template <typename T>
+  T tex_param_value(GLenum pname) {
+    const int roll = below(100);
+    if (roll < 6) return T(gls_enum_table[below(int(gls_enum_count))].value);
+    if (roll < 10) return T(integer(-3, 3));
+    const double x = tex_param_number(pname);
+    if constexpr (std::is_floating_point_v<T>) {
+      if (below(10) == 0) return T(x + real(-0.6, 0.6));
+    }
+    return T(x);
+  }
+  // Four values: a border color (floats in [-2, 2] or integers of any size), a swizzle
+  // of four, or one value and three unused.
+  template <typename T>
+  void tex_param_vector(GLenum pname, T* out) {
+    if (pname == GL_TEXTURE_BORDER_COLOR && below(10) != 0) {
+      for (int c = 0; c < 4; ++c) {
+        if constexpr (std::is_floating_point_v<T>) out[c] = T(real(-2.0, 2.0));
+        else out[c] = T(integer(std::numeric_limits<T>::min(), std::numeric_limits<T>::max()));
+      }
+      return;
+    }
+    const GLenum each = pname == GL_TEXTURE_SWIZZLE_RGBA ? GL_TEXTURE_SWIZZLE_R : pname;
+    for (int c = 0; c < 4; ++c) out[c] = tex_param_value<T>(each);
   }
   GLenum texture_unit() {
     const int roll = below(100);
@@ -169,6 +207,39 @@ class RandomArgs {
   std::vector<std::string> calls;
 
  private:
+  double tex_param_number(GLenum pname) {
+    static const std::map<GLenum, std::vector<GLenum>> kValues = {
+        {GL_TEXTURE_MIN_FILTER, {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                 GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR}},
+        {GL_TEXTURE_MAG_FILTER, {GL_NEAREST, GL_LINEAR}},
+        {GL_TEXTURE_WRAP_S, {GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_REPEAT, GL_MIRRORED_REPEAT,
+                             GL_MIRROR_CLAMP_EXT, GL_MIRROR_CLAMP_TO_EDGE, GL_MIRROR_CLAMP_TO_BORDER_EXT}},
+        {GL_TEXTURE_COMPARE_MODE, {GL_NONE, GL_COMPARE_REF_TO_TEXTURE}},
+        {GL_TEXTURE_COMPARE_FUNC, {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL,
+                                   GL_ALWAYS}},
+        {GL_DEPTH_TEXTURE_MODE, {GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED}},
+        {GL_DEPTH_STENCIL_TEXTURE_MODE, {GL_DEPTH_COMPONENT, GL_STENCIL_INDEX}},
+        {GL_TEXTURE_SWIZZLE_R, {GL_RED, GL_GREEN, GL_BLUE, GL_ALPHA, GL_ZERO, GL_ONE}},
+        {GL_TEXTURE_SRGB_DECODE_EXT, {GL_DECODE_EXT, GL_SKIP_DECODE_EXT}},
+        {GL_TEXTURE_REDUCTION_MODE_ARB, {GL_WEIGHTED_AVERAGE_ARB, GL_MIN, GL_MAX}},
+        {GL_TEXTURE_CUBE_MAP_SEAMLESS, {GL_FALSE, GL_TRUE}},
+        {GL_GENERATE_MIPMAP, {GL_FALSE, GL_TRUE, 2}},
+        {GL_TEXTURE_TILING_EXT, {GL_OPTIMAL_TILING_EXT, GL_LINEAR_TILING_EXT}},
+    };
+    GLenum key = pname;
+    if (pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R) key = GL_TEXTURE_WRAP_S;
+    if (pname >= GL_TEXTURE_SWIZZLE_G && pname <= GL_TEXTURE_SWIZZLE_A) key = GL_TEXTURE_SWIZZLE_R;
+    if (auto v = kValues.find(key); v != kValues.end()) return double(v->second[below(int(v->second.size()))]);
+    switch (pname) {
+      case GL_TEXTURE_BASE_LEVEL:
+      case GL_TEXTURE_MAX_LEVEL: return below(8) == 0 ? 1000.0 : double(integer(-2, 12));
+      case GL_TEXTURE_MAX_ANISOTROPY: return real(0.0, 20.0);
+      case GL_TEXTURE_PRIORITY: return real(-0.5, 1.5);
+      case GL_TEXTURE_BORDER_COLOR: return real(-2.0, 2.0);
+      default: return real(-20.0, 20.0);  // the LODs, the LOD bias, pnames GL refuses
+    }
+  }
+
   std::mt19937_64 rng_;
   const NamePools& pools_;
 };

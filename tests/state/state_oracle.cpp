@@ -487,6 +487,117 @@ void clear_unbound_object_state(const GlsDispatch& gl, const NamePools& pools) {
   gl.glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
 }
 
+namespace {
+
+// One texture parameter pname through the four getters of one object (by target or by
+// name); `real` and `mine` call the getter of a form (0 fv, 1 iv, 2 Iiv, 3 Iuiv).
+template <typename Real, typename Mine, typename What>
+void compare_tex_parameter(const GlsDispatch& gl, const Context& t, const TexParameterPname& p, Real real,
+                           Mine mine, What what, std::string& out) {
+  static const char* const kForms[] = {"fv", "iv", "Iiv", "Iuiv"};
+  // Mesa's Iiv/Iuiv differ from iv only for the border color: asked for it and a few
+  // others (an enum, a float, a vector), to keep the oracle's run time modest.
+  const bool integer_forms = p.pname == GL_TEXTURE_BORDER_COLOR || p.pname == GL_TEXTURE_SWIZZLE_RGBA ||
+                             p.pname == GL_TEXTURE_MIN_FILTER || p.pname == GL_TEXTURE_MIN_LOD;
+  for (int form = 0; form < (integer_forms ? 4 : 2) && out.size() < 2000; ++form) {
+    union {
+      GLfloat f[4];
+      GLint i[4];
+    } r, m;
+    for (int c = 0; c < 4; ++c) r.i[c] = m.i[c] = 0x7f7f7f7f;
+    real(form, p.pname, &r);
+    if (!mine(form, p.pname, &m)) {
+      out += what(kForms[form]) + p.name + "): tracker does not answer\n";
+      gl.glGetError();
+      continue;
+    }
+    bool equal = true;
+    for (int c = 0; c < 4; ++c) equal = equal && (form == 0 ? same(r.f[c], m.f[c]) : r.i[c] == m.i[c]);
+    if (!equal)
+      out += what(kForms[form]) + p.name + "): mesa [" +
+             (form == 0 ? show_values(r.f, p.count) : show_values(r.i, p.count)) + "] tracker [" +
+             (form == 0 ? show_values(m.f, p.count) : show_values(m.i, p.count)) + "]\n";
+    compare_errors(gl, t, [&] { return what(kForms[form]) + p.name + ")"; }, out);
+  }
+}
+
+}  // namespace
+
+std::string compare_texture_objects(const GlsDispatch& gl, const Context& t, const NamePools& pools) {
+  std::string out;
+  std::vector<GLuint> names = {0};
+  for (const auto& [target, list] : pools.at("texture")) names.insert(names.end(), list.begin(), list.end());
+  std::vector<bool> exists;
+  for (GLuint name : names) {
+    GLboolean mine = GL_FALSE;
+    t.is_texture(name, &mine);
+    exists.push_back(mine);
+    if (gl.glIsTexture(name) != mine)
+      out += "glIsTexture(" + std::to_string(name) + "): mesa " + std::to_string(!mine) + "\n";
+  }
+  using Out = void*;
+  for (size_t n = 0; n < names.size(); ++n) {
+    const GLuint name = names[n];
+    const auto what = [name](const char* form) {
+      return std::string("glGetTextureParameter") + form + "(" + std::to_string(name) + ", ";
+    };
+    // A name that is no texture (both agree, above): one pname for the error.
+    for (size_t k = 0; k < (exists[n] ? kTexParameterPnameCount : 1); ++k)
+      compare_tex_parameter(
+          gl, t, kTexParameterPnames[k],
+          [&](int form, GLenum p, Out o) {
+            if (form == 0) gl.glGetTextureParameterfv(name, p, static_cast<GLfloat*>(o));
+            else if (form == 1) gl.glGetTextureParameteriv(name, p, static_cast<GLint*>(o));
+            else if (form == 2) gl.glGetTextureParameterIiv(name, p, static_cast<GLint*>(o));
+            else gl.glGetTextureParameterIuiv(name, p, static_cast<GLuint*>(o));
+          },
+          [&](int form, GLenum p, Out o) {
+            if (form == 0) return t.get_texture_parameterfv(name, p, static_cast<GLfloat*>(o));
+            if (form == 1) return t.get_texture_parameteriv(name, p, static_cast<GLint*>(o));
+            if (form == 2) return t.get_texture_parameter_iiv(name, p, static_cast<GLint*>(o));
+            return t.get_texture_parameter_iuiv(name, p, static_cast<GLuint*>(o));
+          },
+          what, out);
+  }
+  std::vector<GLenum> targets;
+  for (const auto& [target, list] : pools.at("texture")) targets.push_back(target);
+  targets.push_back(GL_PROXY_TEXTURE_2D);
+  targets.push_back(GL_TEXTURE_CUBE_MAP_POSITIVE_X);
+  for (GLenum target : targets) {
+    const auto what = [target](const char* form) {
+      return std::string("glGetTexParameter") + form + "(" + std::to_string(target) + ", ";
+    };
+    for (size_t k = 0; k < kTexParameterPnameCount; ++k)
+      compare_tex_parameter(
+          gl, t, kTexParameterPnames[k],
+          [&](int form, GLenum p, Out o) {
+            if (form == 0) gl.glGetTexParameterfv(target, p, static_cast<GLfloat*>(o));
+            else if (form == 1) gl.glGetTexParameteriv(target, p, static_cast<GLint*>(o));
+            else if (form == 2) gl.glGetTexParameterIiv(target, p, static_cast<GLint*>(o));
+            else gl.glGetTexParameterIuiv(target, p, static_cast<GLuint*>(o));
+          },
+          [&](int form, GLenum p, Out o) {
+            if (form == 0) return t.get_tex_parameterfv(target, p, static_cast<GLfloat*>(o));
+            if (form == 1) return t.get_tex_parameteriv(target, p, static_cast<GLint*>(o));
+            if (form == 2) return t.get_tex_parameter_iiv(target, p, static_cast<GLint*>(o));
+            return t.get_tex_parameter_iuiv(target, p, static_cast<GLuint*>(o));
+          },
+          what, out);
+  }
+  return out;
+}
+
+void reset_texture_objects(const GlsDispatch* table, const NamePools& pools, const Context& current) {
+  for (const auto& [target, names] : pools.at("texture")) table->glDeleteTextures(GLsizei(names.size()), names.data());
+  for (int i = 0; i < TextureObjects::kTargetCount; ++i) {
+    if (kTextureTargets[i] == GL_TEXTURE_BUFFER) continue;
+    TextureObject initial;
+    initial.initialize(kTextureTargets[i]);
+    const TextureObject now = current.texture_objects().default_object(i);  // (the calls change it)
+    emit_texture_parameters(now, initial, kTextureTargets[i], table);
+  }
+}
+
 std::string compare_values(const Context& a, const Context& b) {
   const auto* pa = reinterpret_cast<const uint8_t*>(&a.values());
   const auto* pb = reinterpret_cast<const uint8_t*>(&b.values());

@@ -29,6 +29,18 @@ std::string compare_state(const GlsDispatch& gl, const Context& t);
 // bindings of every transform feedback object in the pools), leaving the bindings as
 // they were (the defaults).
 void clear_unbound_object_state(const GlsDispatch& gl, const NamePools& pools);
+// Texture objects (not in compare_state: Diff and Switch leave objects to the stream):
+// glIsTexture of every pool name (and 0), every parameter pname the tracker covers
+// through glGetTextureParameter{fv,iv,Iiv,Iuiv} of every pool name and through
+// glGetTexParameter{fv,iv,Iiv,Iuiv} of every target on the active unit (and two targets
+// GL refuses), errors included; "" if all agree.
+std::string compare_texture_objects(const GlsDispatch& gl, const Context& t, const NamePools& pools);
+// Texture objects outlive a sequence in the real context. Through `table` (the tracking
+// dispatch, a tracker that copied the previous one's objects current): deletes the pool
+// textures and gives the default textures (name 0) their initial parameters, where GL
+// takes them (a rectangle texture's max level, once 0, stays 0). `current`: the tracker's
+// objects before. Needs the default bindings (0 everywhere, GL_TEXTURE0 active).
+void reset_texture_objects(const GlsDispatch* table, const NamePools& pools, const Context& current);
 // The tracked values of two contexts, field by field (all units); "" if equal.
 std::string compare_values(const Context& a, const Context& b);
 

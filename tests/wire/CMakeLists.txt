@@ -19,23 +19,42 @@ add_executable(glstream_wire_make_seeds make_seeds.cpp)
 target_link_libraries(glstream_wire_make_seeds PRIVATE glstream_packer)
 target_compile_options(glstream_wire_make_seeds PRIVATE -O1 -g1)
 
+# .glst recordings -> fuzz seeds (tests/wire/fuzz-session records the test apps).
+add_executable(glstream_wire_file_seeds file_seeds.cpp)
+target_link_libraries(glstream_wire_file_seeds PRIVATE glstream_wire_file)
+
 if(GLS_BUILD_FUZZERS)
   add_executable(fuzz_unpacker fuzz_unpacker.cpp)
   target_link_libraries(fuzz_unpacker PRIVATE glstream_unpacker)
   target_compile_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
-  set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_seeds)
-  set(corpus_dir ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
-  add_test(NAME wire.fuzz_unpacker_short
-    COMMAND sh -c "mkdir -p '${seed_dir}' '${corpus_dir}' && '$<TARGET_FILE:glstream_wire_make_seeds>' '${seed_dir}' && '$<TARGET_FILE:fuzz_unpacker>' -max_total_time=20 -rss_limit_mb=2048 '${corpus_dir}' '${seed_dir}'")
-  set_tests_properties(wire.fuzz_unpacker_short PROPERTIES LABELS fuzz TIMEOUT 120)
+  # The session's seeds also come from streams recorded from the test apps when
+  # GLS_FUZZ_RECORD_BUILD names a build directory with the launcher and the test apps
+  # (the gcc build: scripts/fuzz.sh passes it); this build has neither.
+  set(GLS_FUZZ_SECONDS 60 CACHE STRING "Seconds of the wire.fuzz_unpacker session")
+  set(GLS_FUZZ_RECORD_BUILD "" CACHE PATH "A glstream build whose bin/glstream records the test apps for seeds")
+  set(record_args "")
+  if(GLS_FUZZ_RECORD_BUILD)
+    set(record_args --file-seeds $<TARGET_FILE:glstream_wire_file_seeds>
+        --record ${GLS_FUZZ_RECORD_BUILD}/bin/glstream --config ${PROJECT_SOURCE_DIR}/configs/record.toml
+        --with-xvfb ${PROJECT_SOURCE_DIR}/tests/harness/with-xvfb)
+    foreach(app textures vertex_arrays core33 display_lists)
+      list(APPEND record_args --app ${GLS_FUZZ_RECORD_BUILD}/tests/bin/${app})
+    endforeach()
+  endif()
+  add_test(NAME wire.fuzz_unpacker
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-session
+            --fuzzer $<TARGET_FILE:fuzz_unpacker> --make-seeds $<TARGET_FILE:glstream_wire_make_seeds>
+            --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz --seconds ${GLS_FUZZ_SECONDS} ${record_args})
+  math(EXPR fuzz_timeout "${GLS_FUZZ_SECONDS} + 420")
+  set_tests_properties(wire.fuzz_unpacker PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout})
 endif()
 
 # Client-side memory (packer/client_memory, unpacker/client_memory) against real Mesa:
 # uploads/readbacks under random pixel stores, client arrays drawn natively and through
 # the wire, map shadows. OSMesa is opened with dlopen (tests/state/osmesa_gl.cpp).
 add_executable(glstream_client_memory_tests client_pixels_test.cpp client_arrays_test.cpp client_gets_test.cpp
-               client_readbacks_test.cpp
+               client_readbacks_test.cpp client_dsa_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/state/osmesa_gl.cpp)
 target_link_libraries(glstream_client_memory_tests PRIVATE glstream_client_memory glstream_client_memory_layer
                       glstream_unpacker GTest::gtest_main ${CMAKE_DL_LIBS})

@@ -256,16 +256,16 @@ TEST_F(ClientArrays, LayerRefusesRecordsThatWouldReadPastTheirData) {
   server.glDrawArrays(GL_TRIANGLES, 0, 300000);  // the copy is not in use: GL reads no array
   EXPECT_EQ(layer->take_error(), "");
   const uint8_t texels[12] = {};
-  server.glsPixelUpload(gls::wire::OP_glTexImage2D, GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 0, 64, 64, 1, 0, GL_RGBA,
+  server.glsPixelUpload(gls::wire::OP_glTexImage2D, 0, GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 0, 64, 64, 1, 0, GL_RGBA,
                         GL_UNSIGNED_BYTE, 0, 0, 0, 0, 0, 0, sizeof texels, texels);
   EXPECT_NE(layer->take_error().find("carries 12 bytes but 64x64x1 GL_RGBA/GL_UNSIGNED_BYTE needs 16384"),
             std::string::npos);
-  server.glsPixelUpload(gls::wire::OP_glTexSubImage2D, GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2, 1, 0, GL_RGBA,
+  server.glsPixelUpload(gls::wire::OP_glTexSubImage2D, 0, GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2, 1, 0, GL_RGBA,
                         GL_UNSIGNED_BYTE, 0, 0, 0, 0, 0, 128, 0, nullptr);
   EXPECT_NE(layer->take_error().find("no buffer bound to GL_PIXEL_UNPACK_BUFFER"), std::string::npos);
   gl->glPixelStorei(GL_UNPACK_ROW_LENGTH, 1000);  // a stream that left the server's store changed
   uint8_t small[16] = {};
-  server.glsPixelUpload(gls::wire::OP_glTexImage2D, GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 0, 2, 2, 1, 0, GL_RGBA,
+  server.glsPixelUpload(gls::wire::OP_glTexImage2D, 0, GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 0, 2, 2, 1, 0, GL_RGBA,
                         GL_UNSIGNED_BYTE, 0, 0, 0, 0, 0, 0, sizeof small, small);
   EXPECT_NE(layer->take_error().find("GL_UNPACK_ROW_LENGTH at 1000"), std::string::npos);
   gl->glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);

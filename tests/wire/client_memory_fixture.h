@@ -13,6 +13,13 @@
 
 namespace gls::client_memory::test {
 
+// Appends the bytes of n values at p.
+template <class T>
+void append(std::vector<uint8_t>& out, const T* p, size_t n) {
+  const auto* b = reinterpret_cast<const uint8_t*>(p);
+  out.insert(out.end(), b, b + n * sizeof(T));
+}
+
 class ClientMemoryTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -67,6 +74,20 @@ class ClientMemoryTest : public ::testing::Test {
     }
     EXPECT_GT(lit, 50u) << "the scene drew nothing: the comparison would prove nothing";
     EXPECT_EQ(differ, 0u) << "pixels differ from the native drawing";
+  }
+
+  // Runs `f` natively and through the loop; the byte vectors it returns must be equal,
+  // and so must the GL errors each run left.
+  template <class F>
+  void expect_same(F f) {
+    auto want = f(*gl);
+    const GLenum native_error = gl->glGetError();
+    auto got = f(loop->app());
+    EXPECT_EQ(gl->glGetError(), native_error) << "another GL error through the wire than natively";
+    ASSERT_FALSE(want.empty());
+    ASSERT_EQ(want.size(), got.size());
+    for (size_t i = 0; i < want.size(); ++i)
+      ASSERT_EQ(int(want[i]), int(got[i])) << "byte " << i << " of " << want.size() << " differs";
   }
 
   const GlsDispatch* gl = nullptr;

@@ -13,27 +13,7 @@
 namespace gls::client_memory::test {
 namespace {
 
-class ClientReadbacks : public ClientMemoryTest {
- protected:
-  // Runs `f` natively and through the loop; the byte vectors it returns must be equal.
-  template <class F>
-  void expect_same(F f) {
-    auto want = f(*gl);
-    const GLenum native_error = gl->glGetError();
-    auto got = f(loop->app());
-    EXPECT_EQ(gl->glGetError(), native_error) << "another GL error through the wire than natively";
-    ASSERT_FALSE(want.empty());
-    ASSERT_EQ(want.size(), got.size());
-    for (size_t i = 0; i < want.size(); ++i)
-      ASSERT_EQ(int(want[i]), int(got[i])) << "byte " << i << " of " << want.size() << " differs";
-  }
-};
-
-template <class T>
-void append(std::vector<uint8_t>& out, const T* p, size_t n) {
-  const auto* b = reinterpret_cast<const uint8_t*>(p);
-  out.insert(out.end(), b, b + n * sizeof(T));
-}
+using ClientReadbacks = ClientMemoryTest;
 
 TEST_F(ClientReadbacks, PolygonStippleUnderAPackStoreEqualsMesa) {
   expect_same([](const GlsDispatch& t) {

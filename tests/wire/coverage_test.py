@@ -1,18 +1,11 @@
 #!/usr/bin/env python3
 """`glstream api coverage` is consistent: the per-class rows add up to the total, every
-command it counts as not packed is listed once with a reason, and the GL 1.0-4.6 sinks
-and creates are all packed, and no GL 1.0-4.6 command outside NOT_YET_CORE is unpacked.
+command it counts as not packed is listed once with a reason, and every GL 1.0-4.6
+command (sinks and creates included) is packed.
 usage: coverage_test.py GLSTREAM"""
 import re
 import subprocess
 import sys
-
-
-NOT_YET_CORE = {
-    "glTextureSubImage1D", "glTextureSubImage2D", "glTextureSubImage3D",
-    "glCompressedTextureSubImage1D", "glCompressedTextureSubImage2D", "glCompressedTextureSubImage3D",
-    "glGetTextureSubImage", "glGetCompressedTextureSubImage", "glGetTextureImage",
-}
 
 
 def main():
@@ -38,12 +31,10 @@ def main():
     for l in listed:
         if len(l.split(None, 2)) < 3:
             sys.exit(f"listed without a reason: {l!r}")
-    # GL 1.0-4.6: every command is packed but these DSA sub-image transfers (not yet:
-    # docs/wire-protocol.md §5c); a command leaving the list is fine, none may join it.
+    # GL 1.0-4.6: every core and compatibility command is packed (issue 3).
     core_left = {l.split()[0] for l in listed if l.split()[1] == "core"}
-    extra = core_left - NOT_YET_CORE
-    if extra:
-        sys.exit(f"GL 1.0-4.6 commands not packed that were packed before: {sorted(extra)}")
+    if core_left:
+        sys.exit(f"GL 1.0-4.6 commands not packed: {sorted(core_left)}")
     core_sink, core_create = rows["sink"][0:2], rows["create"][0:2]
     if core_sink[0] != core_sink[1]:
         sys.exit(f"GL 1.0-4.6 sinks: only {core_sink[0]} of {core_sink[1]} packed")

@@ -4,6 +4,7 @@
 // resumes between records.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,31 @@ TEST(Messages, ReleasedPartsOutliveTheMessage) {
   }
   EXPECT_EQ(std::vector<uint8_t>(data, data + big.size()), big);  // ASan: still alive
   OutMessage::free_part(const_cast<uint8_t*>(data), owner);
+}
+
+// Blob blocks are reused (glstream/wire_part_pool.h): the block ZeroMQ freed carries the next
+// blob of its size class, with that blob's bytes; blobs of other sizes get blocks that
+// hold them whole.
+TEST(Messages, AFreedBlobBlockCarriesTheNextBlobOfItsSize) {
+  setup();
+  auto send_blob = [](const std::vector<uint8_t>& bytes, const uint8_t** data) {
+    packing.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), GL_STREAM_DRAW);
+    OutMessage out = context().writer.take_message();
+    EXPECT_EQ(out.part_count(), 2u);
+    *data = out.part(1).data;
+    EXPECT_EQ(std::vector<uint8_t>(*data, *data + out.part(1).size), bytes);
+    OutMessage::free_part(const_cast<uint8_t*>(*data), out.release(1));  // as ZeroMQ does once sent
+  };
+  auto first = pattern(3u << 20), second = first;
+  std::reverse(second.begin(), second.end());
+  const uint8_t *first_block = nullptr, *second_block = nullptr, *other = nullptr;
+  send_blob(first, &first_block);
+  send_blob(second, &second_block);
+  EXPECT_EQ(second_block, first_block);
+  for (size_t n : {size_t{kDefaultBlobThreshold}, size_t{(3u << 20) + 1}, size_t{5u << 20}, size_t{(3u << 20) - 4096}}) {
+    SCOPED_TRACE(n);
+    send_blob(pattern(n), &other);  // ASan: a block shorter than the blob would be caught here
+  }
 }
 
 Message blob_message() {

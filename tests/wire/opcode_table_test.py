@@ -50,11 +50,12 @@ if git.returncode == 0:
     committed = git.stdout.splitlines(keepends=True)
 
     # A reserved transport slot may be given its meaning (wire.Reserved9 -> wire.Run): the
-    # number was never used by anything else, so no peer can misread it.
+    # number was never used by anything else, so no peer can misread it. A command that
+    # left the model keeps its number as retired.NAME (glapi/annotations/README.md).
     def same_entry(now, then):
         number, name = then.split()[0], then.split()[1]
-        return now == then or (name == f"wire.Reserved{number}" and now.split()[0] == number
-                               and now.split()[1].startswith("wire."))
+        return now == then or now == f"{number} retired.{name}\n" or (
+            name == f"wire.Reserved{number}" and now.split()[0] == number and now.split()[1].startswith("wire."))
     if len(lines) < len(committed) or not all(same_entry(x, y) for x, y in zip(lines, committed)):
         first = next((i for i, (x, y) in enumerate(zip(lines, committed)) if not same_entry(x, y)), len(lines))
         failures.append(f"{opcodes}: line {first + 1} differs from the committed table: opcodes are append-only")

@@ -30,6 +30,7 @@ void setup() {
   context().writer = Writer{};
   context().fallback = &recording;
   context().record_done = [](PackContext&) {};  // records accumulate, as in send's messages
+  context().record_done_bytes = 0;
   context().unpackable = [](PackContext&, GlsFunctionId fn) {
     ADD_FAILURE() << "packer refused " << gls_function_table[fn].name;
   };
@@ -222,6 +223,95 @@ TEST(Run, NamesInsideARunAreTranslated) {
   EXPECT_EQ(texture[0], 5u);
   EXPECT_EQ(texture[1], 60u);
   EXPECT_EQ(texture[2], 0u);
+}
+
+// The in-place fast path (Writer::run_block) writes into a buffer that clear() keeps:
+// every padding byte of a run (between and after arguments, after the last block) must
+// still be zero, never what an earlier message left there.
+TEST(Run, PaddingInARunIsZeroEvenOverOldBytes) {
+  setup();
+  for (int i = 0; i < 2000; ++i) packing.glClearColor(-1.0f, -1.0f, -1.0f, -1.0f);  // 0xBF800000 words
+  context().writer.clear();
+  // glColor3ub: 3 bytes + 1 of padding per block; glVertexAttribL1d(index, x): a 4-byte
+  // gap before the double; glTexCoord1f: 4-byte blocks, so odd counts leave 4 bytes of
+  // padding after the last block.
+  for (int i = 0; i < 301; ++i) packing.glColor3ub(1, 2, 3);
+  for (int i = 0; i < 301; ++i) packing.glVertexAttribL1d(7, 0.5);
+  for (int i = 0; i < 301; ++i) packing.glTexCoord1f(0.25f);
+  Buffer b = take_buffer();
+  const size_t colors = align8(kRunHeaderBytes + 301 * 4), attribs = kRunHeaderBytes + 301 * 16;
+  ASSERT_EQ(b.bytes, colors + attribs + align8(kRunHeaderBytes + 301 * 4));
+  for (int i = 0; i < 301; ++i) {
+    EXPECT_EQ(b.data()[kRunHeaderBytes + 4 * i + 3], 0) << "glColor3ub call " << i;
+    EXPECT_EQ(get_u32(b.data() + colors + kRunHeaderBytes + 16 * i + 4), 0u) << "glVertexAttribL1d call " << i;
+  }
+  EXPECT_EQ(get_u32(b.data() + colors - 4), 0u);   // after the 301st glColor3ub block
+  EXPECT_EQ(get_u32(b.data() + b.bytes - 4), 0u);  // after the 301st glTexCoord1f block
+  auto r = decode_buffer(b.data(), b.bytes, recording);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r.value(), 903u);
+}
+
+// Runs grow in place across the buffer's growth, and each message starts its own.
+TEST(Run, AnOpenRunSurvivesTheBufferGrowingAndEndsWithTheMessage) {
+  setup();
+  recorder().calls.clear();
+  for (int i = 0; i < 100000; ++i) packing.glVertex2i(i, -i);  // 800 KB: the buffer grows ~11 times
+  ASSERT_EQ(context().writer.size(), align8(kRunHeaderBytes + 8 * 100000));
+  OutMessage m = context().writer.take_message();
+  packing.glVertex2i(1, 2);  // a plain record of the next message
+  packing.glVertex2i(3, 4);
+  packing.glVertex2i(5, 6);
+  Buffer next = take_buffer();
+  EXPECT_EQ(next.bytes, 40u);
+  EXPECT_EQ(get_u32(next.data() + 12), 3u);
+  const auto spans = m.spans();
+  auto r = decode_buffer(spans[0].data(), spans[0].size(), recording);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r.value(), 100000u);
+  for (int i : {0, 1, 511, 99999}) {
+    GLint xy[2];
+    std::memcpy(xy, recorder().calls[i].data() + 4, 8);
+    EXPECT_EQ(xy[0], i);
+    EXPECT_EQ(xy[1], -i);
+  }
+}
+
+// record_done_bytes: the transport is told only once the pending message is that big.
+TEST(Run, RecordDoneWaitsForRecordDoneBytes) {
+  setup();
+  static int told;
+  told = 0;
+  context().record_done = [](PackContext&) { ++told; };
+  context().record_done_bytes = 1000;
+  for (int i = 0; i < 100; ++i) packing.glVertex3f(1, 2, 3);  // 16 + 1200 bytes
+  // Pending reaches 1000 bytes at call 82 (16 + 82 * 12 = 1000): told from then on.
+  EXPECT_EQ(told, 100 - 81);
+  context().record_done_bytes = 0;
+  told = 0;
+  packing.glClear(GL_COLOR_BUFFER_BIT);
+  packing.glVertex3f(1, 2, 3);
+  EXPECT_EQ(told, 2);
+  context().writer.clear();
+}
+
+// The packer keeps each thread's context until the provider is set again.
+PackContext other;
+TEST(Run, ANewProviderIsAskedAgain) {
+  setup();
+  packing.glVertex3f(1, 2, 3);
+  EXPECT_EQ(context().writer.size(), 24u);
+  other.record_done = [](PackContext&) {};
+  set_pack_context_provider([]() -> PackContext& { return other; });
+  packing.glVertex3f(4, 5, 6);
+  EXPECT_EQ(other.writer.size(), 24u);
+  EXPECT_EQ(context().writer.size(), 24u);
+  other.writer.clear();
+  setup();
+  packing.glVertex3f(7, 8, 9);
+  EXPECT_EQ(context().writer.size(), 24u);
+  EXPECT_EQ(other.writer.size(), 0u);
+  context().writer.clear();
 }
 
 // A stream with a run of three glVertex3f at offset 0 (length 56).

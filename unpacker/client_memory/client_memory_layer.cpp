@@ -14,6 +14,7 @@
 #include "glstream/array_layout.h"
 #include "glstream/gl_api_info.h"
 #include "glstream/pixel_layout.h"
+#include "glstream/pixel_readbacks.h"
 #include "glstream/wire_model.h"
 
 namespace gls::client_memory {
@@ -383,13 +384,15 @@ void GLAPIENTRY DrawElements(GLuint opcode, GLenum mode, GLsizei count, GLenum t
 int64_t upload_bytes(uint32_t opcode, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
                      GLsizei image_size) {
   switch (opcode) {
-    case OP_glTexImage1D: case OP_glTexSubImage1D: return normal_size(w, 1, 1, format, type);
-    case OP_glTexImage2D: case OP_glTexSubImage2D: case OP_glDrawPixels: return normal_size(w, h, 1, format, type);
-    case OP_glTexImage3D: case OP_glTexSubImage3D: return normal_size(w, h, d, format, type);
+    case OP_glTexImage1D: case OP_glTexSubImage1D: case OP_glTextureSubImage1D: return normal_size(w, 1, 1, format, type);
+    case OP_glTexImage2D: case OP_glTexSubImage2D: case OP_glTextureSubImage2D: case OP_glDrawPixels:
+      return normal_size(w, h, 1, format, type);
+    case OP_glTexImage3D: case OP_glTexSubImage3D: case OP_glTextureSubImage3D: return normal_size(w, h, d, format, type);
     case OP_glBitmap: return normal_size(w, h, 1, GL_COLOR_INDEX, GL_BITMAP);
     case OP_glPolygonStipple: return normal_size(32, 32, 1, GL_COLOR_INDEX, GL_BITMAP);
     case OP_glCompressedTexImage1D: case OP_glCompressedTexImage2D: case OP_glCompressedTexImage3D:
     case OP_glCompressedTexSubImage1D: case OP_glCompressedTexSubImage2D: case OP_glCompressedTexSubImage3D:
+    case OP_glCompressedTextureSubImage1D: case OP_glCompressedTextureSubImage2D: case OP_glCompressedTextureSubImage3D:
       return image_size < 0 ? -1 : image_size;
     case OP_glPixelMapfv: case OP_glPixelMapuiv: return w < 0 ? -1 : int64_t(w) * 4;
     case OP_glPixelMapusv: return w < 0 ? -1 : int64_t(w) * 2;
@@ -397,14 +400,16 @@ int64_t upload_bytes(uint32_t opcode, GLsizei w, GLsizei h, GLsizei d, GLenum fo
   }
 }
 
-void GLAPIENTRY PixelUpload(GLuint opcode, GLenum target, GLint level, GLint ifmt, GLint x, GLint y, GLint z,
+void GLAPIENTRY PixelUpload(GLuint opcode, GLuint texture, GLenum target, GLint level, GLint ifmt, GLint x, GLint y, GLint z,
                             GLsizei w, GLsizei h, GLsizei d, GLint border, GLenum format, GLenum type,
                             GLsizei image_size, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
                             GLuint64 offset, GLsizeiptr bytes, const void* pixels) {
   const std::string record = fmt::format("glsPixelUpload({})", function_of(opcode));
   const bool compressed = opcode == OP_glCompressedTexImage1D || opcode == OP_glCompressedTexImage2D ||
                           opcode == OP_glCompressedTexImage3D || opcode == OP_glCompressedTexSubImage1D ||
-                          opcode == OP_glCompressedTexSubImage2D || opcode == OP_glCompressedTexSubImage3D;
+                          opcode == OP_glCompressedTexSubImage2D || opcode == OP_glCompressedTexSubImage3D ||
+                          opcode == OP_glCompressedTextureSubImage1D || opcode == OP_glCompressedTextureSubImage2D ||
+                          opcode == OP_glCompressedTextureSubImage3D;
   const bool pixel_map = opcode == OP_glPixelMapfv || opcode == OP_glPixelMapuiv || opcode == OP_glPixelMapusv;
   const void* p = pixels;
   if (pixels) {
@@ -430,6 +435,11 @@ void GLAPIENTRY PixelUpload(GLuint opcode, GLenum target, GLint level, GLint ifm
     case OP_glTexSubImage1D: return next->glTexSubImage1D(target, level, x, w, format, type, p);
     case OP_glTexSubImage2D: return next->glTexSubImage2D(target, level, x, y, w, h, format, type, p);
     case OP_glTexSubImage3D: return next->glTexSubImage3D(target, level, x, y, z, w, h, d, format, type, p);
+    // The DSA forms name the texture (translated by the decoder) instead of a target.
+    case OP_glTextureSubImage1D: return next->glTextureSubImage1D(texture, level, x, w, format, type, p);
+    case OP_glTextureSubImage2D: return next->glTextureSubImage2D(texture, level, x, y, w, h, format, type, p);
+    case OP_glTextureSubImage3D:
+      return next->glTextureSubImage3D(texture, level, x, y, z, w, h, d, format, type, p);
     case OP_glDrawPixels: return next->glDrawPixels(w, h, format, type, p);
     case OP_glBitmap: return next->glBitmap(w, h, xorig, yorig, xmove, ymove, static_cast<const GLubyte*>(p));
     case OP_glPolygonStipple: return next->glPolygonStipple(static_cast<const GLubyte*>(p));
@@ -444,6 +454,12 @@ void GLAPIENTRY PixelUpload(GLuint opcode, GLenum target, GLint level, GLint ifm
       return next->glCompressedTexSubImage2D(target, level, x, y, w, h, format, image_size, p);
     case OP_glCompressedTexSubImage3D:
       return next->glCompressedTexSubImage3D(target, level, x, y, z, w, h, d, format, image_size, p);
+    case OP_glCompressedTextureSubImage1D:
+      return next->glCompressedTextureSubImage1D(texture, level, x, w, format, image_size, p);
+    case OP_glCompressedTextureSubImage2D:
+      return next->glCompressedTextureSubImage2D(texture, level, x, y, w, h, format, image_size, p);
+    case OP_glCompressedTextureSubImage3D:
+      return next->glCompressedTextureSubImage3D(texture, level, x, y, z, w, h, d, format, image_size, p);
     case OP_glPixelMapfv: return next->glPixelMapfv(target, w, static_cast<const GLfloat*>(p));
     case OP_glPixelMapuiv: return next->glPixelMapuiv(target, w, static_cast<const GLuint*>(p));
     case OP_glPixelMapusv: return next->glPixelMapusv(target, w, static_cast<const GLushort*>(p));
@@ -451,49 +467,20 @@ void GLAPIENTRY PixelUpload(GLuint opcode, GLenum target, GLint level, GLint ifm
   }
 }
 
-void GLAPIENTRY PixelPackOffset(GLuint opcode, GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
-                                GLenum format, GLenum type, GLuint64 offset) {
+// The application's readback with a GL_PIXEL_PACK_BUFFER bound: the pointer is an offset
+// into it, GL writes there under the application's pack state (synced by the client).
+void GLAPIENTRY PixelPackOffset(GLuint opcode, GLuint texture, GLenum target, GLint level, GLint x, GLint y, GLint z,
+                                GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, GLsizei buf_size,
+                                GLuint64 offset) {
   const std::string record = fmt::format("glsPixelPackOffset({})", function_of(opcode));
+  // Evaluator maps are no pixel transfer: GL would take the offset as an address.
+  if (!is_readback(opcode) || is_map_readback(opcode))
+    return refuse(fmt::format("glsPixelPackOffset: opcode {} ({}) is not a pixel readback", opcode, function_of(opcode)));
   if (!buffer_bound(GL_PIXEL_PACK_BUFFER_BINDING, record.c_str(), "GL_PIXEL_PACK_BUFFER")) return;
-  void* p = reinterpret_cast<void*>(uintptr_t(offset));
-  if (opcode == OP_glReadPixels) return next->glReadPixels(x, y, w, h, format, type, p);
-  if (opcode == OP_glGetTexImage) return next->glGetTexImage(target, level, format, type, p);
-  if (opcode == OP_glGetPolygonStipple) return next->glGetPolygonStipple(static_cast<GLubyte*>(p));
-  if (opcode == OP_glGetCompressedTexImage) return next->glGetCompressedTexImage(target, level, p);
-  // glGetPixelMap*: the map travels in `target`.
-  if (opcode == OP_glGetPixelMapfv) return next->glGetPixelMapfv(target, static_cast<GLfloat*>(p));
-  if (opcode == OP_glGetPixelMapuiv) return next->glGetPixelMapuiv(target, static_cast<GLuint*>(p));
-  if (opcode == OP_glGetPixelMapusv) return next->glGetPixelMapusv(target, static_cast<GLushort*>(p));
-  refuse(fmt::format("glsPixelPackOffset: opcode {} ({}) is not a readback", opcode, function_of(opcode)));
-}
-
-// Replies: the output buffer is `bytes` long (the decoder allocated it); it must be
-// exactly what GL writes in the normal layout.
-void GLAPIENTRY ReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type, GLsizeiptr bytes,
-                           void* pixels) {
-  int64_t want = normal_size(w, h, 1, format, type);
-  if (!pixels || want < 0 || bytes != want)
-    return refuse(fmt::format("glsReadPixels: a reply of {} bytes but {}x{} {}/{} needs {}", bytes, w, h,
-                              enum_name(format, "PixelFormat"), enum_name(type, "PixelType"), want));
-  if (query(GL_PIXEL_PACK_BUFFER_BINDING, 0) != 0)
-    return refuse("glsReadPixels: a pixel pack buffer is bound (use glsPixelPackOffset)");
-  if (!default_store(true, "glsReadPixels")) return;
-  next->glReadPixels(x, y, w, h, format, type, pixels);
-}
-
-void GLAPIENTRY GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLsizeiptr bytes, void* pixels) {
-  GLint w = 0, h = 0, d = 0;
-  next->glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &w);
-  next->glGetTexLevelParameteriv(target, level, GL_TEXTURE_HEIGHT, &h);
-  next->glGetTexLevelParameteriv(target, level, GL_TEXTURE_DEPTH, &d);
-  int64_t want = normal_size(w, h, d, format, type);
-  if (!pixels || want < 0 || bytes != want)
-    return refuse(fmt::format("glsGetTexImage: a reply of {} bytes but the {}x{}x{} level as {}/{} needs {}", bytes, w,
-                              h, d, enum_name(format, "PixelFormat"), enum_name(type, "PixelType"), want));
-  if (query(GL_PIXEL_PACK_BUFFER_BINDING, 0) != 0)
-    return refuse("glsGetTexImage: a pixel pack buffer is bound (use glsPixelPackOffset)");
-  if (!default_store(true, "glsGetTexImage")) return;
-  next->glGetTexImage(target, level, format, type, pixels);
+  PixelRead r;
+  r.opcode = opcode, r.texture = texture, r.target = target, r.level = level, r.x = x, r.y = y, r.z = z;
+  r.width = w, r.height = h, r.depth = d, r.format = format, r.type = type, r.buf_size = buf_size;
+  call_readback(*next, r, buf_size, reinterpret_cast<void*>(uintptr_t(offset)));
 }
 
 // ---------------------------------------------------------------- offsets and uniforms
@@ -577,74 +564,22 @@ void GLAPIENTRY GetUniform(GLuint opcode, GLuint program, GLint location, GLsize
 
 // ---------------------------------------------------------------- sized readbacks
 
-// glGetMap*v: the values for (target, query) from the server's maps; 0 for no map.
-int64_t map_values(GLenum target, GLenum query) {
-  const bool two_d = target >= GL_MAP2_COLOR_4 && target <= GL_MAP2_VERTEX_4;
-  int k = 0;
-  switch (target) {
-    case GL_MAP1_INDEX: case GL_MAP2_INDEX: case GL_MAP1_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_1: k = 1; break;
-    case GL_MAP1_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_2: k = 2; break;
-    case GL_MAP1_VERTEX_3: case GL_MAP2_VERTEX_3: case GL_MAP1_NORMAL: case GL_MAP2_NORMAL:
-    case GL_MAP1_TEXTURE_COORD_3: case GL_MAP2_TEXTURE_COORD_3: k = 3; break;
-    case GL_MAP1_VERTEX_4: case GL_MAP2_VERTEX_4: case GL_MAP1_COLOR_4: case GL_MAP2_COLOR_4:
-    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP2_TEXTURE_COORD_4: k = 4; break;
-    default: return 0;
-  }
-  if (query == GL_ORDER) return two_d ? 2 : 1;
-  if (query == GL_DOMAIN) return two_d ? 4 : 2;
-  if (query != GL_COEFF) return 0;
-  GLint order[2] = {0, 1};
-  next->glGetMapiv(target, GL_ORDER, order);
-  if (!two_d) order[1] = 1;
-  return order[0] > 0 && order[1] > 0 ? int64_t(order[0]) * order[1] * k : 0;
-}
-
-// What a glsPixelReadback of `opcode` must carry, from the server's own state: the bytes
-// GL writes in the normal layout (0 when GL writes nothing: an error it raises itself).
-int64_t readback_bytes(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type) {
-  auto level_param = [&](GLenum pname) {
-    GLint v = 0;
-    if (texture) next->glGetTextureLevelParameteriv(texture, level, pname, &v);
-    else next->glGetTexLevelParameteriv(target, level, pname, &v);
-    return v;
-  };
-  switch (opcode) {
-    case OP_glGetPolygonStipple: case OP_glGetnPolygonStipple:
-      return normal_size(32, 32, 1, GL_COLOR_INDEX, GL_BITMAP);
-    case OP_glGetPixelMapfv: case OP_glGetPixelMapuiv: case OP_glGetnPixelMapfv: case OP_glGetnPixelMapuiv:
-    case OP_glGetPixelMapusv: case OP_glGetnPixelMapusv: {
-      if (target < GL_PIXEL_MAP_I_TO_I || target > GL_PIXEL_MAP_A_TO_A) return 0;
-      const int64_t n = std::max(query(target - GL_PIXEL_MAP_I_TO_I + GL_PIXEL_MAP_I_TO_I_SIZE, 0), 0);
-      return n * (opcode == OP_glGetPixelMapusv || opcode == OP_glGetnPixelMapusv ? 2 : 4);
-    }
-    case OP_glGetCompressedTexImage: case OP_glGetnCompressedTexImage: case OP_glGetCompressedTextureImage:
-      if (!level_param(GL_TEXTURE_COMPRESSED)) return 0;
-      return std::max(level_param(GL_TEXTURE_COMPRESSED_IMAGE_SIZE), 0);
-    // glGetMap*v: the map travels in `target`, the query in `format`.
-    case OP_glGetMapiv: case OP_glGetMapfv: case OP_glGetnMapiv: case OP_glGetnMapfv:
-      return map_values(target, format) * 4;
-    case OP_glGetMapdv: case OP_glGetnMapdv: return map_values(target, format) * 8;
-    default: return -1;
-  }
-}
-
-void read_into(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type, GLsizei b,
-               void* p);
-
-void GLAPIENTRY PixelReadback(GLuint opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type,
-                              GLsizei buf_size, GLsizeiptr bytes, GLsizeiptr* written, void* pixels) {
+// Every readback into client memory: the reply must carry exactly the bytes the
+// server's own state says GL writes in the normal layout (pixel_readbacks.h).
+void GLAPIENTRY PixelReadback(GLuint opcode, GLuint texture, GLenum target, GLint level, GLint x, GLint y, GLint z,
+                              GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type, GLsizei buf_size,
+                              GLsizeiptr bytes, GLsizeiptr* written, void* pixels) {
   if (!written) return refuse("glsPixelReadback: without its written output");
   *written = 0;
   const char* fn = function_of(opcode);
-  const int64_t need = readback_bytes(opcode, texture, target, level, format, type);
-  if (need < 0) return refuse(fmt::format("glsPixelReadback: opcode {} ({}) is not a sized readback", opcode, fn));
-  const bool robust = opcode == OP_glGetnPolygonStipple || opcode == OP_glGetnPixelMapfv ||
-                      opcode == OP_glGetnPixelMapuiv || opcode == OP_glGetnPixelMapusv ||
-                      opcode == OP_glGetnCompressedTexImage || opcode == OP_glGetCompressedTextureImage ||
-                      opcode == OP_glGetnMapiv ||
-                      opcode == OP_glGetnMapfv || opcode == OP_glGetnMapdv;
-  const bool is_map = opcode == OP_glGetMapiv || opcode == OP_glGetMapfv || opcode == OP_glGetMapdv || opcode == OP_glGetnMapiv ||
-                      opcode == OP_glGetnMapfv || opcode == OP_glGetnMapdv;
+  PixelRead r;
+  r.opcode = opcode, r.texture = texture, r.target = target, r.level = level, r.x = x, r.y = y, r.z = z;
+  r.width = w, r.height = h, r.depth = d, r.format = format, r.type = type, r.buf_size = buf_size;
+  const int64_t need = is_readback(opcode) ? readback_bytes(*next, r) : -1;
+  if (need < 0)
+    return refuse(fmt::format("glsPixelReadback: opcode {} ({}) is not a readback this server can size", opcode, fn));
+  const bool robust = is_robust_readback(opcode);
+  const bool is_map = is_map_readback(opcode);
   // A robust call whose buffer is too small travels with no bytes; GL raises its error.
   // (For images the application's layout may be larger than the normal one: the client
   // decided; the server only passes GL a bufSize that can never exceed the reply.)
@@ -655,47 +590,26 @@ void GLAPIENTRY PixelReadback(GLuint opcode, GLuint texture, GLenum target, GLin
   if (!is_map && query(GL_PIXEL_PACK_BUFFER_BINDING, 0) != 0)  // maps are not pixel transfers
     return refuse(fmt::format("glsPixelReadback({}): a pixel pack buffer is bound", fn));
   if (!is_map && !default_store(true, "glsPixelReadback")) return;
-  // GL may write `need` bytes; with too small a buffer it gets bufSize (< need) and writes
-  // nothing, raising the error the application would see.
-  const GLsizei b = too_small ? std::min<GLsizei>(buf_size, GLsizei(std::min<int64_t>(need - 1, INT32_MAX)))
-                              : GLsizei(std::min<int64_t>(need, INT32_MAX));
+  // GL may write `need` bytes; with too small a buffer it gets a bufSize below that and
+  // writes nothing, raising the error the application would see.
+  const GLsizei b = normal_buf_size(r, need, !too_small);
   uint8_t none[8];
   if (!robust || too_small) {
-    read_into(opcode, texture, target, level, format, type, b, bytes ? pixels : none);
+    call_readback(*next, r, b, bytes ? pixels : none);
     *written = too_small ? 0 : bytes;
     return;
   }
   // A robust call GL may still refuse (its own reasons): it then writes nothing, which
-  // two runs into 0x00 and 0xFF bytes tell apart (GL writes all of it or nothing).
+  // two runs into 0x00 and 0xFF bytes tell apart. GL writes all of its data or nothing,
+  // but not the padding between rows: it wrote when any byte agrees.
   std::vector<uint8_t> other(size_t(bytes) + 8, 0xFF);
   std::memset(pixels, 0, size_t(bytes));
-  read_into(opcode, texture, target, level, format, type, b, pixels);
-  read_into(opcode, texture, target, level, format, type, b, other.data());
-  *written = std::memcmp(pixels, other.data(), size_t(bytes)) == 0 ? bytes : 0;
-}
-
-void read_into(uint32_t opcode, GLuint texture, GLenum target, GLint level, GLenum format, GLenum type, GLsizei b,
-               void* p) {
-  switch (opcode) {
-    case OP_glGetPolygonStipple: return next->glGetPolygonStipple(static_cast<GLubyte*>(p));
-    case OP_glGetnPolygonStipple: return next->glGetnPolygonStipple(b, static_cast<GLubyte*>(p));
-    case OP_glGetPixelMapfv: return next->glGetPixelMapfv(target, static_cast<GLfloat*>(p));
-    case OP_glGetPixelMapuiv: return next->glGetPixelMapuiv(target, static_cast<GLuint*>(p));
-    case OP_glGetPixelMapusv: return next->glGetPixelMapusv(target, static_cast<GLushort*>(p));
-    case OP_glGetnPixelMapfv: return next->glGetnPixelMapfv(target, b, static_cast<GLfloat*>(p));
-    case OP_glGetnPixelMapuiv: return next->glGetnPixelMapuiv(target, b, static_cast<GLuint*>(p));
-    case OP_glGetnPixelMapusv: return next->glGetnPixelMapusv(target, b, static_cast<GLushort*>(p));
-    case OP_glGetCompressedTexImage: return next->glGetCompressedTexImage(target, level, p);
-    case OP_glGetnCompressedTexImage: return next->glGetnCompressedTexImage(target, level, b, p);
-    case OP_glGetCompressedTextureImage: return next->glGetCompressedTextureImage(texture, level, b, p);
-    case OP_glGetMapiv: return next->glGetMapiv(target, format, static_cast<GLint*>(p));
-    case OP_glGetMapfv: return next->glGetMapfv(target, format, static_cast<GLfloat*>(p));
-    case OP_glGetMapdv: return next->glGetMapdv(target, format, static_cast<GLdouble*>(p));
-    case OP_glGetnMapiv: return next->glGetnMapiv(target, format, b, static_cast<GLint*>(p));
-    case OP_glGetnMapfv: return next->glGetnMapfv(target, format, b, static_cast<GLfloat*>(p));
-    case OP_glGetnMapdv: return next->glGetnMapdv(target, format, b, static_cast<GLdouble*>(p));
-    default: return;
-  }
+  call_readback(*next, r, b, bytes ? pixels : none);
+  call_readback(*next, r, b, other.data());
+  const auto* first = static_cast<const uint8_t*>(pixels);
+  bool wrote = false;
+  for (GLsizeiptr i = 0; i < bytes && !wrote; ++i) wrote = first[i] == other[size_t(i)];
+  *written = wrote ? bytes : 0;
 }
 
 // ---------------------------------------------------------------- feedback and selection
@@ -759,8 +673,6 @@ class Layer final : public ClientMemoryLayer {
     table_.glsDrawElements = DrawElements;
     table_.glsPixelUpload = PixelUpload;
     table_.glsPixelPackOffset = PixelPackOffset;
-    table_.glsReadPixels = ReadPixels;
-    table_.glsGetTexImage = GetTexImage;
     table_.glsGetQueryObjectOffset = GetQueryObjectOffset;
     table_.glsDrawIndirect = DrawIndirect;
     table_.glsGetUniform = GetUniform;

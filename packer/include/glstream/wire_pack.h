@@ -10,6 +10,7 @@
 // are blobs (void* arrays of at least blob_threshold bytes, copied once into their own
 // heap block and referenced from part 0 by a wire.Blob record).
 #pragma once
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -28,7 +29,12 @@ namespace gls::wire {
 struct PartBuffer {
   std::unique_ptr<uint64_t[]> words;  // uint64_t storage keeps every part 8-aligned
   size_t bytes = 0;
+  size_t pooled_block = 0;  // a blob's block from glstream/wire_part_pool.h (its size): given back, not freed
   const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(words.get()); }
+  PartBuffer() = default;
+  PartBuffer(const PartBuffer&) = delete;
+  PartBuffer& operator=(const PartBuffer&) = delete;
+  ~PartBuffer();
 };
 
 // A finished message, moved out of a Writer: the transport sends it without copying.
@@ -73,6 +79,12 @@ class OutMessage {
 // before it once it is complete, i.e. at the next reserve() or when part 0 is looked at
 // (data(), size(), pending_parts(), take_message()). Every record comes from its own
 // reserve() call; a region holding anything but exactly one record is left as it is.
+//
+// Once a run holds two calls it stays open: the generated pack function of a command that
+// may form runs first asks run_block() for room for its argument block at the run's end
+// (one compare of the opcode, one of the room left, no zeroing, no folding), and only
+// when there is none reserves a plain record. The run's header is brought up to date
+// when part 0 is looked at or another record is reserved.
 class Writer {
  public:
   uint64_t max_record_bytes = kDefaultMaxRecordBytes;
@@ -85,14 +97,32 @@ class Writer {
   // `bytes` (a multiple of 8) zeroed bytes at the end of part 0; the pointer is valid
   // until the next reserve(). Zeroing means padding never leaks memory contents.
   uint8_t* reserve(uint64_t bytes);
+  // The per-call fast path of commands that may form runs: where the next `block` bytes
+  // (run_block_bytes(opcode)) of the open wire.Run of `opcode` go, or nullptr when no run
+  // of that opcode is open at the end of part 0 or it has no room left (capacity, record
+  // limit). The caller writes every byte of the block, padding included, before the
+  // writer is used again.
+  [[gnu::always_inline]] uint8_t* run_block(uint32_t opcode, uint32_t block) {
+    if (opcode != open_opcode_ || run_room_ - run_end_ < block) return nullptr;
+    uint8_t* p = reinterpret_cast<uint8_t*>(words_.get()) + run_end_;
+    run_end_ += block;
+    size_ = static_cast<size_t>(align8(run_end_));
+    ++run_count_;
+    return p;
+  }
   // Part 0 so far (runs formed).
   const uint8_t* data() const {
     seal();
     return reinterpret_cast<const uint8_t*>(words_.get());
   }
   size_t size() const {
-    seal();
+    finish_record();  // the size only changes by folding; headers may wait
     return size_;
+  }
+  // The record reserved last is complete: fold it into the run before it now (so that
+  // the next call of its command may append in place) rather than at the next reserve().
+  void finish_record() const {
+    if (last_at_ != kNone) fold_last();
   }
   // Copies `bytes` bytes into a new part; returns its part number (1..n).
   uint32_t add_blob(const void* data, uint64_t bytes);
@@ -108,10 +138,20 @@ class Writer {
 
  private:
   static constexpr size_t kNone = ~size_t{0};
+  // Folds the record reserved last into the run before it, then brings the open run's
+  // header up to date. Logically const: part 0 holds the same calls before and after.
+  void seal() const {
+    if (last_at_ != kNone) fold_last();
+    if (open_opcode_) write_run_header();
+  }
   // Folds the record reserved last into the run (or plain record) before it, when it can.
-  // Logically const: part 0 holds the same calls before and after, only shorter.
-  void seal() const;
-  void reset_runs() const { last_at_ = run_at_ = kNone; }
+  void fold_last() const;
+  // The open run's length, count and trailing padding, from run_end_ and run_count_.
+  void write_run_header() const;
+  void reset_runs() const {
+    last_at_ = run_at_ = kNone;
+    open_opcode_ = 0;
+  }
 
   std::unique_ptr<uint64_t[]> words_;
   size_t capacity_ = 0;  // bytes
@@ -125,12 +165,21 @@ class Writer {
   mutable size_t run_at_ = kNone;
   mutable uint32_t run_opcode_ = 0;
   mutable uint32_t run_count_ = 0;
+  // The open run (run_block): a wire.Run of run_opcode_ at run_at_ that ends part 0, with
+  // no record reserved after it; 0 when there is none (GL opcodes are never 0).
+  mutable uint32_t open_opcode_ = 0;
+  mutable size_t run_end_ = 0;   // where its next block goes: the end of its blocks
+  mutable size_t run_room_ = 0;  // how far its blocks may reach: capacity, record limit
 };
 
 struct PackContext {
   Writer writer;
   const GlsDispatch* fallback = nullptr;          // receives calls that cannot be packed
-  void (*record_done)(PackContext&) = nullptr;    // after each packed sink record
+  void (*record_done)(PackContext&) = nullptr;    // after each packed sink record...
+  // ...once the pending message (part 0 and blobs) has at least this many bytes: a
+  // transport that only acts on full messages spares every other call an indirect call.
+  // 0: after every record.
+  uint64_t record_done_bytes = 0;
   void (*unpackable)(PackContext&, GlsFunctionId) = nullptr;  // before a fallback call
 
   // Queries (get/sync classes): the entry writes its record, then calls round_trip,
@@ -151,11 +200,37 @@ struct PackContext {
   std::unordered_map<std::string, std::string> returned_strings;
 
   void* user = nullptr;
+
+  // What the generated entries call after packing a sink record.
+  [[gnu::always_inline]] void record_packed() {
+    if (writer.pending_bytes() >= record_done_bytes) record_done(*this);
+  }
 };
 
+// The calling thread's PackContext, from the provider. The answer is kept per thread (one
+// thread-local read per call instead of a call to the provider) until the provider is
+// set again: a provider whose answer for a thread changes must be set again too.
 using PackContextProvider = PackContext& (*)();
 void set_pack_context_provider(PackContextProvider provider);
-PackContext& current_pack_context();
+
+namespace detail {
+// Hidden: each shared object that links the packer (every SPU that packs) keeps its own
+// provider, so it must keep its own answers too, never bind to another's copy.
+struct ThreadPackContext {
+  PackContext* context = nullptr;
+  uint32_t generation = 0;  // the provider generation it came from
+};
+[[gnu::visibility("hidden")]] extern thread_local constinit ThreadPackContext thread_pack_context;
+[[gnu::visibility("hidden")]] extern std::atomic<uint32_t> provider_generation;  // bumped by set_pack_context_provider
+[[gnu::visibility("hidden")]] PackContext& ask_provider();  // asks, and keeps the answer
+}  // namespace detail
+
+[[gnu::always_inline]] inline PackContext& current_pack_context() {
+  const detail::ThreadPackContext& t = detail::thread_pack_context;
+  if (t.context && t.generation == detail::provider_generation.load(std::memory_order_acquire)) [[likely]]
+    return *t.context;
+  return detail::ask_provider();
+}
 
 // Sets every slot the packer handles to its packing entry; returns how many.
 size_t fill_pack_dispatch(GlsDispatch* table);

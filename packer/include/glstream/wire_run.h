@@ -23,13 +23,13 @@ namespace gls::wire {
 constexpr uint32_t kOpRun = 9;
 constexpr uint32_t kRunHeaderBytes = 16;
 // The widest argument block a run may hold (a plain record of the command is at most
-// 8 + this many bytes, padded to 8); a decoder copies one block at a time into a buffer
-// of that size.
+// 8 + this many bytes, padded to 8). glapi/gen_wire.py's MAX_RUN_BLOCK is the same.
 constexpr uint32_t kMaxRunBlockBytes = 120;
 
 // E for `opcode`, or 0 when its calls never form runs: only packable sink commands whose
 // parameters are all scalars (no pointers, no GLsync, no return value) and at least one
 // of them, since anything else has arrays, a reply, a created name or nothing to carry.
+// The generated table gen_wire.py's run_block() makes (wire_model.h).
 uint32_t run_block_bytes(uint32_t opcode);
 
 }  // namespace gls::wire

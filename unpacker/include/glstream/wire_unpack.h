@@ -83,6 +83,13 @@ class RecordContext {
 // whole record inside the buffer, r 8-aligned). Generated (wire_unpack.cpp).
 DecodeStatus decode_record(uint32_t opcode, const uint8_t* r, uint32_t len, const GlsDispatch& d, RecordContext& rc);
 
+// The calls first..count-1 of a wire.Run of `opcode` (a command run_block_bytes() gives a
+// block size for; its header already checked against the record), whose blocks start at
+// `blocks`. Stops after a call during which `pause` became true. Returns the index after
+// the last call made: count, or less when paused. Generated (wire_unpack.cpp).
+uint32_t decode_run_calls(uint32_t opcode, const uint8_t* blocks, uint32_t first, uint32_t count, const GlsDispatch& d,
+                          RecordContext& rc, const bool& pause);
+
 // Decodes every record in [data, data + size) into d, in order; returns how many. data
 // must be 8-aligned. A message's blobs and the replies of queries need the Decoder;
 // here a wire.Blob record is a protocol error and replies are dropped. On error, calls

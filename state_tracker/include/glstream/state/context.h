@@ -12,6 +12,7 @@
 #include "glstream/gl_api.h"
 #include "glstream/state/bits.h"
 #include "glstream/state/server_strings.h"
+#include "glstream/state/texture_objects.h"
 #include "glstream/state/values.h"
 
 namespace gls::state {
@@ -43,6 +44,7 @@ struct Limits {
   float max_shininess = 128.0f;   // GL_SHININESS is refused above it (Mesa's MaxShininess)
   int max_clip_planes = 8;
   int max_vertex_attribs = 16;
+  float max_texture_max_anisotropy = 16.0f;  // GL_MAX_TEXTURE_MAX_ANISOTROPY (glTexParameter clamps to it)
   // Texture environment extensions (llvmpipe has them all).
   bool ext_texture_env_dot3 = true;
   bool ati_texture_env_combine3 = true;
@@ -154,6 +156,31 @@ class Context {
   bool get_vertex_attribfv(GLuint index, GLenum pname, GLfloat* out) const;
   bool get_vertex_attribiv(GLuint index, GLenum pname, GLint* out) const;
   bool get_vertex_attribdv(GLuint index, GLenum pname, GLdouble* out) const;
+  // glGetTexParameter{fv,iv,Iiv,Iuiv} for the texture bound to `target` on the active
+  // unit, and glGetTextureParameter{fv,iv,Iiv,Iuiv} by name, as Mesa (texture_objects.cpp):
+  // false (the caller asks GL) for a pname not covered and for an object changed by a
+  // call the tracker does not follow (immutable storage, views); a bad target records
+  // GL_INVALID_ENUM, a name that is no texture with parameters GL_INVALID_OPERATION.
+  bool get_tex_parameterfv(GLenum target, GLenum pname, GLfloat* out) const;
+  bool get_tex_parameteriv(GLenum target, GLenum pname, GLint* out) const;
+  bool get_tex_parameter_iiv(GLenum target, GLenum pname, GLint* out) const;
+  bool get_tex_parameter_iuiv(GLenum target, GLenum pname, GLuint* out) const;
+  bool get_texture_parameterfv(GLuint texture, GLenum pname, GLfloat* out) const;
+  bool get_texture_parameteriv(GLuint texture, GLenum pname, GLint* out) const;
+  bool get_texture_parameter_iiv(GLuint texture, GLenum pname, GLint* out) const;
+  bool get_texture_parameter_iuiv(GLuint texture, GLenum pname, GLuint* out) const;
+  // Components of a texture parameter pname the tracker answers, 0 if not covered.
+  static int tex_parameter_component_count(GLenum pname);
+  // glIsTexture: a name bound once (or made by a tracked call) and not deleted.
+  bool is_texture(GLuint texture, GLboolean* out) const;
+  // Contexts of one share group see the same objects (a copy of a context has its own).
+  void share_objects_with(const Context& other) { objects_.share_with(other.objects_); }
+  const TextureObjects& texture_objects() const { return objects_.textures(); }
+  // A copy of `other`'s objects (this context's own from now on).
+  void copy_objects_from(const Context& other) { objects_ = other.objects_; }
+  // For a context whose share group has contexts this tracker does not see (the send
+  // SPU's shared contexts): texture names are not validated, object queries go to GL.
+  void leave_objects_to_gl() { objects_left_to_gl_ = true; }
   static const GLfloat kIdentityMatrix[16];
   // The constant strings of the destination's GL (from its handshake). Until they are
   // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
@@ -265,6 +292,32 @@ class Context {
   // `p` (a plane, a row vector) times the inverse of the modelview top, into `out`, as
   // Mesa's _mesa_transform_vector with the matrix's inverse (the identity if singular).
   void to_eye_plane(const GLfloat* p, GLfloat* out) const;
+  // Texture objects (texture_objects.cpp). The name bound to a target (its index in
+  // kTextureTargets) on a unit, and the tracked binding's setter.
+  GLuint bound_texture(unsigned unit, int target_index) const;
+  void set_bound_texture(unsigned unit, int target_index, GLuint name);
+  // glBindTexture's object checks (the target is valid): false if GL refuses the name
+  // (bound before to another target; recorded); makes the object at its first binding.
+  bool bind_texture_object(GLenum target, GLuint texture);
+  void gen_textures(GLsizei n, const GLuint* textures);  // after GL wrote the names
+  void delete_textures(GLsizei n, const GLuint* textures);
+  // glTexStorage*/glTextureStorage*/glTextureView: the object becomes opaque (see
+  // TextureObject::opaque). By the bound target, or by name.
+  void texture_storage_bound(GLenum target);
+  void texture_storage_named(GLuint texture);
+  enum class TexParamForm { f, fv, i, iv, Iiv, Iuiv };
+  // The object glTexParameter* (target of the active unit) or glTextureParameter* (name)
+  // changes; nullptr with the error recorded if GL refuses it.
+  TextureObject* texture_of_target(GLenum target);
+  TextureObject* texture_of_name(GLuint texture);
+  void tex_parameter(TextureObject* o, GLenum pname, TexParamForm form, const void* params, bool dsa);
+  void set_tex_parameteri(TextureObject& o, GLenum pname, const GLint* p, bool dsa);
+  void set_tex_parameterf(TextureObject& o, GLenum pname, const GLfloat* p, bool dsa);
+  const TextureObject* texture_for_query(GLenum target) const;
+  const TextureObject* texture_for_query(GLuint texture, bool* refused) const;
+  bool read_tex_parameter(const TextureObject& o, GLenum pname, TexParamForm form, void* out) const;
+  bool query_tex_parameter(GLenum target, GLenum pname, TexParamForm form, void* out) const;
+  bool query_texture_parameter(GLuint texture, GLenum pname, TexParamForm form, void* out) const;
   // glBindTransformFeedback: keeps the indexed bindings of the object unbound and loads
   // those of `id` (zero for an object not seen before).
   void switch_transform_feedback_object(GLuint id);
@@ -298,6 +351,8 @@ class Context {
     std::array<GLint64, kMaxTransformFeedbackBuffers> start{}, size{};
   };
   std::map<GLuint, TransformFeedbackSlots> transform_feedback_objects_;
+  SharedObjects objects_;  // texture objects, per share group
+  bool objects_left_to_gl_ = false;
   // Constant, shared by copies of the context (the same server).
   std::shared_ptr<const ServerStrings> strings_;
 
@@ -333,7 +388,8 @@ Tracking& current_tracking();
 void install_tracking(GlsDispatch* table);
 // Points glGet{Boolean,Integer,Integer64,Float,Double}v, their i_v forms,
 // glGetLight{f,i}v, glGetMaterial{f,i}v, glGetClipPlane, glGetTexEnv{f,i}v, glGetTexGen{f,i,d}v,
-// glGetVertexAttrib{f,i,d}v, glIsEnabled, glIsEnabledi, glGetString and glGetStringi (once the
+// glGetVertexAttrib{f,i,d}v, glGet{Tex,Texture}Parameter{fv,iv,Iiv,Iuiv}, glIsTexture,
+// glIsEnabled, glIsEnabledi, glGetString and glGetStringi (once the
 // context has server strings) at entries that answer covered pnames from the tracked
 // context and pass the others to the child.
 // (glGetError stays the child's: install_local_error_query merges the tracker's errors.)
