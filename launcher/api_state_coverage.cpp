@@ -55,6 +55,100 @@ void texture_parameter_coverage() {
   std::printf("\n");
 }
 
+// glGetBufferParameter*/glGetNamedBufferParameter*: the pnames answered per buffer
+// object against gl.xml's BufferPNameARB group.
+void buffer_parameter_coverage() {
+  std::vector<const char*> covered, missing;
+  uint64_t last = ~uint64_t{0};
+  for (size_t i = 0; i < gls_enum_count; ++i) {
+    const GlsEnumInfo& e = gls_enum_table[i];
+    if (!in_group(e.groups, "BufferPNameARB") || e.value == last) continue;
+    last = e.value;
+    bool answered = false;
+    for (size_t k = 0; k < state::kBufferParameterPnameCount; ++k)
+      answered = answered || state::kBufferParameterPnames[k].pname == GLenum(e.value);
+    (answered ? covered : missing).push_back(e.name);
+  }
+  std::printf("\nbuffer parameters (glGetBufferParameter{iv,i64v}, glGetNamedBufferParameter{iv,i64v}; "
+              "those through AMD_pinned_memory's target are forwarded): %zu of %zu pnames of gl.xml group BufferPNameARB "
+              "answered locally\n",
+              covered.size(), covered.size() + missing.size());
+  std::printf("  covered:");
+  for (const char* n : covered) std::printf(" %s", n);
+  std::printf("\n  not covered (forwarded):");
+  for (const char* n : missing) std::printf(" %s", n);
+  std::printf("\n");
+}
+
+// Vertex array objects: the attribute pnames of glGetVertexAttrib*/glGetVertexArrayIndexediv
+// and the binding pnames of glGet*i_v/glGetVertexArrayIndexed{,64}iv, against gl.xml's
+// VertexAttribEnum/VertexArrayPName groups.
+void vertex_array_coverage() {
+  std::vector<const char*> covered, missing;
+  uint64_t last = ~uint64_t{0};
+  for (size_t i = 0; i < gls_enum_count; ++i) {
+    const GlsEnumInfo& e = gls_enum_table[i];
+    if (!(in_group(e.groups, "VertexAttribEnum") || in_group(e.groups, "VertexArrayPName") ||
+          in_group(e.groups, "VertexAttribPropertyARB")) ||
+        e.value == last)
+      continue;
+    last = e.value;
+    bool answered = e.value == GL_ELEMENT_ARRAY_BUFFER_BINDING || e.value == GL_CURRENT_VERTEX_ATTRIB;
+    for (size_t k = 0; k < state::kVertexAttribArrayPnameCount; ++k)
+      answered = answered || state::kVertexAttribArrayPnames[k].pname == e.value;
+    for (size_t k = 0; k < state::kVertexBindingPnameCount; ++k)
+      answered = answered || state::kVertexBindingPnames[k].pname == e.value;
+    (answered ? covered : missing).push_back(e.name);
+  }
+  std::printf("\nvertex array objects (glGetVertexAttrib*v, glGetVertexAttribPointerv, glGetVertexArray*iv, "
+              "glGet*i_v of the bindings; GL_CURRENT_VERTEX_ATTRIB through glGetVertexAttrib{f,i,d}v only): %zu of "
+              "%zu pnames of gl.xml groups VertexAttribEnum/VertexAttribPropertyARB/VertexArrayPName answered "
+              "locally\n",
+              covered.size(), covered.size() + missing.size());
+  std::printf("  covered:");
+  for (const char* n : covered) std::printf(" %s", n);
+  std::printf("\n  not covered (forwarded):");
+  for (const char* n : missing) std::printf(" %s", n);
+  std::printf("\n");
+}
+
+// glGet{,Named}FramebufferParameteriv: the default parameters answered per framebuffer
+// object, against gl.xml's GetFramebufferParameter group (and glIsFramebuffer,
+// glIsRenderbuffer).
+void framebuffer_parameter_coverage() {
+  std::vector<const char*> covered, missing, extra;
+  uint64_t last = ~uint64_t{0};
+  const auto answered = [](uint64_t value) {
+    for (size_t k = 0; k < state::kFramebufferParameterPnameCount; ++k)
+      if (state::kFramebufferParameterPnames[k].pname == value) return true;
+    return false;
+  };
+  for (size_t i = 0; i < gls_enum_count; ++i) {
+    const GlsEnumInfo& e = gls_enum_table[i];
+    if (!in_group(e.groups, "GetFramebufferParameter") || e.value == last) continue;
+    last = e.value;
+    (answered(e.value) ? covered : missing).push_back(e.name);
+  }
+  for (size_t k = 0; k < state::kFramebufferParameterPnameCount; ++k) {
+    bool listed = false;
+    for (size_t i = 0; i < gls_enum_count; ++i)
+      listed = listed || (gls_enum_table[i].value == state::kFramebufferParameterPnames[k].pname &&
+                          in_group(gls_enum_table[i].groups, "GetFramebufferParameter"));
+    if (!listed) extra.push_back(state::kFramebufferParameterPnames[k].name);
+  }
+  std::printf("\nframebuffer objects (glGet{,Named}FramebufferParameteriv; glIsFramebuffer, glIsRenderbuffer; "
+              "attachments and renderbuffer storage are forwarded): %zu of %zu pnames of gl.xml group "
+              "GetFramebufferParameter answered locally, %zu more\n",
+              covered.size(), covered.size() + missing.size(), extra.size());
+  std::printf("  covered:");
+  for (const char* n : covered) std::printf(" %s", n);
+  std::printf("\n  covered, not in GetFramebufferParameter:");
+  for (const char* n : extra) std::printf(" %s", n);
+  std::printf("\n  not covered (forwarded):");
+  for (const char* n : missing) std::printf(" %s", n);
+  std::printf("\n");
+}
+
 }  // namespace
 
 int state_coverage(bool summary_only) {
@@ -65,8 +159,11 @@ int state_coverage(bool summary_only) {
     const GlsEnumInfo& e = gls_enum_table[i];
     if (!in_group(e.groups, "GetPName") || e.value == last) continue;
     last = e.value;
-    const bool answered =
+    bool answered =
         state::field_for_pname(GLenum(e.value)) >= 0 || state::field_for_indexed_pname(GLenum(e.value)) >= 0;
+    answered = answered || e.value == GL_ELEMENT_ARRAY_BUFFER_BINDING;  // the bound VAO's (vertex_arrays.cpp)
+    for (size_t k = 0; k < state::kVertexBindingPnameCount; ++k)  // the bound VAO's bindings (glGet*i_v)
+      answered = answered || state::kVertexBindingPnames[k].pname == e.value;
     (answered ? covered : missing).push_back(&e);
   }
   // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).
@@ -103,6 +200,9 @@ int state_coverage(bool summary_only) {
   std::printf("\nnot covered (%zu): forwarded to the real GL\n", missing.size());
   for (const GlsEnumInfo* e : missing) std::printf("  %s\n", e->name);
   texture_parameter_coverage();
+  vertex_array_coverage();
+  framebuffer_parameter_coverage();
+  buffer_parameter_coverage();
   return kExitOk;
 }
 

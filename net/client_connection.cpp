@@ -1,5 +1,10 @@
 #include "glstream/net/client_connection.h"
 
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <atomic>
+
 #include <fmt/format.h>
 
 #include "glstream/net/envelope.h"
@@ -21,8 +26,40 @@ void send_bytes(zmq::socket_t& s, const std::vector<uint8_t>& bytes, bool more) 
 
 }  // namespace
 
+// Borrowed parts ZeroMQ still holds. Its free callbacks run on the I/O thread and count
+// down here; the last one wakes send() through the eventfd, which wait_until() polls
+// with the socket. Shared with every callback, so a connection gone first is no harm.
+struct BorrowedParts {
+  std::atomic<uint64_t> outstanding{0};
+  int wake = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
+  ~BorrowedParts() {
+    if (wake >= 0) ::close(wake);
+  }
+  struct Hint {
+    void (*release)(void*, void*);
+    void* owner;
+    std::shared_ptr<BorrowedParts> parts;
+  };
+  static void free_part(void* data, void* hint) {
+    auto* h = static_cast<Hint*>(hint);
+    if (h->release) h->release(data, h->owner);
+    std::shared_ptr<BorrowedParts> parts = std::move(h->parts);
+    delete h;
+    if (parts->outstanding.fetch_sub(1) == 1) {
+      uint64_t one = 1;
+      (void)!::write(parts->wake, &one, sizeof one);
+    }
+  }
+  void drain_wake() {
+    uint64_t count;
+    (void)!::read(wake, &count, sizeof count);
+  }
+};
+
 ClientConnection::ClientConnection(const ClientOptions& options)
-    : options_(options), socket_(options.context ? *options.context : process_context(), zmq::socket_type::dealer) {}
+    : options_(options),
+      socket_(options.context ? *options.context : process_context(), zmq::socket_type::dealer),
+      borrowed_(std::make_shared<BorrowedParts>()) {}
 
 ClientConnection::~ClientConnection() = default;
 
@@ -47,12 +84,18 @@ Result<std::unique_ptr<ClientConnection>> ClientConnection::open(const ClientOpt
   return c;
 }
 
+Hello ClientConnection::own_hello() const {
+  Hello h = local_hello(options_.client_name, options_.process_token);
+  h.rank = options_.rank;
+  h.ranks = options_.ranks;
+  return h;
+}
+
 Result<void> ClientConnection::handshake() {
-  send_bytes(socket_, encode_hello(local_hello(options_.client_name, options_.process_token), false), false);
+  send_bytes(socket_, encode_hello(own_hello(), false), false);
   auto ok = wait_until(options_.connect_timeout, "the handshake (wire.HelloReply)", [&] { return hello_received_; });
   if (!ok) return ok;
-  auto compatible = check_compatible(local_hello(options_.client_name, options_.process_token), server_hello_, "client",
-                                     "server");
+  auto compatible = check_compatible(own_hello(), server_hello_, "client", "server");
   if (!compatible) {
     fail(compatible.error().message);
     return Error{fmt::format("{} refused: {}", describe_server(), compatible.error().message)};
@@ -149,8 +192,11 @@ Result<void> ClientConnection::wait_until(std::chrono::milliseconds timeout, con
       fail(why);
       return Error{why};
     }
-    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {monitor_->socket().handle(), 0, ZMQ_POLLIN, 0}};
-    zmq::poll(items, 2, left);
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0},
+                               {monitor_->socket().handle(), 0, ZMQ_POLLIN, 0},
+                               {nullptr, borrowed_->wake, ZMQ_POLLIN, 0}};
+    zmq::poll(items, borrowed_->wake >= 0 ? 3 : 2, left);
+    if (items[2].revents & ZMQ_POLLIN) borrowed_->drain_wake();
   }
 }
 
@@ -165,13 +211,33 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
     });
     if (!ok) return ok.error();
   }
+  if (borrowed_->wake < 0)  // no eventfd to wait with: copy what is borrowed
+    for (OutgoingPart& p : message.parts)
+      if (p.borrowed) {
+        OutgoingMessage copy;
+        copy.add_copy(p.data, p.size);
+        if (p.release) p.release(const_cast<void*>(p.data), p.owner);
+        p = copy.parts.back();
+        copy.parts.clear();
+      }
   const uint64_t sequence = next_sequence_++;
+  uint64_t borrowed = 0;
   try {
     send_bytes(socket_, encode_token({sequence}), !message.parts.empty());
     for (size_t i = 0; i < message.parts.size(); ++i) {
       OutgoingPart& p = message.parts[i];
-      zmq::message_t m(const_cast<void*>(p.data), p.size, p.release, p.owner);
+      void (*release)(void*, void*) = p.release;
+      void* owner = p.owner;
+      if (p.borrowed) {
+        // Counted until ZeroMQ's free callback: then the socket has the bytes.
+        owner = new BorrowedParts::Hint{p.release, p.owner, borrowed_};
+        release = BorrowedParts::free_part;
+        borrowed_->outstanding++;
+        borrowed++;
+        stats_.borrowed_bytes += p.size;
+      }
       p.release = nullptr;  // ZeroMQ owns it now
+      zmq::message_t m(const_cast<void*>(p.data), p.size, release, owner);
       socket_.send(m, i + 1 < message.parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
     }
   } catch (const zmq::error_t& e) {
@@ -182,6 +248,12 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
   bytes_in_flight_ += bytes;
   stats_.messages++;
   stats_.bytes += bytes;
+  if (borrowed) {
+    stats_.borrowed_parts += borrowed;
+    auto ok = wait_until(options_.reply_timeout, "the socket to take data the application owns (a stalled server?)",
+                         [&] { return borrowed_->outstanding.load() == 0; });
+    if (!ok) return ok.error();
+  }
   return sequence;
 }
 

@@ -13,7 +13,7 @@ namespace {
 
 // Field offsets of wire.Hello / wire.HelloReply (docs/network.md §Handshake).
 constexpr size_t kMagicAt = 8, kVersionAt = 12, kHashAt = 16, kCountAt = 24, kApiHashAt = 32, kLimitsAt = 40,
-                 kTokenAt = 72, kNameLengthAt = 80, kNameAt = 88;
+                 kTokenAt = 72, kRankAt = 80, kRanksAt = 84, kNameLengthAt = 88, kNameAt = 96;
 
 template <class T>
 void put(uint8_t* p, T v) {
@@ -61,6 +61,8 @@ std::vector<uint8_t> encode_hello(const Hello& h, bool reply) {
   put(&r[kLimitsAt + 16], h.limits.max_chunk_bytes);
   put(&r[kLimitsAt + 24], h.limits.max_names);
   put(&r[kTokenAt], h.process_token);
+  put(&r[kRankAt], h.rank);
+  put(&r[kRanksAt], h.ranks);
   put<uint32_t>(&r[kNameLengthAt], static_cast<uint32_t>(name));
   std::memcpy(&r[kNameAt], h.peer_name.data(), name);
   if (!constants.empty()) std::memcpy(&r[constants_at], constants.data(), constants.size());
@@ -69,19 +71,29 @@ std::vector<uint8_t> encode_hello(const Hello& h, bool reply) {
 
 Result<Hello> decode_hello(std::span<const uint8_t> r, bool reply) {
   const char* what = reply ? "wire.HelloReply" : "wire.Hello";
-  if (r.size() < kNameAt) return Error{fmt::format("{}: {} bytes, shorter than its {} fixed bytes", what, r.size(), kNameAt)};
+  Hello h;
+  if (r.size() >= kVersionAt + 4) {
+    h.magic = get<uint32_t>(&r[kMagicAt]);
+    h.protocol_version = get<uint32_t>(&r[kVersionAt]);
+  }
+  // The layout after the version is that version's: a peer of another version fails
+  // here as often as in check_compatible, and the version is what it must be told.
+  auto refuse = [&](std::string why) {
+    if (h.magic == kHelloMagic && h.protocol_version != kProtocolVersion)
+      return Error{fmt::format("{}: from a peer speaking protocol version {} (this is version {}): run the same glstream "
+                               "release on both sides ({})",
+                               what, h.protocol_version, kProtocolVersion, why)};
+    return Error{fmt::format("{}: {}", what, why)};
+  };
+  if (r.size() < kNameAt) return refuse(fmt::format("{} bytes, shorter than its {} fixed bytes", r.size(), kNameAt));
   uint32_t opcode = get<uint32_t>(&r[0]), length = get<uint32_t>(&r[4]);
   uint32_t expected = reply ? kOpHelloReply : kOpHello;
-  Hello h;
-  h.magic = get<uint32_t>(&r[kMagicAt]);
-  h.protocol_version = get<uint32_t>(&r[kVersionAt]);
   if (opcode != expected) {
     if (h.magic == kHelloMagic && opcode < 16 && h.protocol_version != kProtocolVersion)
-      return Error{fmt::format("{}: opcode {} where {} was expected, from a peer speaking protocol version {} (this is version {})",
-                               what, opcode, expected, h.protocol_version, kProtocolVersion)};
+      return refuse(fmt::format("opcode {} where {} was expected", opcode, expected));
     return Error{fmt::format("{}: the first record has opcode {}, not {} (not a glstream peer, or not a handshake)", what, opcode, expected)};
   }
-  if (length != r.size()) return Error{fmt::format("{}: record length {} but the message part has {} bytes", what, length, r.size())};
+  if (length != r.size()) return refuse(fmt::format("record length {} but the message part has {} bytes", length, r.size()));
   h.opcode_table_hash = get<uint64_t>(&r[kHashAt]);
   h.opcode_count = get<uint32_t>(&r[kCountAt]);
   h.api_hash = get<uint64_t>(&r[kApiHashAt]);
@@ -90,16 +102,21 @@ Result<Hello> decode_hello(std::span<const uint8_t> r, bool reply) {
   h.limits.max_chunk_bytes = get<uint64_t>(&r[kLimitsAt + 16]);
   h.limits.max_names = get<uint64_t>(&r[kLimitsAt + 24]);
   h.process_token = get<uint64_t>(&r[kTokenAt]);
+  h.rank = get<uint32_t>(&r[kRankAt]);
+  h.ranks = get<uint32_t>(&r[kRanksAt]);
+  if (h.ranks > kMaxRanks) return refuse(fmt::format("a job of {} ranks (at most {})", h.ranks, kMaxRanks));
+  if (h.ranks ? h.rank >= h.ranks : h.rank != 0)
+    return refuse(fmt::format("rank {} of {} ranks (a rank is 0..ranks-1, and 0 outside a job)", h.rank, h.ranks));
   uint32_t name = get<uint32_t>(&r[kNameLengthAt]);
-  if (name > kMaxPeerNameBytes) return Error{fmt::format("{}: peer name of {} bytes (at most {})", what, name, kMaxPeerNameBytes)};
+  if (name > kMaxPeerNameBytes) return refuse(fmt::format("peer name of {} bytes (at most {})", name, kMaxPeerNameBytes));
   size_t constants_at = wire::align8(kNameAt + name);
   // A Hello ends with the name; a HelloReply may go on with the constant GL state.
   if (reply ? constants_at > r.size() : constants_at != r.size())
-    return Error{fmt::format("{}: a {}-byte peer name needs a {}-byte record, not {}", what, name, constants_at, r.size())};
+    return refuse(fmt::format("a {}-byte peer name needs a {}-byte record, not {}", name, constants_at, r.size()));
   h.peer_name.assign(reinterpret_cast<const char*>(&r[kNameAt]), name);
   if (reply) {
     auto constants = decode_gl_constants(r.subspan(constants_at));
-    if (!constants) return Error{fmt::format("{}: {}", what, constants.error().message)};
+    if (!constants) return refuse(constants.error().message);
     h.constants = std::move(*constants);
   }
   for (char& c : h.peer_name)

@@ -7,13 +7,23 @@
 
 namespace gls::net {
 
-SocketMonitor::SocketMonitor(zmq::context_t& context, zmq::socket_t& watched, int events) : pair_(context, zmq::socket_type::pair) {
+SocketMonitor::SocketMonitor(zmq::context_t& context, zmq::socket_t& watched, int events)
+    : watched_(watched.handle()), pair_(context, zmq::socket_type::pair) {
   static std::atomic<uint64_t> counter{0};
   std::string endpoint = fmt::format("inproc://glstream-monitor-{}-{}", static_cast<const void*>(&watched), counter++);
-  if (zmq_socket_monitor(watched.handle(), endpoint.c_str(), events) != 0)
+  if (zmq_socket_monitor(watched_, endpoint.c_str(), events) != 0)
     throw zmq::error_t();
   pair_.set(zmq::sockopt::linger, 0);
+  // No queue limit on our side (an inproc pipe is unbounded when either end's limit is
+  // 0): events not yet read must never block libzmq's I/O thread (see monitor.h).
+  pair_.set(zmq::sockopt::rcvhwm, 0);
   pair_.connect(endpoint);
+}
+
+SocketMonitor::~SocketMonitor() {
+  // Stop the events first: the watched socket lingers after its owner closes it, and an
+  // event it sent then into our closed PAIR would block libzmq's I/O thread for good.
+  zmq_socket_monitor(watched_, nullptr, 0);
 }
 
 bool SocketMonitor::next(MonitorEvent& out) {

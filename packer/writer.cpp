@@ -32,6 +32,8 @@ Writer& Writer::operator=(Writer&& o) noexcept {
   blobs_ = std::move(o.blobs_);
   o.blobs_.clear();
   blob_bytes_ = std::exchange(o.blob_bytes_, 0);
+  borrowed_ = std::exchange(o.borrowed_, 0);
+  borrow_threshold = o.borrow_threshold;
   last_at_ = std::exchange(o.last_at_, kNone);
   run_at_ = std::exchange(o.run_at_, kNone);
   run_opcode_ = o.run_opcode_;
@@ -118,8 +120,16 @@ uint8_t* Writer::reserve(uint64_t bytes) {
 }
 
 uint32_t Writer::add_blob(const void* data, uint64_t bytes) {
-  auto part = new_part(bytes);
-  if (bytes) std::memcpy(part->words.get(), data, bytes);
+  std::unique_ptr<PartBuffer> part;
+  if (borrow_threshold && bytes >= borrow_threshold) {
+    part = std::make_unique<PartBuffer>();
+    part->borrowed = static_cast<const uint8_t*>(data);
+    part->bytes = bytes;
+    ++borrowed_;
+  } else {
+    part = new_part(bytes);
+    if (bytes) std::memcpy(part->words.get(), data, bytes);
+  }
   blob_bytes_ += bytes;
   blobs_.push_back(std::move(part));
   return static_cast<uint32_t>(blobs_.size());
@@ -143,11 +153,15 @@ OutMessage Writer::take_message() {
   records->words = std::move(words_);
   records->bytes = size_;
   m.parts_.push_back({records->data(), records->bytes, records.release()});
-  for (auto& b : blobs_) m.parts_.push_back({b->data(), b->bytes, b.release()});
+  for (auto& b : blobs_) {
+    const bool borrowed = b->borrowed != nullptr;
+    m.parts_.push_back({b->data(), b->bytes, b.release(), borrowed});
+  }
   capacity_ = 0;
   size_ = 0;
   blobs_.clear();
   blob_bytes_ = 0;
+  borrowed_ = 0;
   return m;
 }
 
@@ -156,6 +170,7 @@ void Writer::clear() {
   size_ = 0;
   blobs_.clear();
   blob_bytes_ = 0;
+  borrowed_ = 0;
 }
 
 OutMessage::OutMessage(OutMessage&& o) noexcept : parts_(std::move(o.parts_)) { o.parts_.clear(); }

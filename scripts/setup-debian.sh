@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
   xvfb xauth x11-utils
   clang-14 libclang-rt-14-dev
+  llvm-14  # llvm-symbolizer: the fuzz session's sanitizer reports name functions and lines
 )
 missing=()
 for p in "${packages[@]}"; do

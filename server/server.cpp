@@ -2,6 +2,8 @@
 
 #include <poll.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -21,6 +23,8 @@
 namespace gls::server {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
 struct Binding {
   GLuint draw = 0, read = 0, context = 0;
   bool operator==(const Binding&) const = default;
@@ -30,6 +34,7 @@ struct Connection {
   net::PeerId peer;
   StreamId id = 0;
   uint64_t process = 0;
+  uint32_t rank = 0, ranks = 0;  // from the Hello; ranks 0: not part of a parallel job
   std::string name;
   std::deque<net::ServerEvent> queue;  // received, not yet fully executed
   size_t offset = 0;                   // where the front message resumes
@@ -40,6 +45,17 @@ struct Connection {
   Binding binding;                     // the stream's current drawables and context (server ids)
   int problems_reported = 0;
   int deadlocks_reported = 0;  // releases by break_deadlock() logged
+};
+
+// The ranks of one parallel job (clients whose Hello says the same rank count) the server
+// has seen connect. Until every rank came (or rank_wait ran out), a blocked stream may be
+// waiting for a rank that is only late, so the deadlock breaker must not release it.
+struct Job {
+  std::set<uint32_t> seen;
+  Clock::time_point first;  // the job's first rank connected
+  size_t live = 0;          // its connections now
+  bool given_up = false;    // rank_wait ran out: the missing ranks were taken for dead
+  bool complete(uint32_t ranks) const { return seen.size() >= ranks; }
 };
 
 uint64_t message_bytes(const net::ServerEvent& e) {
@@ -69,6 +85,7 @@ struct Server::Impl final : StreamHandler {
   std::map<StreamId, Connection> connections;
   std::map<net::PeerId, StreamId> by_peer;
   std::map<uint64_t, int> live_per_process;
+  std::map<uint32_t, Job> jobs;  // by rank count: a server serves one job of each size at a time
   ClientIds ids;
   SyncObjects sync_objects;
   Connection* running = nullptr;
@@ -96,6 +113,8 @@ struct Server::Impl final : StreamHandler {
       c.peer = e.peer;
       c.id = next_stream++;
       c.process = e.hello.process_token;
+      c.rank = e.hello.rank;
+      c.ranks = e.hello.ranks;
       c.name = e.who;
       by_peer[e.peer] = c.id;
       live_per_process[c.process]++;
@@ -105,6 +124,7 @@ struct Server::Impl final : StreamHandler {
       seen_client = true;
       stats.connections++;
       log(fmt::format("{} connected", c.name));
+      if (c.ranks) rank_connected(c);
       connections.emplace(c.id, std::move(c));
       return;
     }
@@ -135,6 +155,9 @@ struct Server::Impl final : StreamHandler {
     stats.dropped++;
     for (StreamId r : sync_objects.remove_stream(c.id, abnormal)) unblock(r);
     uint64_t process = c.process;
+    if (auto j = jobs.find(c.ranks); c.ranks && j != jobs.end() && --j->second.live == 0 &&
+                                     (j->second.complete(c.ranks) || j->second.given_up))
+      jobs.erase(j);  // the job is over: the next one of this size starts afresh
     by_peer.erase(c.peer);
     if (current == c.id) current = 0;
     connections.erase(c.id);
@@ -154,6 +177,53 @@ struct Server::Impl final : StreamHandler {
     for (uint32_t client_window : ids.client_windows_of(process))
       if (auto w = ids.remove_window(process, client_window); w && w->second) chain.glsWindowDestroy(w->first);
     ids.forget_process(process);
+  }
+
+  // --- the ranks of parallel jobs ---
+  void rank_connected(const Connection& c) {
+    auto [it, created] = jobs.try_emplace(c.ranks);
+    Job& j = it->second;
+    if (created) j.first = Clock::now();
+    j.live++;
+    if (j.given_up && !j.seen.count(c.rank))
+      log(fmt::format("{}: rank {} of {} connected after the server stopped waiting for it ({} ms): barriers already "
+                      "count one stream fewer for it",
+                      c.name, c.rank, c.ranks, config.rank_wait.count()));
+    j.seen.insert(c.rank);
+  }
+
+  // A job whose first rank connected rank_wait ago still misses ranks: they are taken
+  // for dead (vanished before they connected), so the others stop waiting for them.
+  void give_up_missing_ranks(Clock::time_point now) {
+    for (auto& [ranks, j] : jobs) {
+      if (j.given_up || j.complete(ranks) || now - j.first < config.rank_wait) continue;
+      j.given_up = true;
+      for (uint32_t r = 0; r < ranks; ++r) {
+        if (j.seen.count(r)) continue;
+        log(fmt::format("rank {} of a {}-rank job has not connected within {} ms of the job's first rank: taken for "
+                        "dead (it exited before it connected, or never started)",
+                        r, ranks, config.rank_wait.count()));
+        for (StreamId s : sync_objects.stream_never_connected()) unblock(s);
+      }
+    }
+  }
+
+  bool waiting_for_ranks() const {
+    for (const auto& [ranks, j] : jobs)
+      if (!j.given_up && !j.complete(ranks)) return true;
+    return false;
+  }
+
+  // How long a poll may sleep before give_up_missing_ranks() is due.
+  std::chrono::milliseconds until_rank_wait_ends(std::chrono::milliseconds at_most) const {
+    auto now = Clock::now();
+    auto wait = at_most;
+    for (const auto& [ranks, j] : jobs) {
+      if (j.given_up || j.complete(ranks)) continue;
+      auto left = std::chrono::ceil<std::chrono::milliseconds>(j.first + config.rank_wait - now);
+      wait = std::clamp(left, std::chrono::milliseconds(0), wait);
+    }
+    return wait;
   }
 
   void unblock(StreamId s) {
@@ -197,6 +267,8 @@ struct Server::Impl final : StreamHandler {
   // could ever wake them (sync_objects.h), so they all continue, each with a log line.
   bool break_deadlock() {
     if (connections.empty()) return false;
+    // A rank not connected yet may be the one they wait for: it is late, not dead.
+    if (waiting_for_ranks()) return false;
     for (const auto& [id, c] : connections)
       if (!c.blocked) return false;
     auto released = sync_objects.break_deadlock();
@@ -341,8 +413,9 @@ struct Server::Impl final : StreamHandler {
 
   void step(std::chrono::milliseconds timeout, int stop_fd) {
     events.clear();
-    socket->poll(timeout, events, stop_fd);
+    socket->poll(until_rank_wait_ends(timeout), events, stop_fd);
     for (auto& e : events) handle(e);
+    give_up_missing_ranks(Clock::now());
     run_ready();
   }
 };

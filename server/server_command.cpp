@@ -35,6 +35,7 @@ struct ServerArgs {
   std::vector<std::string> sets, curve_allow;
   bool shared_window = false, once = false, stop_on_stdin_eof = false;
   int heartbeat_ms = 1000, heartbeat_timeout_ms = 5000;
+  int rank_wait_ms = 10000;
 };
 
 int stop_pipe[2] = {-1, -1};
@@ -105,6 +106,7 @@ int serve(const ServerArgs& a) {
   config.net.server_name = a.name.empty() ? fmt::format("{}[{}]", node->name, getpid()) : a.name;
   config.net.heartbeat.interval = std::chrono::milliseconds(a.heartbeat_ms);
   config.net.heartbeat.timeout = std::chrono::milliseconds(a.heartbeat_timeout_ms);
+  config.rank_wait = std::chrono::milliseconds(a.rank_wait_ms);
   std::vector<std::filesystem::path> allowed(a.curve_allow.begin(), a.curve_allow.end());
   auto keys = net::load_server_keys(a.curve_key, allowed);
   if (!keys) {
@@ -188,6 +190,10 @@ void add_server_command(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--curve-allow", a->curve_allow, "CURVE: an accepted client's public key file (NAME.pub); repeat for more")->allow_extra_args(false);
   cmd->add_option("--heartbeat-ms", a->heartbeat_ms, "Heartbeat interval")->check(CLI::Range(10, 600000));
   cmd->add_option("--heartbeat-timeout-ms", a->heartbeat_timeout_ms, "A client silent for this long is dropped")->check(CLI::Range(10, 3600000));
+  cmd->add_option("--rank-wait-ms", a->rank_wait_ms,
+                  "How long after a parallel job's first rank connected a rank still missing is taken for dead "
+                  "(until then a deadlock is not broken: the rank may only be late)")
+      ->check(CLI::Range(1, 3600000));
   cmd->add_option("--name", a->name, "The name clients see in messages (default NODE[pid])");
   cmd->callback([a, &action] { action = [a] { return serve(*a); }; });
 }

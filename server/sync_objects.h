@@ -52,6 +52,10 @@ class SyncObjects {
   Outcome semaphore_destroy(StreamId s, uint32_t name);
   // The stream is gone (`abnormal`: without a goodbye): released streams may continue.
   std::vector<StreamId> remove_stream(StreamId s, bool abnormal);
+  // A stream the server expected (a rank of a parallel job) never came: it counts as one
+  // that vanished before it took part anywhere.
+  std::vector<StreamId> stream_never_connected() { return remove_stream(kNoStream, true); }
+  static constexpr StreamId kNoStream = 0;  // the server numbers streams from 1
   // Every live stream is blocked and one went away abnormally before: empties every
   // barrier and semaphore queue; returns the streams released (with what they waited on).
   struct Release {

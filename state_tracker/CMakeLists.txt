@@ -17,11 +17,14 @@ add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
 
 add_library(glstream_state STATIC
   bits.cpp
+  buffer_objects.cpp
   context.cpp
   materials.cpp
   planes.cpp
   texture_env.cpp
   texture_objects.cpp
+  framebuffer_objects.cpp
+  vertex_arrays.cpp
   vertex_attribs.cpp
   matrix_stacks.cpp
   server_strings.cpp

@@ -292,6 +292,14 @@ template <typename T, typename Convert>
 bool Context::read_indexed_components(GLenum pname, GLuint index, T* out, Convert convert,
                                       bool floats_unanswered) const {
   const int found = field_for_indexed_pname(pname);
+  GLint64 binding_value = 0;
+  bool refused = false;
+  if (found < 0 && vertex_binding_indexed(pname, index, &binding_value, &refused)) {  // the bound VAO's
+    // Mesa's INT64_TO_INT for glGetIntegeri_v of the offset; exact for the other forms.
+    if (!refused) out[0] = convert(false, double(std::clamp<GLint64>(binding_value, INT_MIN, INT_MAX)));
+    if (!refused && sizeof(T) == 8) out[0] = T(binding_value);
+    return true;
+  }
   if (found < 0) return false;
   const FieldInfo& f = kFields[found];
   if (f.indexed == 2) {  // glIsEnabledi only

@@ -351,6 +351,11 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
         g.append('  Tracking& t = t_tracking;')
         to_context = '  if (t.context) t.context->%s(%s);' % (cmd.name, args)
         to_child = "  if (t.child && t.child->%s) t.child->%s(%s);" % (cmd.name, cmd.name, args)
+        if cmd.returns:  # the child's result is the caller's (a map pointer): the child first
+            g[-2] = 'static %s GLAPIENTRY track_%s(%s) {' % (cmd.returns, cmd.name, cmd.params)
+            g += ['  %s result{};' % cmd.returns, to_child.replace(') t.child->', ') result = t.child->'),
+                  to_context, '  return result;', '}']
+            continue
         g += [to_child, to_context, '}'] if cmd.child_first else [to_context, to_child, '}']
     g.append('\nvoid install_tracking(GlsDispatch* table) {')
     for cmd in commands:
@@ -467,12 +472,17 @@ def wire_bytes(it):
 
 def gen_arg(ctype, name, spec, lists, prev='0'):
     base = ctype.replace('const', '').replace('*', '').strip()
+    if base == 'void':  # a pointer argument (offset/null specs)
+        base = 'const void*'
     alts = spec.split('|')
     if len(alts) > 1:
         parts = ['[&]() -> %s { %s return %s; }' % (base, gen_arg(base, 'x_', a, lists, prev), 'x_') for a in alts]
         return '%s %s = rnd_.pick<%s>({%s});' % (base, name, base, ', '.join(parts))
     kind, *rest = spec.split(':')
     if kind == 'enum':
+        if len(rest) > 1:  # enum:LIST:EXCLUDED  never a member of EXCLUDED (errors the tracker cannot know)
+            return '%s %s = rnd_.enum_except({%s}, {%s});' % (base, name, ', '.join(lists[rest[0]]),
+                                                             ', '.join(lists[rest[1]]))
         return '%s %s = rnd_.enum_of({%s});' % (base, name, ', '.join(lists[rest[0]]))
     if kind == 'only':  # a member of the list, never another enum (see its command's comment)
         values = lists[rest[0]]
@@ -499,6 +509,11 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
     if kind == 'texparam_vector':  # 4 values for the previous argument, a glTexParameter pname
         return ('%s %s_store[4]; rnd_.tex_param_vector<%s>(GLenum(%s), %s_store); const %s* %s = %s_store;'
                 % (base, name, base, prev, name, base, name, name))
+    if kind == 'offset':  # offset:lo:hi  a pointer holding a small integer (a buffer offset, never read)
+        return 'const void* %s = reinterpret_cast<const void*>(uintptr_t(rnd_.integer(%sLL, %sLL)));' % (
+            name, rest[0], rest[1])
+    if kind == 'null':  # a null pointer (glBufferData's data: contents are not state)
+        return 'const void* %s = nullptr;' % name
     if kind == 'texture_unit':
         return '%s %s = rnd_.texture_unit();' % (base, name)
     if kind in ('fv', 'iv', 'dv'):

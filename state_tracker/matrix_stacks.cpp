@@ -232,6 +232,12 @@ bool Context::derived_query(GLenum pname, double* values, int* count, bool* norm
       values[0] = double(strings_->extensions.size());
       *count = 1;
       return true;
+    // Object state (vertex_arrays.cpp), answered here but not listed in kDerivedPnames:
+    // Diff/Switch leave it to the stream (their oracles compare the listed ones).
+    case GL_ELEMENT_ARRAY_BUFFER_BINDING:
+      values[0] = double(bound_vertex_array().element_array_buffer);
+      *count = 1;
+      return true;
     case GL_CURRENT_MATRIX_STACK_DEPTH_ARB:
     case GL_TRANSPOSE_CURRENT_MATRIX_ARB:
     case GL_CURRENT_MATRIX_ARB:

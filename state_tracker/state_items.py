@@ -102,9 +102,11 @@ UNIT_KINDS = [
 class Cmd:
     # child_first: the tracking entry calls the child (the real GL) first and the setter
     # after it, for commands whose outputs the setter reads (names glGenTextures returns).
-    def __init__(self, name, params, gen, body, child_first=False):
+    # returns: the command's C return type; the child is called first and its result
+    # returned (glMapBuffer's pointer, glUnmapBuffer's status).
+    def __init__(self, name, params, gen, body, child_first=False, returns=None):
         self.name, self.params, self.gen, self.body = name, params, gen, body
-        self.child_first = child_first
+        self.child_first, self.returns = child_first, returns
 
 
 ENUM_LISTS = {
@@ -151,8 +153,8 @@ def item(name, group, fields, emit, units=None, invalidates=None, broadcast=None
     items.append(Item(name, group, fields, emit, units, invalidates, broadcast, manual))
 
 
-def cmd(name, params, gen, body, child_first=False):
-    commands.append(Cmd(name, params, gen, body, child_first))
+def cmd(name, params, gen, body, child_first=False, returns=None):
+    commands.append(Cmd(name, params, gen, body, child_first, returns))
 
 
 # --- Enables (glEnable/glDisable/glIsEnabled) -----------------------------------------
@@ -1062,6 +1064,8 @@ for kind, target, limit, offset_align, size_align in BUFFER_SLOTS:
          'else d->glBindBufferRange(%s, unit, %s, GLintptr(%s), GLsizeiptr(%s));' % (o, z, target, b, target, b, o, z),
          units=kind, invalidates=target[3:].lower() + '_binding')
     generic = 'set_%s_binding(buffer);' % target[3:].lower()
+    if kind == 'transform_feedback_buffer':  # the slot holds a live object now (buffer_objects.cpp)
+        generic += '\n      feedback_slot_bound(index);'
     base_cases.append('''    case %s:
       if (index >= GLuint(%s)) return error(GL_INVALID_VALUE);
       set_%s(index, buffer, 0, 0);
@@ -1081,6 +1085,7 @@ for kind, target, limit, offset_align, size_align in BUFFER_SLOTS:
       return;''' % (target, limit, offset_align, size_align,
                     ' || offset < 0' if kind == 'transform_feedback_buffer' else '', slot, kept, generic))
 cmd('glBindBufferBase', 'GLenum target, GLuint index, GLuint buffer', 'enum:indexed_buffer_target uint:0:20 name:buffer', '''
+  bind_buffer_object(buffer);  // Mesa makes the object before it checks the target
   switch (target) {
 %s
     default: return error(GL_INVALID_ENUM);
@@ -1089,6 +1094,7 @@ cmd('glBindBufferBase', 'GLenum target, GLuint index, GLuint buffer', 'enum:inde
 # feedback refuses a negative offset.
 cmd('glBindBufferRange', 'GLenum target, GLuint index, GLuint buffer, GLintptr offset, GLsizeiptr size',
     'enum:indexed_buffer_target uint:0:20 name:buffer int:-8:70|aligned:16:-1:6 int:-4:100|aligned:16:0:8', '''
+  bind_buffer_object(buffer);  // Mesa makes the object before it checks anything
   if (buffer != 0 && size <= 0) return error(GL_INVALID_VALUE);
   if (!is_indexed_buffer_target(target)) return error(GL_INVALID_ENUM);
   switch (target) {
@@ -1119,12 +1125,69 @@ ENUM_LISTS['buffer_target'] = [t for t, _ in BUFFER_TARGETS] + UNTRACKED_BUFFER_
 for target, pname in BUFFER_TARGETS:
     item(pname[3:].lower(), 'buffer_binding', [F(pname, 'uint', id=pname[3:].lower())], 'glBindBuffer(%s, *)' % target)
 cmd('glBindBuffer', 'GLenum target, GLuint buffer', 'enum:buffer_target name:buffer', '''
+  if (is_buffer_target(target)) bind_buffer_object(buffer);  // Mesa: the target first
   switch (target) {
 %s
 %s
     default: return error(GL_INVALID_ENUM);
   }''' % ('\n'.join('    case %s: set_%s(buffer); return;' % (t, p[3:].lower()) for t, p in BUFFER_TARGETS),
-         '\n'.join('    case %s: return;' % t for t in UNTRACKED_BUFFER_TARGETS)))
+         # The element array buffer is the bound vertex array object's (vertex_arrays.cpp).
+         '\n'.join('    case %s: %sreturn;' % (t, 'bind_element_array_buffer(buffer); ' * (t == 'GL_ELEMENT_ARRAY_BUFFER'))
+                   for t in UNTRACKED_BUFFER_TARGETS)))
+
+# Buffer objects (buffer_objects.cpp, as Mesa 22.3's bufferobj.c): names, size, usage,
+# storage flags, immutability and the map state, per share group; answered by
+# glGet{,Named}BufferParameter{iv,i64v} and glIsBuffer. Contents are not state (the data
+# pointers are null in the random tests). The element array buffer is the bound vertex
+# array's (vertex_arrays.cpp). AMD_pinned_memory's binding is not kept: a call through it
+# makes the objects opaque (their queries go to GL) and its errors are GL's, so the
+# random tests never name that target.
+ENUM_LISTS['unattributed_buffer_target'] = ['GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD']
+ENUM_LISTS['buffer_usage'] = ['GL_' + n for n in
+                              'STREAM_DRAW STREAM_READ STREAM_COPY STATIC_DRAW STATIC_READ STATIC_COPY '
+                              'DYNAMIC_DRAW DYNAMIC_READ DYNAMIC_COPY'.split()]
+ENUM_LISTS['buffer_access'] = ['GL_READ_ONLY', 'GL_WRITE_ONLY', 'GL_READ_WRITE']
+BUFFER_TARGET_GEN = 'enum:buffer_target:unattributed_buffer_target'
+# Storage flags and map access bits: mostly valid combinations, now and then any bits.
+STORAGE_FLAGS_GEN = 'uint:0:3|uint:256:259|uint:320:323|uint:448:451|uint:192:195|uint:512:963|uint:0:2047'
+MAP_ACCESS_GEN = 'uint:1:3|uint:1:63|uint:65:67|uint:193:195|uint:0:255|uint:0:4096'
+BUFFER_SIZE_GEN = 'int:-2:200|int:0:0'
+# New names (the tests' pools are fixed): StateBuffers.* tests them.
+cmd('glGenBuffers', 'GLsizei n, GLuint * buffers', 'none', 'if (n < 0) error(GL_INVALID_VALUE);', child_first=True)
+cmd('glCreateBuffers', 'GLsizei n, GLuint * buffers', 'none', 'create_buffers(n, buffers);', child_first=True)
+cmd('glDeleteBuffers', 'GLsizei n, const GLuint * buffers', 'int:-1:4 names:buffer', 'delete_buffers(n, buffers);')
+cmd('glBufferData', 'GLenum target, GLsizeiptr size, const void * data, GLenum usage',
+    BUFFER_TARGET_GEN + ' ' + BUFFER_SIZE_GEN + ' null enum:buffer_usage',
+    'buffer_data(buffer_of_target(target), size, usage);')
+cmd('glNamedBufferData', 'GLuint buffer, GLsizeiptr size, const void * data, GLenum usage',
+    'any_name:buffer ' + BUFFER_SIZE_GEN + ' null enum:buffer_usage', 'buffer_data(buffer_of_name(buffer), size, usage);')
+cmd('glBufferStorage', 'GLenum target, GLsizeiptr size, const void * data, GLbitfield flags',
+    BUFFER_TARGET_GEN + ' ' + BUFFER_SIZE_GEN + ' null ' + STORAGE_FLAGS_GEN,
+    'buffer_storage(buffer_of_target(target), size, flags);')
+cmd('glNamedBufferStorage', 'GLuint buffer, GLsizeiptr size, const void * data, GLbitfield flags',
+    'any_name:buffer ' + BUFFER_SIZE_GEN + ' null ' + STORAGE_FLAGS_GEN,
+    'buffer_storage(buffer_of_name(buffer), size, flags);')
+# glMapBuffer checks the access before the target (Mesa's order).
+cmd('glMapBuffer', 'GLenum target, GLenum access', BUFFER_TARGET_GEN + ' enum:buffer_access', '''
+  const GLbitfield flags = map_access_flags(access);
+  if (!flags) return error(GL_INVALID_ENUM);
+  BufferObject* o = buffer_of_target(target);
+  map_buffer_range(o, 0, o ? GLsizeiptr(o->size) : 0, flags);  // the whole buffer''', returns='void *')
+cmd('glMapNamedBuffer', 'GLuint buffer, GLenum access', 'any_name:buffer enum:buffer_access', '''
+  const GLbitfield flags = map_access_flags(access);
+  if (!flags) return error(GL_INVALID_ENUM);
+  BufferObject* o = buffer_of_name(buffer);
+  map_buffer_range(o, 0, o ? GLsizeiptr(o->size) : 0, flags);  // the whole buffer''', returns='void *')
+cmd('glMapBufferRange', 'GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access',
+    BUFFER_TARGET_GEN + ' int:-4:100|int:0:0 int:-4:200 ' + MAP_ACCESS_GEN,
+    'map_buffer_range(buffer_of_target(target), offset, length, access);', returns='void *')
+cmd('glMapNamedBufferRange', 'GLuint buffer, GLintptr offset, GLsizeiptr length, GLbitfield access',
+    'any_name:buffer int:-4:100|int:0:0 int:-4:200 ' + MAP_ACCESS_GEN,
+    'map_buffer_range(buffer_of_name(buffer), offset, length, access);', returns='void *')
+cmd('glUnmapBuffer', 'GLenum target', BUFFER_TARGET_GEN, 'unmap_buffer(buffer_of_target(target));',
+    returns='GLboolean')
+cmd('glUnmapNamedBuffer', 'GLuint buffer', 'any_name:buffer', 'unmap_buffer(buffer_of_name(buffer));',
+    returns='GLboolean')
 
 TEXTURE_TARGETS = [  # (target, binding pname)
     ('GL_TEXTURE_1D', 'GL_TEXTURE_BINDING_1D'), ('GL_TEXTURE_2D', 'GL_TEXTURE_BINDING_2D'),
@@ -1158,6 +1221,10 @@ cmd('glBindTexture', 'GLenum target, GLuint texture', 'enum:texture_target name:
 # first binding gives multisample textures their own defaults, which a name never
 # generated does not get. Not in the random tests (new names): StateTextures.*.
 cmd('glGenTextures', 'GLsizei n, GLuint * textures', 'none', 'gen_textures(n, textures);', child_first=True)
+# glCreateTextures: objects at once, with their target (a binding to another target is
+# GL_INVALID_OPERATION). New names: StateTextures.CreatedTextures*.
+cmd('glCreateTextures', 'GLenum target, GLsizei n, GLuint * textures', 'none', 'create_textures(target, n, textures);',
+    child_first=True)
 cmd('glDeleteTextures', 'GLsizei n, const GLuint * textures', 'int:-1:4 names:texture', 'delete_textures(n, textures);')
 # Texture parameters (texture_objects.cpp): the targets glTexParameter takes, and some it
 # refuses; the settable pnames, and some only glGetTexParameter takes. Values are drawn
@@ -1224,7 +1291,10 @@ item('read_framebuffer_binding', 'object_binding', [F('GL_READ_FRAMEBUFFER_BINDI
 ENUM_LISTS['framebuffer_target'] = ['GL_FRAMEBUFFER', 'GL_DRAW_FRAMEBUFFER', 'GL_READ_FRAMEBUFFER']
 ENUM_LISTS['renderbuffer_target'] = ['GL_RENDERBUFFER']
 # Object names are not validated yet (no object tracking): the tests bind names they made.
-cmd('glBindVertexArray', 'GLuint array', 'name:vertex_array', 'set_vertex_array_binding(array);')
+# glBindVertexArray takes only names glGenVertexArrays made (vertex_arrays.cpp).
+cmd('glBindVertexArray', 'GLuint array', 'name:vertex_array', '''
+  if (!bind_vertex_array_object(array)) return;
+  set_vertex_array_binding(array);''')
 cmd('glUseProgram', 'GLuint program', 'name:program', 'set_program_binding(program, v.program_pipeline_binding[0]);')
 # Mesa 22 skips the bind when `pipeline` names the pipeline in effect, which is none
 # (0) while glUseProgram has a program installed: glBindProgramPipeline(0) then leaves
@@ -1235,11 +1305,97 @@ cmd('glBindProgramPipeline', 'GLuint pipeline', 'name:pipeline', '''
   set_program_binding(v.current_program[0], pipeline);''')
 cmd('glBindRenderbuffer', 'GLenum target, GLuint renderbuffer', 'enum:renderbuffer_target name:renderbuffer', '''
   if (target != GL_RENDERBUFFER) return error(GL_INVALID_ENUM);
+  bind_renderbuffer_object(renderbuffer);  // framebuffer_objects.cpp: any name, made at its first binding
   set_renderbuffer_binding(renderbuffer);''')
 cmd('glBindFramebuffer', 'GLenum target, GLuint framebuffer', 'enum:framebuffer_target name:framebuffer', '''
   if (!is_framebuffer_target(target)) return error(GL_INVALID_ENUM);
+  bind_framebuffer_object(framebuffer);
   if (target != GL_READ_FRAMEBUFFER) set_draw_framebuffer_binding(framebuffer);
   if (target != GL_DRAW_FRAMEBUFFER) set_read_framebuffer_binding(framebuffer);''')
+
+# --- Framebuffer and renderbuffer objects (framebuffer_objects.cpp, as Mesa 22.3's
+# fbobject.c): which names are objects, and framebuffers' default parameters. Attachments,
+# draw/read buffers and renderbuffer storage are not followed (their queries go to GL).
+# New names (the tests' pools are fixed): StateFramebuffers.* tests them.
+cmd('glCreateFramebuffers', 'GLsizei n, GLuint * framebuffers', 'none', 'create_framebuffers(n, framebuffers);',
+    child_first=True)
+cmd('glCreateRenderbuffers', 'GLsizei n, GLuint * renderbuffers', 'none', 'create_renderbuffers(n, renderbuffers);',
+    child_first=True)
+cmd('glDeleteFramebuffers', 'GLsizei n, const GLuint * framebuffers', 'int:-1:2 names:framebuffer',
+    'delete_framebuffers(n, framebuffers);')
+cmd('glDeleteRenderbuffers', 'GLsizei n, const GLuint * renderbuffers', 'int:-1:2 names:renderbuffer',
+    'delete_renderbuffers(n, renderbuffers);')
+ENUM_LISTS['framebuffer_parameter'] = ['GL_' + n for n in '''FRAMEBUFFER_DEFAULT_WIDTH FRAMEBUFFER_DEFAULT_HEIGHT
+  FRAMEBUFFER_DEFAULT_LAYERS FRAMEBUFFER_DEFAULT_SAMPLES FRAMEBUFFER_DEFAULT_FIXED_SAMPLE_LOCATIONS
+  FRAMEBUFFER_FLIP_Y_MESA FRAMEBUFFER_PROGRAMMABLE_SAMPLE_LOCATIONS_ARB'''.split()]
+FB_PARAM_GEN = 'int:-2:6|int:2046:2050|int:16383:16385'
+cmd('glFramebufferParameteri', 'GLenum target, GLenum pname, GLint param',
+    'enum:framebuffer_target enum:framebuffer_parameter ' + FB_PARAM_GEN,
+    'framebuffer_parameteri_target(target, pname, param);')
+cmd('glNamedFramebufferParameteri', 'GLuint framebuffer, GLenum pname, GLint param',
+    'any_name:framebuffer enum:framebuffer_parameter ' + FB_PARAM_GEN,
+    'framebuffer_parameteri_named(framebuffer, pname, param);')
+
+# --- Vertex array objects (vertex_arrays.cpp, as Mesa 22.3's arrayobj.c/varray.c) ------
+# Per VAO (the default one too): the generic attribute arrays (enable, format, stride,
+# pointer, binding index, relative offset) and the vertex buffer bindings (buffer,
+# offset, stride, divisor), the element array buffer; answered by glGetVertexAttrib*v,
+# glGetVertexAttribPointerv, glGet*i_v(GL_VERTEX_BINDING_*), glGetVertexArray*iv and
+# glIsVertexArray. Object state: Diff/Switch leave it to the stream. Multi-binds
+# (glBindVertexBuffers, glVertexArrayVertexBuffers) and glVertexArrayElementBuffer are
+# not followed: their errors depend on which buffer names are objects.
+ENUM_LISTS['vertex_attrib_type'] = ['GL_' + n for n in '''BYTE UNSIGNED_BYTE SHORT UNSIGNED_SHORT INT UNSIGNED_INT
+  HALF_FLOAT FLOAT DOUBLE FIXED INT_2_10_10_10_REV UNSIGNED_INT_2_10_10_10_REV UNSIGNED_INT_10F_11F_11F_REV
+  HALF_FLOAT_OES UNSIGNED_INT64_ARB BOOL'''.split()]
+VA_SIZE_GEN = 'int:0:5|int:32993:32993'  # 1-4, refused sizes, GL_BGRA
+VA_STRIDE_GEN = 'int:-2:40|int:2040:2050'
+VA_POINTER_GEN = 'offset:0:0|offset:1:64'
+VA_RELATIVE_GEN = 'uint:0:64|uint:2040:2050'
+# New names (the tests' pools are fixed): StateVertexArrays.* tests them.
+cmd('glGenVertexArrays', 'GLsizei n, GLuint * arrays', 'none', 'gen_vertex_arrays(n, arrays, false);', child_first=True)
+cmd('glCreateVertexArrays', 'GLsizei n, GLuint * arrays', 'none', 'gen_vertex_arrays(n, arrays, true);',
+    child_first=True)
+cmd('glDeleteVertexArrays', 'GLsizei n, const GLuint * arrays', 'int:-1:2 names:vertex_array',
+    'delete_vertex_arrays(n, arrays);')
+for name, on in (('Enable', 'true'), ('Disable', 'false')):
+    cmd('gl%sVertexAttribArray' % name, 'GLuint index', 'uint:0:17',
+        'vertex_attrib_enable(&bound_vertex_array(), index, %s);' % on)
+    cmd('gl%sVertexArrayAttrib' % name, 'GLuint vaobj, GLuint index', 'any_name:vertex_array uint:0:17',
+        'vertex_attrib_enable(vertex_array_for_dsa(vaobj), index, %s);' % on)
+cmd('glVertexAttribPointer', 'GLuint index, GLint size, GLenum type, GLboolean normalized, GLsizei stride, '
+    'const void * pointer', 'uint:0:17 %s enum:vertex_attrib_type bool %s %s' % (VA_SIZE_GEN, VA_STRIDE_GEN, VA_POINTER_GEN),
+    'vertex_attrib_pointer(index, VertexAttribKind::floats, size, type, normalized, stride, pointer);')
+for suffix, kind in (('I', 'integer'), ('L', 'doubles')):
+    cmd('glVertexAttrib%sPointer' % suffix, 'GLuint index, GLint size, GLenum type, GLsizei stride, const void * pointer',
+        'uint:0:17 %s enum:vertex_attrib_type %s %s' % (VA_SIZE_GEN, VA_STRIDE_GEN, VA_POINTER_GEN),
+        'vertex_attrib_pointer(index, VertexAttribKind::%s, size, type, GL_FALSE, stride, pointer);' % kind)
+for suffix, kind in (('', 'floats'), ('I', 'integer'), ('L', 'doubles')):
+    normalized = (', GLboolean normalized', ' bool', 'normalized') if not suffix else ('', '', 'GL_FALSE')
+    cmd('glVertexAttrib%sFormat' % suffix,
+        'GLuint attribindex, GLint size, GLenum type%s, GLuint relativeoffset' % normalized[0],
+        'uint:0:17 %s enum:vertex_attrib_type%s %s' % (VA_SIZE_GEN, normalized[1], VA_RELATIVE_GEN),
+        'vertex_attrib_format(&bound_vertex_array(), attribindex, VertexAttribKind::%s, size, type, %s, relativeoffset);'
+        % (kind, normalized[2]))
+    cmd('glVertexArrayAttrib%sFormat' % suffix,
+        'GLuint vaobj, GLuint attribindex, GLint size, GLenum type%s, GLuint relativeoffset' % normalized[0],
+        'any_name:vertex_array uint:0:17 %s enum:vertex_attrib_type%s %s' % (VA_SIZE_GEN, normalized[1], VA_RELATIVE_GEN),
+        'vertex_attrib_format(vertex_array_for_dsa(vaobj), attribindex, VertexAttribKind::%s, size, type, %s, '
+        'relativeoffset);' % (kind, normalized[2]))
+cmd('glVertexAttribBinding', 'GLuint attribindex, GLuint bindingindex', 'uint:0:17 uint:0:17',
+    'vertex_attrib_binding(&bound_vertex_array(), attribindex, bindingindex);')
+cmd('glVertexArrayAttribBinding', 'GLuint vaobj, GLuint attribindex, GLuint bindingindex',
+    'any_name:vertex_array uint:0:17 uint:0:17', 'vertex_attrib_binding(vertex_array_for_dsa(vaobj), attribindex, bindingindex);')
+cmd('glVertexBindingDivisor', 'GLuint bindingindex, GLuint divisor', 'uint:0:17 uint:0:3',
+    'vertex_binding_divisor(&bound_vertex_array(), bindingindex, divisor);')
+cmd('glVertexArrayBindingDivisor', 'GLuint vaobj, GLuint bindingindex, GLuint divisor',
+    'any_name:vertex_array uint:0:17 uint:0:3', 'vertex_binding_divisor(vertex_array_for_dsa(vaobj), bindingindex, divisor);')
+cmd('glVertexAttribDivisor', 'GLuint index, GLuint divisor', 'uint:0:17 uint:0:3', 'vertex_attrib_divisor(index, divisor);')
+cmd('glBindVertexBuffer', 'GLuint bindingindex, GLuint buffer, GLintptr offset, GLsizei stride',
+    'uint:0:17 name:buffer int:-4:4096 ' + VA_STRIDE_GEN,
+    'bind_vertex_buffer(&bound_vertex_array(), bindingindex, buffer, offset, stride);')
+cmd('glVertexArrayVertexBuffer', 'GLuint vaobj, GLuint bindingindex, GLuint buffer, GLintptr offset, GLsizei stride',
+    'any_name:vertex_array uint:0:17 name:buffer int:-4:4096 ' + VA_STRIDE_GEN,
+    'bind_vertex_buffer(vertex_array_for_dsa(vaobj), bindingindex, buffer, offset, stride);')
 
 # --- Materials (glMaterial*, answered by glGetMaterial{f,i}v) and GL_COLOR_MATERIAL --------
 # While GL_COLOR_MATERIAL is on, the attributes glColorMaterial selects follow the

@@ -54,6 +54,34 @@ GLboolean GLAPIENTRY is_texture(GLuint texture) {
   return t.child ? t.child->glIsTexture(texture) : GL_FALSE;
 }
 
+GLboolean GLAPIENTRY is_buffer(GLuint buffer) {
+  Tracking& t = current_tracking();
+  GLboolean v = GL_FALSE;
+  if (t.context && t.context->is_buffer(buffer, &v)) return v;
+  return t.child ? t.child->glIsBuffer(buffer) : GL_FALSE;
+}
+
+GLboolean GLAPIENTRY is_vertex_array(GLuint array) {
+  Tracking& t = current_tracking();
+  GLboolean v = GL_FALSE;
+  if (t.context && t.context->is_vertex_array(array, &v)) return v;
+  return t.child ? t.child->glIsVertexArray(array) : GL_FALSE;
+}
+
+GLboolean GLAPIENTRY is_framebuffer(GLuint framebuffer) {
+  Tracking& t = current_tracking();
+  GLboolean v = GL_FALSE;
+  if (t.context && t.context->is_framebuffer(framebuffer, &v)) return v;
+  return t.child ? t.child->glIsFramebuffer(framebuffer) : GL_FALSE;
+}
+
+GLboolean GLAPIENTRY is_renderbuffer(GLuint renderbuffer) {
+  Tracking& t = current_tracking();
+  GLboolean v = GL_FALSE;
+  if (t.context && t.context->is_renderbuffer(renderbuffer, &v)) return v;
+  return t.child ? t.child->glIsRenderbuffer(renderbuffer) : GL_FALSE;
+}
+
 GLboolean GLAPIENTRY is_enabled(GLenum cap) {
   Tracking& t = current_tracking();
   GLboolean v = GL_FALSE;
@@ -110,6 +138,23 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_texture_parameteriv, &GlsDispatch::glGetTextureParameteriv>(table);
   answer_locally<&Context::get_texture_parameter_iiv, &GlsDispatch::glGetTextureParameterIiv>(table);
   answer_locally<&Context::get_texture_parameter_iuiv, &GlsDispatch::glGetTextureParameterIuiv>(table);
+  answer_locally<&Context::get_buffer_parameteriv, &GlsDispatch::glGetBufferParameteriv>(table);
+  answer_locally<&Context::get_buffer_parameteri64v, &GlsDispatch::glGetBufferParameteri64v>(table);
+  answer_locally<&Context::get_named_buffer_parameteriv, &GlsDispatch::glGetNamedBufferParameteriv>(table);
+  answer_locally<&Context::get_named_buffer_parameteri64v, &GlsDispatch::glGetNamedBufferParameteri64v>(table);
+  table->glIsBuffer = is_buffer;
+  answer_locally<&Context::get_vertex_attrib_iiv, &GlsDispatch::glGetVertexAttribIiv>(table);
+  answer_locally<&Context::get_vertex_attrib_iuiv, &GlsDispatch::glGetVertexAttribIuiv>(table);
+  answer_locally<&Context::get_vertex_attrib_ldv, &GlsDispatch::glGetVertexAttribLdv>(table);
+  answer_locally<&Context::get_vertex_attrib_pointerv, &GlsDispatch::glGetVertexAttribPointerv>(table);
+  answer_locally<&Context::get_vertex_arrayiv, &GlsDispatch::glGetVertexArrayiv>(table);
+  answer_locally<&Context::get_vertex_array_indexediv, &GlsDispatch::glGetVertexArrayIndexediv>(table);
+  answer_locally<&Context::get_vertex_array_indexed64iv, &GlsDispatch::glGetVertexArrayIndexed64iv>(table);
+  table->glIsVertexArray = is_vertex_array;
+  answer_locally<&Context::get_framebuffer_parameteriv, &GlsDispatch::glGetFramebufferParameteriv>(table);
+  answer_locally<&Context::get_named_framebuffer_parameteriv, &GlsDispatch::glGetNamedFramebufferParameteriv>(table);
+  table->glIsFramebuffer = is_framebuffer;
+  table->glIsRenderbuffer = is_renderbuffer;
   table->glIsTexture = is_texture;
   table->glIsEnabled = is_enabled;
   table->glIsEnabledi = is_enabledi;

@@ -9,6 +9,8 @@
 #include "glstream/wire_model.h"
 #include "glstream/wire_run.h"
 #include "glstream/gl_api_info.h"
+#include "record_decoders.h"
+#include "unpack_helpers.h"
 
 namespace gls::wire {
 
@@ -111,7 +113,9 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
         return at + len;
       }
     } else if (opcode != OP_wire_Nop) {
-      DecodeStatus s = decode_record(opcode, r, len, *target_, record_);
+      // The generated decoder straight from its table (record_decoders.h).
+      const RecordDecoder decode = opcode < GLS_WIRE_OPCODE_COUNT ? record_decoders[opcode] : nullptr;
+      DecodeStatus s = decode ? decode(r, len, *target_, record_) : not_decodable(opcode);
       if (!s.ok()) {
         record_.blob_mask = 0;
         return protocol_error(at, s.error);

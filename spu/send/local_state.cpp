@@ -90,6 +90,16 @@ state::Limits limits_from(const net::GlConstants& c, int stencil_bits) {
   // Mesa starts GL_POINT_SIZE_MAX at the larger of the aliased and smooth maximum.
   l.max_point_size = std::max(limit_float(c, GL_ALIASED_POINT_SIZE_RANGE, l.max_point_size, 1),
                               limit_float(c, GL_POINT_SIZE_RANGE, 0.0f, 1));
+  l.max_vertex_attribs = std::min<int>(limit_int(c, GL_MAX_VERTEX_ATTRIBS, l.max_vertex_attribs), state::kVertexAttribArrays);
+  l.max_vertex_attrib_bindings = std::min<int>(limit_int(c, GL_MAX_VERTEX_ATTRIB_BINDINGS, l.max_vertex_attrib_bindings),
+                                               state::kVertexAttribArrays);
+  l.max_vertex_attrib_stride = limit_int(c, GL_MAX_VERTEX_ATTRIB_STRIDE, l.max_vertex_attrib_stride);
+  l.max_vertex_attrib_relative_offset =
+      limit_int(c, GL_MAX_VERTEX_ATTRIB_RELATIVE_OFFSET, l.max_vertex_attrib_relative_offset);
+  l.max_framebuffer_width = limit_int(c, GL_MAX_FRAMEBUFFER_WIDTH, l.max_framebuffer_width);
+  l.max_framebuffer_height = limit_int(c, GL_MAX_FRAMEBUFFER_HEIGHT, l.max_framebuffer_height);
+  l.max_framebuffer_layers = limit_int(c, GL_MAX_FRAMEBUFFER_LAYERS, l.max_framebuffer_layers);
+  l.max_framebuffer_samples = limit_int(c, GL_MAX_FRAMEBUFFER_SAMPLES, l.max_framebuffer_samples);
   if (stencil_bits >= 0) l.stencil_bits = stencil_bits;
   return l;
 }
@@ -273,6 +283,26 @@ GLS_QUERY(GetTextureParameterfv, (GLuint t, GLenum p, GLfloat* o), (t, p, o))
 GLS_QUERY(GetTextureParameteriv, (GLuint t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetTextureParameterIiv, (GLuint t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetTextureParameterIuiv, (GLuint t, GLenum p, GLuint* o), (t, p, o))
+GLS_QUERY(GetBufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetBufferParameteri64v, (GLenum t, GLenum p, GLint64* o), (t, p, o))
+GLS_QUERY(GetNamedBufferParameteriv, (GLuint b, GLenum p, GLint* o), (b, p, o))
+GLS_QUERY(GetNamedBufferParameteri64v, (GLuint b, GLenum p, GLint64* o), (b, p, o))
+GLS_QUERY_RETURNING(GLboolean, IsBuffer, (GLuint b), (b))
+GLS_QUERY(GetVertexAttribfv, (GLuint i, GLenum p, GLfloat* o), (i, p, o))
+GLS_QUERY(GetVertexAttribiv, (GLuint i, GLenum p, GLint* o), (i, p, o))
+GLS_QUERY(GetVertexAttribdv, (GLuint i, GLenum p, GLdouble* o), (i, p, o))
+GLS_QUERY(GetVertexAttribIiv, (GLuint i, GLenum p, GLint* o), (i, p, o))
+GLS_QUERY(GetVertexAttribIuiv, (GLuint i, GLenum p, GLuint* o), (i, p, o))
+GLS_QUERY(GetVertexAttribLdv, (GLuint i, GLenum p, GLdouble* o), (i, p, o))
+GLS_QUERY(GetVertexAttribPointerv, (GLuint i, GLenum p, void** o), (i, p, o))
+GLS_QUERY(GetVertexArrayiv, (GLuint a, GLenum p, GLint* o), (a, p, o))
+GLS_QUERY(GetVertexArrayIndexediv, (GLuint a, GLuint i, GLenum p, GLint* o), (a, i, p, o))
+GLS_QUERY(GetVertexArrayIndexed64iv, (GLuint a, GLuint i, GLenum p, GLint64* o), (a, i, p, o))
+GLS_QUERY_RETURNING(GLboolean, IsVertexArray, (GLuint a), (a))
+GLS_QUERY(GetFramebufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetNamedFramebufferParameteriv, (GLuint f, GLenum p, GLint* o), (f, p, o))
+GLS_QUERY_RETURNING(GLboolean, IsFramebuffer, (GLuint f), (f))
+GLS_QUERY_RETURNING(GLboolean, IsRenderbuffer, (GLuint rb), (rb))
 GLS_QUERY_RETURNING(GLboolean, IsTexture, (GLuint t), (t))
 GLS_QUERY_RETURNING(GLboolean, IsEnabled, (GLenum c), (c))
 GLS_QUERY_RETURNING(GLboolean, IsEnabledi, (GLenum c, GLuint i), (c, i))
@@ -314,12 +344,12 @@ std::string family(const std::string& name) {
 const std::regex kSideEffects(
     "gl(CallLists?|NewList|EndList|PopAttrib|PopClientAttrib|ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
     "RasterPos.*|WindowPos.*|Bitmap|Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
-    "BindImageTextures?|BindVertexBuffers?|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
+    "BindImageTextures?|BindVertexBuffers?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
     "RenderbufferStorage.*|NamedRenderbufferStorage.*|DrawBuffers?|ReadBuffer|"
     "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
     "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax|"
-    // texture objects made or given storage by calls the tracker does not follow
-    "CreateTextures|EGLImageTarget.*|TexStorageMem.*|TextureStorageMem.*)");
+    // texture and buffer objects made or given storage by calls the tracker does not follow
+    "EGLImageTarget.*|TexStorageMem.*|TextureStorageMem.*|(Named)?BufferStorage(Mem|External).*)");
 
 std::vector<std::string> unfollowed_commands() {
   GlsDispatch tracked{};
@@ -384,6 +414,26 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glGetTextureParameteriv = query_GetTextureParameteriv;
   self->glGetTextureParameterIiv = query_GetTextureParameterIiv;
   self->glGetTextureParameterIuiv = query_GetTextureParameterIuiv;
+  self->glGetBufferParameteriv = query_GetBufferParameteriv;
+  self->glGetBufferParameteri64v = query_GetBufferParameteri64v;
+  self->glGetNamedBufferParameteriv = query_GetNamedBufferParameteriv;
+  self->glGetNamedBufferParameteri64v = query_GetNamedBufferParameteri64v;
+  self->glIsBuffer = query_IsBuffer;
+  self->glGetVertexAttribfv = query_GetVertexAttribfv;
+  self->glGetVertexAttribiv = query_GetVertexAttribiv;
+  self->glGetVertexAttribdv = query_GetVertexAttribdv;
+  self->glGetVertexAttribIiv = query_GetVertexAttribIiv;
+  self->glGetVertexAttribIuiv = query_GetVertexAttribIuiv;
+  self->glGetVertexAttribLdv = query_GetVertexAttribLdv;
+  self->glGetVertexAttribPointerv = query_GetVertexAttribPointerv;
+  self->glGetVertexArrayiv = query_GetVertexArrayiv;
+  self->glGetVertexArrayIndexediv = query_GetVertexArrayIndexediv;
+  self->glGetVertexArrayIndexed64iv = query_GetVertexArrayIndexed64iv;
+  self->glIsVertexArray = query_IsVertexArray;
+  self->glGetFramebufferParameteriv = query_GetFramebufferParameteriv;
+  self->glGetNamedFramebufferParameteriv = query_GetNamedFramebufferParameteriv;
+  self->glIsFramebuffer = query_IsFramebuffer;
+  self->glIsRenderbuffer = query_IsRenderbuffer;
   self->glIsTexture = query_IsTexture;
   self->glIsEnabled = query_IsEnabled;
   self->glIsEnabledi = query_IsEnabledi;

@@ -94,6 +94,7 @@ Stream& thread_stream() {
   std::lock_guard lock(streams_mutex);
   auto s = std::make_unique<Stream>(settings, static_cast<int>(streams.size()) + 1);
   s->context.fallback = &not_sent;
+  s->context.writer.borrow_threshold = settings.zero_copy_bytes;
   s->context.record_done = record_done;
   s->context.unpackable = cannot_pack;
   s->context.user = s.get();

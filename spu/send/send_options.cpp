@@ -2,6 +2,10 @@
 
 #include <unistd.h>
 
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+
 #include <fmt/format.h>
 
 namespace gls::send {
@@ -14,6 +18,10 @@ const GlsOptionDecl kOptions[] = {
     {.name = "flush_bytes", .type = GLS_OPTION_INT, .default_value = "1048576",
      .help = "send a message once this many bytes are packed (also at swaps, glFlush, glFinish and queries)",
      .min_value = 64, .max_value = 1 << 30},
+    {.name = "zero_copy_bytes", .type = GLS_OPTION_INT, .default_value = "1048576",
+     .help = "arrays of at least this many bytes (texture images, buffer data) are sent from the application's memory "
+             "without a copy; the call returns once the socket has them (0: always copy)",
+     .min_value = 0, .max_value = 1 << 30},
     {.name = "max_bytes_in_flight", .type = GLS_OPTION_INT, .default_value = "67108864",
      .help = "unexecuted bytes allowed per connection; beyond it the app waits for the server (back-pressure)",
      .min_value = 4096, .max_value = 1e12},
@@ -42,6 +50,33 @@ const GlsOptionDecl kOptions[] = {
 };
 const size_t kOptionCount = sizeof kOptions / sizeof kOptions[0];
 
+namespace {
+
+// A parallel job's rank, from what `glstream run` sets for an app node with count = N
+// (launcher/app_ranks.cpp); the Hello carries it so the server can wait for every rank.
+Result<void> read_rank(net::ClientOptions& c) {
+  const char* ranks = std::getenv("GLSTREAM_RANKS");
+  if (!ranks || !*ranks) return {};  // not part of a job
+  const char* rank = std::getenv("GLSTREAM_RANK");
+  auto number = [](const char* text, uint32_t& out) {
+    const char* end = text + std::strlen(text);
+    auto [at, ec] = std::from_chars(text, end, out);
+    return ec == std::errc() && at == end && at != text;
+  };
+  uint32_t r = 0, n = 0;
+  if (!number(ranks, n) || n == 0 || n > net::kMaxRanks)
+    return Error{fmt::format("GLSTREAM_RANKS='{}' is not a rank count (1..{})", ranks, net::kMaxRanks)};
+  if (!rank || !number(rank, r) || r >= n)
+    return Error{fmt::format("GLSTREAM_RANK='{}' is not a rank of the GLSTREAM_RANKS={} ranks (0..{})", rank ? rank : "",
+                             n, n - 1)};
+  c.rank = r;
+  c.ranks = n;
+  c.client_name += fmt::format(" rank {} of {}", r, n);
+  return {};
+}
+
+}  // namespace
+
 Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const char* node) {
   Settings s;
   auto& c = s.connection;
@@ -58,10 +93,12 @@ Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const c
   c.heartbeat.interval = std::chrono::milliseconds(host.option_int(o, "heartbeat_ms"));
   c.heartbeat.timeout = std::chrono::milliseconds(host.option_int(o, "heartbeat_timeout_ms"));
   c.max_bytes_in_flight = static_cast<uint64_t>(host.option_int(o, "max_bytes_in_flight"));
+  if (auto ranked = read_rank(c); !ranked) return ranked.error();
   auto keys = net::load_client_keys(host.option_string(o, "curve_server_key"), host.option_string(o, "curve_client_key"));
   if (!keys) return Error{fmt::format("option curve_server_key/curve_client_key: {}", keys.error().message)};
   c.curve = *keys;
   s.flush_bytes = static_cast<uint64_t>(host.option_int(o, "flush_bytes"));
+  s.zero_copy_bytes = static_cast<uint64_t>(host.option_int(o, "zero_copy_bytes"));
   s.max_frames_in_flight = static_cast<int>(host.option_int(o, "max_frames_in_flight"));
   s.statistics = host.option_bool(o, "statistics");
   s.local_queries = host.option_bool(o, "local_queries");

@@ -14,6 +14,7 @@ extern const size_t kOptionCount;
 struct Settings {
   net::ClientOptions connection;  // address, timeouts, heartbeat, in-flight limit, CURVE
   uint64_t flush_bytes = 1 << 20;
+  uint64_t zero_copy_bytes = 1 << 20;  // blobs this big are sent from the app's memory (0: never)
   int max_frames_in_flight = 2;
   bool statistics = true;
   bool local_queries = true;

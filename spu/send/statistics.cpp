@@ -7,6 +7,7 @@ namespace {
 
 struct Totals {
   uint64_t calls = 0, frames = 0, round_trips = 0, max_rt = 0, messages = 0, bytes = 0, waits = 0;
+  uint64_t borrowed = 0, borrowed_bytes = 0;
   void add(const Stream& s) {
     calls += s.stats().calls;
     frames += s.stats().frames;
@@ -16,13 +17,16 @@ struct Totals {
       messages += c->stats().messages;
       bytes += c->stats().bytes;
       waits += c->stats().flow_control_waits;
+      borrowed += c->stats().borrowed_parts;
+      borrowed_bytes += c->stats().borrowed_bytes;
     }
   }
   std::string line() const {
     return fmt::format("{} calls, {} frames, {} messages, {} bytes ({:.1f} MiB), {} round trips ({:.2f} per frame, at most {}), "
-                       "{} flow-control waits",
+                       "{} flow-control waits, {} arrays ({:.1f} MiB) sent without a copy",
                        calls, frames, messages, bytes, bytes / 1048576.0, round_trips,
-                       frames ? double(round_trips) / double(frames) : double(round_trips), max_rt, waits);
+                       frames ? double(round_trips) / double(frames) : double(round_trips), max_rt, waits, borrowed,
+                       borrowed_bytes / 1048576.0);
   }
 };
 

@@ -6,14 +6,15 @@ namespace gls::send {
 namespace {
 
 // Moves the writer's pending records (and blobs) into a message for the transport:
-// every part is handed over without a copy; ZeroMQ frees it when sent.
+// every part is handed over without a copy; ZeroMQ frees it when sent. Borrowed blobs
+// (the application's own arrays, zero_copy_bytes) make send() wait until it has.
 net::OutgoingMessage take_pending(wire::Writer& w) {
   net::OutgoingMessage out;
   auto message = w.take_message();
   using Message = decltype(message);
   for (size_t i = 0; i < message.part_count(); ++i) {
     const auto& p = message.part(i);
-    out.parts.push_back({p.data, p.size, Message::free_part, message.release(i)});
+    out.parts.push_back({p.data, p.size, Message::free_part, message.release(i), p.borrowed});
   }
   return out;
 }
@@ -45,7 +46,9 @@ uint64_t Stream::send_pending() {
 
 void Stream::record_packed() {
   stats_.calls++;
-  if (pending_bytes(context.writer) >= settings_.flush_bytes) send_pending();
+  // A borrowed blob is the application's memory: it must be on its way before the GL
+  // call returns.
+  if (context.writer.borrowed_count() > 0 || pending_bytes(context.writer) >= settings_.flush_bytes) send_pending();
 }
 
 void Stream::flush() {

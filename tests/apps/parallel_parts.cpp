@@ -16,8 +16,9 @@
 //                                          (or OMPI_COMM_WORLD_RANK/_SIZE, PMI_RANK/PMI_SIZE)
 // Other options: --frames N, --size WxH, --out PATH.png (native runs only: reading back
 // is a query), --print-frames (prints "frame N" after each frame, for tests),
-// --die-at start|N (kills itself with SIGKILL before its first barrier, or when frame N
-// begins: a client that dies at a known point, for the server's robustness tests).
+// --die-at connect|start|N (kills itself with SIGKILL before its first GL call, so it never
+// connects; before its first barrier; or when frame N begins: a client that dies at a
+// known point, for the server's robustness tests).
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
   bool all_ranks = false, print_frames = false, semaphores = true, reverse = false;
   int ranks = env_int({"GLSTREAM_RANKS", "OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}, 1);
   int rank = env_int({"GLSTREAM_RANK", "OMPI_COMM_WORLD_RANK", "PMI_RANK"}, 0);
-  int die_at = -2;  // -1: before the first barrier; N: when frame N begins; -2: never
+  int die_at = -2;  // -3: before any GL call; -1: before the first barrier; N: when frame N begins; -2: never
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -102,7 +103,7 @@ int main(int argc, char** argv) {
     else if (a == "--ranks" && i + 1 < argc) ranks = std::atoi(argv[++i]);
     else if (a == "--die-at" && i + 1 < argc) {
       std::string at = argv[++i];
-      die_at = at == "start" ? -1 : std::atoi(at.c_str());
+      die_at = at == "connect" ? -3 : at == "start" ? -1 : std::atoi(at.c_str());
     }
     else if (a == "--sync" && i + 1 < argc) {
       std::string mode = argv[++i];
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
   if (ranks < 1 || rank < 0 || rank >= ranks) return apps::fail(kProgram, "rank must be in 0..ranks-1");
   apps::Options options = apps::parse_options(static_cast<int>(rest.size()), rest.data(), kProgram);
 
+  if (die_at == -3) raise(SIGKILL);
   apps::Window window;
   std::string error;
   if (!apps::create_legacy_window(options, kProgram, window, error)) return apps::fail(kProgram, error);

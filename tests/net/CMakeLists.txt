@@ -38,7 +38,7 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
             ${CMAKE_CURRENT_SOURCE_DIR}/configs/remote-send.toml --app-args "--all-ranks --ranks 3 --frames 3")
   add_test(NAME net.kill_clients_barriers COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync barriers")
   add_test(NAME net.kill_clients_semaphores COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync semaphores")
-  foreach(s kill-server kill-client garbage mismatch curve)
+  foreach(s kill-server kill-client rank-never-connects garbage mismatch curve)
     add_test(NAME net.${s} COMMAND ${harness}/with-xvfb ${scenario} ${s})
   endforeach()
   get_property(net_tests DIRECTORY PROPERTY TESTS)

@@ -2,6 +2,9 @@
 // control, dead peers, CURVE) and of the server's serializer (barriers, semaphores, id
 // translation, context switches), driven in-process with a recording dispatch table.
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -45,13 +48,36 @@ TEST(Handshake, RoundTripsAndChecksEveryField) {
   EXPECT_EQ(back->process_token, 42u);
   EXPECT_EQ(back->opcode_table_hash, h.opcode_table_hash);
   EXPECT_FALSE(net::decode_hello(bytes, true)) << "a Hello is not a HelloReply";
-  for (size_t cut : {size_t{0}, size_t{8}, size_t{87}, bytes.size() - 8}) {
+  for (size_t cut : {size_t{0}, size_t{8}, size_t{95}, bytes.size() - 8}) {
     auto truncated = net::decode_hello(std::span(bytes.data(), cut), false);
     EXPECT_FALSE(truncated) << cut;
   }
   auto corrupt = bytes;
-  corrupt[80] = 0xff;  // name length beyond the record
+  corrupt[88] = 0xff;  // name length beyond the record
   EXPECT_FALSE(net::decode_hello(corrupt, false));
+  // A parallel job's rank and rank count; a rank outside 0..ranks-1 is refused.
+  h.rank = 2;
+  h.ranks = 3;
+  auto ranked = net::decode_hello(net::encode_hello(h, false), false);
+  ASSERT_TRUE(ranked) << ranked.error().message;
+  EXPECT_EQ(ranked->rank, 2u);
+  EXPECT_EQ(ranked->ranks, 3u);
+  for (auto [rank, ranks] : {std::pair{3u, 3u}, std::pair{1u, 0u}, std::pair{0u, net::kMaxRanks + 1}}) {
+    h.rank = rank;
+    h.ranks = ranks;
+    auto bad = net::decode_hello(net::encode_hello(h, false), false);
+    ASSERT_FALSE(bad) << rank << " of " << ranks;
+    EXPECT_NE(bad.error().message.find("rank"), std::string::npos) << bad.error().message;
+  }
+  // A peer of another protocol version is told the version, whatever its layout breaks.
+  auto older = net::encode_hello(net::local_hello("app", 1), false);
+  older[12] = 3;                    // version 3 ...
+  older.resize(older.size() - 8);   // ... whose Hello was 8 bytes shorter
+  older[4] = static_cast<uint8_t>(older.size());
+  auto refused = net::decode_hello(older, false);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("protocol version 3 (this is version 4)"), std::string::npos)
+      << refused.error().message;
 }
 
 TEST(Handshake, MismatchNamesBothSides) {
@@ -116,7 +142,7 @@ TEST(Handshake, ReplyCarriesTheServersConstants) {
   EXPECT_FALSE(none->constants.present);
   auto hello_bytes = net::encode_hello(h, false);
   EXPECT_TRUE(net::decode_hello(hello_bytes, false));
-  EXPECT_EQ(hello_bytes.size(), (88 + h.peer_name.size() + 7) / 8 * 8);
+  EXPECT_EQ(hello_bytes.size(), (96 + h.peer_name.size() + 7) / 8 * 8);
 }
 
 TEST(Envelope, RecordsRoundTripAndRejectBadLengths) {
@@ -250,6 +276,52 @@ TEST(Connection, AcknowledgementsReleaseBackPressure) {
   server.join();
 }
 
+// A borrowed part is the application's own array (the send SPU's zero_copy_bytes): GL
+// lets the application overwrite it as soon as the call returns, so send() may return
+// only once ZeroMQ has written it to the socket. The array is overwritten right after
+// send(); the server must still receive the original bytes (8 MiB: more than the
+// socket buffers hold, so an early return would be caught).
+TEST(Connection, BorrowedPartsAreOnTheSocketWhenSendReturns) {
+  Pair p("ipc://" + temp_path("borrowed"));
+  auto c = p.connect(p.client_options());
+  ASSERT_TRUE(c) << c.error().message;
+  const size_t size = 8u << 20;
+  std::vector<uint8_t> app(size), original(size);
+  for (size_t i = 0; i < size; ++i) original[i] = app[i] = static_cast<uint8_t>(i * 2654435761u >> 24);
+  net::OutgoingMessage m;
+  m.add_copy("records", 8);
+  m.parts.push_back({app.data(), app.size(), nullptr, nullptr, true});
+  ASSERT_TRUE(c.value()->send(std::move(m)));
+  std::fill(app.begin(), app.end(), 0xEE);  // the application reuses its memory
+  EXPECT_EQ(c.value()->stats().borrowed_parts, 1u);
+  EXPECT_EQ(c.value()->stats().borrowed_bytes, size);
+  p.poll_until(2);
+  ASSERT_EQ(p.events.size(), 2u);
+  ASSERT_EQ(p.events[1].parts.size(), 2u);
+  const auto& got = p.events[1].parts[1];
+  ASSERT_EQ(got.size(), size);
+  EXPECT_EQ(std::memcmp(got.data(), original.data(), size), 0) << "the server got bytes the application wrote after send()";
+}
+
+// The packer's side: a blob of at least borrow_threshold bytes is not copied; its part
+// is the caller's memory, flagged so the transport waits for it.
+TEST(Connection, TheWriterBorrowsLargeBlobsInsteadOfCopying) {
+  wire::Writer w;
+  w.borrow_threshold = 1u << 20;
+  std::vector<uint8_t> big(2u << 20, 7), small(128u << 10, 9);
+  w.add_blob(small.data(), small.size());
+  w.add_blob(big.data(), big.size());
+  EXPECT_EQ(w.borrowed_count(), 1u);
+  auto m = w.take_message();
+  EXPECT_EQ(w.borrowed_count(), 0u);
+  ASSERT_EQ(m.part_count(), 3u);
+  EXPECT_FALSE(m.part(1).borrowed);
+  EXPECT_NE(m.part(1).data, small.data()) << "a blob under the threshold is copied";
+  EXPECT_TRUE(m.part(2).borrowed);
+  EXPECT_EQ(m.part(2).data, big.data()) << "a blob over the threshold is the caller's memory";
+  EXPECT_EQ(m.part(2).size, big.size());
+}
+
 TEST(Connection, NoServerIsReportedWithTheAddressAfterTheConnectTimeout) {
   zmq::context_t context(1);
   net::ClientOptions o;
@@ -289,6 +361,66 @@ TEST(Connection, TheServerReportsAClientThatVanishesOverIpc) {
     for (auto& e : p.events) closed |= e.kind == net::ServerEvent::Kind::Closed && e.peer == peer;
   }
   EXPECT_TRUE(closed);
+}
+
+// libzmq sends socket-monitor events from its I/O thread with a blocking send: an event
+// for a monitor whose reading end was closed blocks that thread for good, and with it
+// every connection of the process (libzmq issue #3575; net_bench's second handshake timed
+// out so). A connection's socket outlives its owner while it lingers: here a handshake
+// times out against a peer that never speaks ZMTP, the connection is destroyed with its
+// Hello unsent, and only then does the peer hang up. The process's other connections
+// must still work.
+TEST(Connection, APeerLeavingAfterItsConnectionWasDestroyedStallsNoOtherConnection) {
+  // One I/O thread for everything, as in every glstream process. If it stalls, the
+  // context could never be terminated: it is then leaked, and the test fails instead of hanging.
+  auto* context = new zmq::context_t(1);
+  const std::string silent_path = temp_path("silent-peer");
+  std::filesystem::remove(silent_path);
+  int listener = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  ASSERT_GE(listener, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  ASSERT_LT(silent_path.size(), sizeof address.sun_path);
+  std::memcpy(address.sun_path, silent_path.c_str(), silent_path.size() + 1);
+  ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&address), sizeof address), 0) << silent_path;
+  ASSERT_EQ(::listen(listener, 4), 0);
+  net::ClientOptions o;
+  o.address = "ipc://" + silent_path;
+  o.context = context;
+  o.connect_timeout = 300ms;
+  auto failed = net::ClientConnection::open(o);
+  ASSERT_FALSE(failed) << "the silent peer never answers the handshake";
+  // The connection is gone, its socket still lingers; now its peer hangs up.
+  pollfd pending{listener, POLLIN, 0};
+  ASSERT_EQ(::poll(&pending, 1, 2000), 1) << "the client connected";
+  int peer = ::accept(listener, nullptr, nullptr);
+  ASSERT_GE(peer, 0);
+  ::close(peer);
+  ::close(listener);
+  std::filesystem::remove(silent_path);
+
+  net::ServerOptions so;
+  so.address = "ipc://" + temp_path("after-silent-peer");
+  so.context = context;
+  auto server = net::ServerSocket::bind(so);
+  ASSERT_TRUE(server) << server.error().message;
+  std::atomic<bool> done{false};
+  std::thread serve([&] {
+    std::vector<net::ServerEvent> events;
+    while (!done) server.value()->poll(10ms, events);
+  });
+  net::ClientOptions good;
+  good.address = server.value()->endpoint();
+  good.context = context;
+  good.client_name = "after the silent peer";
+  good.connect_timeout = 3000ms;
+  auto c = net::ClientConnection::open(good);
+  done = true;
+  serve.join();
+  ASSERT_TRUE(c) << c.error().message << " (libzmq's I/O thread is stalled)";
+  c.value().reset();
+  server.value().reset();
+  delete context;
 }
 
 TEST(Curve, OnlyAcceptedKeysGetIn) {
@@ -372,10 +504,11 @@ struct SerializerTest : ::testing::Test {
   zmq::context_t context{1};
   GlsDispatch chain{};
   std::vector<std::string> log;
+  std::vector<std::string> server_log;  // the server's log lines
   std::unique_ptr<server::Server> srv;
   std::vector<std::unique_ptr<Client>> clients;
 
-  void start(bool shared_window) {
+  void start(bool shared_window, std::chrono::milliseconds rank_wait = 10000ms, std::string address = "") {
     calls = &log;
     chain.glClear = rec_clear;
     chain.glsContextCreate = rec_context_create;
@@ -384,21 +517,27 @@ struct SerializerTest : ::testing::Test {
     chain.glsContextDestroy = rec_context_destroy;
     chain.glsWindowDestroy = rec_window_destroy;
     server::ServerConfig config;
-    config.net.address = "inproc://serializer-" + std::to_string(reinterpret_cast<uintptr_t>(this));
+    config.net.address =
+        address.empty() ? "inproc://serializer-" + std::to_string(reinterpret_cast<uintptr_t>(this)) : address;
     config.net.context = &context;
+    config.net.heartbeat.timeout = 1000ms;
     config.shared_window = shared_window;
-    config.log = [](const std::string&) {};
+    config.rank_wait = rank_wait;
+    config.log = [this](const std::string& line) { server_log.push_back(line); };
     auto s = server::Server::start(config, chain);
     ASSERT_TRUE(s) << s.error().message;
     srv = std::move(s.value());
   }
-  Client& connect(uint64_t token) {
+  Client& connect(uint64_t token, uint32_t rank = 0, uint32_t ranks = 0) {
     auto c = std::make_unique<Client>();
     net::ClientOptions o;
     o.address = srv->endpoint();
     o.context = &context;
     o.client_name = "client " + std::to_string(clients.size());
     o.process_token = token;
+    o.rank = rank;
+    o.ranks = ranks;
+    o.heartbeat.timeout = 1000ms;
     std::atomic<bool> done{false};
     std::thread serve([&] {
       while (!done) srv->step(10ms);
@@ -434,6 +573,10 @@ struct SerializerTest : ::testing::Test {
     c.gl.glsContextCreate(id, 0, attribs);
     c.gl.glsWindowCreate(id, 0x1234, ":0", attribs);
     c.gl.glsMakeCurrent(id, id, id);
+  }
+  bool logged(const std::string& text) const {
+    return std::any_of(server_log.begin(), server_log.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
   }
   size_t index_of(const std::string& call) {
     auto it = std::find(log.begin(), log.end(), call);
@@ -522,6 +665,66 @@ TEST_F(SerializerTest, AClientThatGoesAwayLeavesItsBarriers) {
   serve_all();
   EXPECT_EQ(std::count(log.begin(), log.end(), "clear 4"), 1);
   EXPECT_NE(std::find(log.begin(), log.end(), "destroy context 2"), log.end()) << "b's context is released";
+}
+
+// A parallel job's rank that never connects (it died before its first GL call) cannot
+// be told from a late one until rank_wait has passed since the job's first rank: then it
+// is taken for dead, and the barrier the others wait at needs one stream fewer.
+TEST_F(SerializerTest, ARankThatNeverConnectsIsTakenForDeadAfterTheRankWait) {
+  start(true, 600ms);
+  auto first = Clock::now();
+  Client& a = connect(100, 0, 3);
+  Client& b = connect(200, 1, 3);
+  for (auto [c, id] : {std::pair{&a, 1u}, std::pair{&b, 1u}}) {
+    setup_window(*c, id);
+    c->gl.glBarrierCreateCR(7, 3);
+    c->gl.glBarrierExecCR(7);
+    c->gl.glClear(c == &a ? 1 : 2);
+    c->send();
+  }
+  serve_for(200ms);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 1"), 0) << "rank 2 may only be late";
+  auto deadline = Clock::now() + 5s;
+  while (std::count(log.begin(), log.end(), "clear 2") == 0 && Clock::now() < deadline) srv->step(20ms);
+  EXPECT_GE(Clock::now() - first, 600ms);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 1"), 1);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 2"), 1);
+  EXPECT_TRUE(logged("rank 2 of a 3-rank job has not connected within 600 ms")) << fmt::format("{}", fmt::join(server_log, "\n"));
+}
+
+// The deadlock breaker (docs/network.md §7, step 4) releases streams that wait for a
+// client that vanished. A rank of the job that has not connected yet may be the one they
+// wait for: until it came (or rank_wait passed) nothing is released, and the late rank's
+// part keeps its place in the order.
+TEST_F(SerializerTest, ALateRankIsNotMistakenForADeadOne) {
+  start(true, 10000ms, "ipc://" + temp_path("late-rank"));
+  Client& a = connect(100, 0, 3);
+  Client& b = connect(200, 1, 3);
+  setup_window(b, 1);
+  b.send();
+  serve_all();
+  b.connection.reset();  // rank 1 vanishes without a goodbye
+  auto deadline = Clock::now() + 5s;
+  while (!logged("is gone") && Clock::now() < deadline) srv->step(20ms);
+  ASSERT_TRUE(logged("is gone")) << "the server noticed rank 1's death";
+  setup_window(a, 1);
+  a.gl.glBarrierCreateCR(7, 3);
+  a.gl.glBarrierExecCR(7);  // needs rank 2 now (rank 1 is deducted)
+  a.gl.glClear(1);
+  a.send();
+  serve_for(500ms);  // every connected stream is blocked and a client vanished, yet rank 2 is awaited
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 1"), 0);
+  EXPECT_FALSE(logged("released from"));
+  Client& c = connect(300, 2, 3);
+  setup_window(c, 1);
+  c.gl.glClear(2);
+  c.gl.glBarrierCreateCR(7, 3);
+  c.gl.glBarrierExecCR(7);
+  c.send();
+  deadline = Clock::now() + 5s;
+  while (std::count(log.begin(), log.end(), "clear 1") == 0 && Clock::now() < deadline) srv->step(20ms);
+  EXPECT_LT(index_of("clear 2"), index_of("clear 1")) << "rank 2's part before the barrier runs first";
+  EXPECT_FALSE(logged("released from"));
 }
 
 }  // namespace

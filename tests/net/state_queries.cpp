@@ -1,6 +1,8 @@
 // state_queries: sets state with calls the state tracker follows, then prints the answers
 // of state and constant queries (glGet* in every form, glGet*i_v, glIsEnabled,
-// glGetLight*, glGetTexParameter*, glGetTextureParameteriv, glIsTexture, glGetString,
+// glGetLight*, glGetTexParameter*, glGetTextureParameteriv, glIsTexture,
+// glGetBufferParameter*, glGetNamedBufferParameter*, glIsBuffer, the default vertex
+// array object's arrays (glGetVertexAttrib*, glGetVertexArrayIndexediv), glGetString,
 // glGetStringi), one line each. The oracle of
 // net.send_answers_queries_locally: through configs/send.toml the lines equal the native
 // run's and the send SPU reports 0 round trips. No glGetError, glFinish or readback: those
@@ -108,6 +110,91 @@ void set_state(int width, int height) {
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, 7);
   glDepthRange(0.1, 0.9);
+  // Buffer objects (names never generated): data through a binding, immutable storage
+  // by name. (No maps: the send SPU maps a client shadow, the server's buffer never, so
+  // the server's own answers would differ from native ones.)
+  using BindBuffer = void (*)(GLenum, GLuint);
+  using BufferData = void (*)(GLenum, GLsizeiptr, const void*, GLenum);
+  using NamedBufferStorage = void (*)(GLuint, GLsizeiptr, const void*, GLbitfield);
+  apps::proc<BindBuffer>("glBindBuffer")(GL_ARRAY_BUFFER, 11);
+  apps::proc<BufferData>("glBufferData")(GL_ARRAY_BUFFER, 96, nullptr, GL_STREAM_COPY);
+  apps::proc<BindBuffer>("glBindBuffer")(GL_UNIFORM_BUFFER, 12);
+  apps::proc<NamedBufferStorage>("glNamedBufferStorage")(12, 48, nullptr, GL_MAP_READ_BIT | GL_DYNAMIC_STORAGE_BIT);
+  // The default vertex array object: an array in buffer 11 (the array buffer), a format
+  // read through binding 2 (buffer 12), the element array buffer.
+  using VertexAttribPointer = void (*)(GLuint, GLint, GLenum, GLboolean, GLsizei, const void*);
+  using VertexAttribIFormat = void (*)(GLuint, GLint, GLenum, GLuint);
+  using UintUint = void (*)(GLuint, GLuint);
+  using BindVertexBuffer = void (*)(GLuint, GLuint, GLintptr, GLsizei);
+  apps::proc<VertexAttribPointer>("glVertexAttribPointer")(3, GL_BGRA, GL_UNSIGNED_BYTE, GL_TRUE, 20,
+                                                           reinterpret_cast<const void*>(8));
+  apps::proc<void (*)(GLuint)>("glEnableVertexAttribArray")(3);
+  apps::proc<VertexAttribIFormat>("glVertexAttribIFormat")(5, 2, GL_SHORT, 6);
+  apps::proc<UintUint>("glVertexAttribBinding")(5, 2);
+  apps::proc<BindVertexBuffer>("glBindVertexBuffer")(2, 12, 32, 24);
+  apps::proc<UintUint>("glVertexBindingDivisor")(2, 3);
+  apps::proc<BindBuffer>("glBindBuffer")(GL_ELEMENT_ARRAY_BUFFER, 12);
+}
+
+// Attributes 3 and 5 of the default VAO through glGetVertexAttrib{i,f}v and
+// glGetVertexArrayIndexediv, bindings 2 and 3 through glGetIntegeri_v, the element array
+// buffer, glIsVertexArray(0).
+void print_vertex_array_queries() {
+  using GetVertexAttribiv = void (*)(GLuint, GLenum, GLint*);
+  using GetVertexAttribfv = void (*)(GLuint, GLenum, GLfloat*);
+  using GetVertexArrayIndexediv = void (*)(GLuint, GLuint, GLenum, GLint*);
+  using GetIntegeri_v = void (*)(GLenum, GLuint, GLint*);
+  for (GLuint index : {3u, 5u}) {
+    for (GLenum pname : {GL_VERTEX_ATTRIB_ARRAY_ENABLED, GL_VERTEX_ATTRIB_ARRAY_SIZE, GL_VERTEX_ATTRIB_ARRAY_STRIDE,
+                         GL_VERTEX_ATTRIB_ARRAY_TYPE, GL_VERTEX_ATTRIB_ARRAY_NORMALIZED,
+                         GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING, GL_VERTEX_ATTRIB_ARRAY_INTEGER,
+                         GL_VERTEX_ATTRIB_ARRAY_DIVISOR, GL_VERTEX_ATTRIB_BINDING, GL_VERTEX_ATTRIB_RELATIVE_OFFSET}) {
+      GLint i = -1, named = -1;
+      GLfloat f = -1;
+      apps::proc<GetVertexAttribiv>("glGetVertexAttribiv")(index, pname, &i);
+      apps::proc<GetVertexAttribfv>("glGetVertexAttribfv")(index, pname, &f);
+      apps::proc<GetVertexArrayIndexediv>("glGetVertexArrayIndexediv")(0, index, pname, &named);
+      std::printf("glGetVertexAttrib(%u, %#x): i %d f %.9g VAO 0: %d\n", index, pname, i, f, named);
+    }
+  }
+  for (GLuint binding : {2u, 3u})
+    for (GLenum pname : {GL_VERTEX_BINDING_OFFSET, GL_VERTEX_BINDING_STRIDE, GL_VERTEX_BINDING_DIVISOR,
+                         GL_VERTEX_BINDING_BUFFER}) {
+      GLint i = -1;
+      apps::proc<GetIntegeri_v>("glGetIntegeri_v")(pname, binding, &i);
+      std::printf("glGetIntegeri_v(%#x, %u): %d\n", pname, binding, i);
+    }
+  GLint element = -1;
+  glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &element);
+  std::printf("GL_ELEMENT_ARRAY_BUFFER_BINDING: %d glIsVertexArray(0): %d\n", element,
+              apps::proc<GLboolean (*)(GLuint)>("glIsVertexArray")(0));
+}
+
+// glGetBufferParameter{iv,i64v} of GL_ARRAY_BUFFER, glGetNamedBufferParameteriv of
+// buffer 12 (once it exists), glIsBuffer of 11, 12 and 13.
+void print_buffer_queries() {
+  using IsBuffer = GLboolean (*)(GLuint);
+  using GetBufferParameteriv = void (*)(GLenum, GLenum, GLint*);
+  using GetBufferParameteri64v = void (*)(GLenum, GLenum, GLint64*);
+  using GetNamedBufferParameteriv = void (*)(GLuint, GLenum, GLint*);
+  auto is_buffer = apps::proc<IsBuffer>("glIsBuffer");
+  const bool exists = is_buffer(12);
+  std::printf("glIsBuffer(11): %d glIsBuffer(12): %d glIsBuffer(13): %d\n", is_buffer(11), exists, is_buffer(13));
+  GLint bound = 0;
+  glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &bound);
+  for (GLenum pname : {GL_BUFFER_SIZE, GL_BUFFER_USAGE, GL_BUFFER_ACCESS, GL_BUFFER_MAPPED, GL_BUFFER_ACCESS_FLAGS,
+                       GL_BUFFER_MAP_OFFSET, GL_BUFFER_MAP_LENGTH, GL_BUFFER_IMMUTABLE_STORAGE,
+                       GL_BUFFER_STORAGE_FLAGS}) {
+    GLint i = 0, named = 0;
+    GLint64 l = 0;
+    if (bound) {  // (none bound: GL_INVALID_OPERATION, an error this program never reads)
+      apps::proc<GetBufferParameteriv>("glGetBufferParameteriv")(GL_ARRAY_BUFFER, pname, &i);
+      apps::proc<GetBufferParameteri64v>("glGetBufferParameteri64v")(GL_ARRAY_BUFFER, pname, &l);
+    }
+    if (exists) apps::proc<GetNamedBufferParameteriv>("glGetNamedBufferParameteriv")(12, pname, &named);
+    std::printf("glGetBufferParameter(GL_ARRAY_BUFFER, %#x): i %d i64 %" PRId64 " buffer 12: %d\n", pname, i,
+                static_cast<int64_t>(l), named);
+  }
 }
 
 // glGetTexParameter{iv,fv} of the active unit's 2D texture and glGetTextureParameteriv of
@@ -161,6 +248,8 @@ void print_queries() {
     std::printf("glIsEnabledi(GL_SCISSOR_TEST, %u): %d\n", index, is_enabledi(GL_SCISSOR_TEST, index));
   }
   print_texture_queries();
+  print_buffer_queries();
+  print_vertex_array_queries();
   GLfloat light[4] = {};
   glGetLightfv(GL_LIGHT1, GL_DIFFUSE, light);
   std::printf("glGetLightfv(GL_LIGHT1, GL_DIFFUSE): %.9g %.9g %.9g %.9g\n", light[0], light[1], light[2], light[3]);

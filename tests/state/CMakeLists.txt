@@ -3,6 +3,12 @@
 add_executable(glstream_state_tests
   osmesa_gl.cpp
   state_oracle.cpp
+  vertex_array_oracle.cpp
+  framebuffer_oracle.cpp
+  framebuffer_objects_test.cpp
+  vertex_arrays_test.cpp
+  buffer_oracle.cpp
+  buffer_objects_test.cpp
   differential_test.cpp
   diff_test.cpp
   dirty_bits_test.cpp

@@ -36,6 +36,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
 
   Context previous = fresh_context();
   long calls = 0;
+  BufferComparison buffers;
   for (long i = 0; i < count; ++i) {
     const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(i);
     // Back to defaults: the real context gets Switch(previous -> defaults).
@@ -43,6 +44,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     GLfloat shininess = 0;  // applies the materials it emitted (RandomArgs::flush_material)
     gl.glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
     clear_unbound_object_state(gl, real.pools);
+    reset_default_vertex_array(&gl);  // object state Switch leaves alone
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     if (i % 64 == 0) {
@@ -56,6 +58,12 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     t.copy_objects_from(previous);
     current_tracking() = {&t, &gl};
     reset_texture_objects(tracking_table(), real.pools, t);
+    // Buffers live on for 16 sequences (their data, storage and maps meet later calls),
+    // then both delete them (a replayed seed starts with none).
+    if (i % 16 == 0) reset_buffer_objects(tracking_table(), real.pools);
+    // Vertex array objects: the pool's made again every sequence (the default one: above).
+    ASSERT_TRUE(remake_pool_vertex_arrays(tracking_table(), real.pools, error)) << error;
+    ASSERT_TRUE(remake_pool_framebuffers(gl, tracking_table(), real.pools, error)) << error;
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     t.get_error();
@@ -79,10 +87,17 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     if (std::getenv("GLS_STATE_TRACE")) std::printf("%s", replay_text(seed, r).c_str());
     std::string diff = compare_state(gl, t);
     if (diff.empty()) diff = compare_texture_objects(gl, t, real.pools);
+    if (diff.empty()) diff = compare_buffer_objects(gl, t, real.pools, &buffers);
+    if (diff.empty()) diff = compare_vertex_arrays(gl, t, real.pools);
+    if (diff.empty()) diff = compare_framebuffer_objects(gl, t, real.pools);
     if (!diff.empty()) FAIL() << diff << replay_text(seed, r);
     previous = std::move(t);
   }
   std::printf("%ld sequences, %ld calls, %d fields compared after each\n", count, calls, int(kFieldCount));
+  // Buffers become opaque only through the element array buffer (or a size that may not
+  // fit in memory), which the random calls never use: every buffer query is compared.
+  std::printf("buffer parameter queries: %ld compared, %ld left to GL\n", buffers.compared, buffers.forwarded);
+  EXPECT_EQ(buffers.forwarded, 0);
 }
 
 }  // namespace

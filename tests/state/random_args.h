@@ -34,6 +34,13 @@ class RandomArgs {
     if (roll < 96) return GLenum(gls_enum_table[below(int(gls_enum_count))].value);
     return GLenum(below(0x10000));
   }
+  // enum_of, never one of `excluded` (a call whose errors only the real GL knows).
+  GLenum enum_except(std::initializer_list<GLenum> valid, std::initializer_list<GLenum> excluded) {
+    for (;;) {
+      const GLenum e = enum_of(valid);
+      if (std::find(excluded.begin(), excluded.end(), e) == excluded.end()) return e;
+    }
+  }
   long long integer(long long lo, long long hi) { return std::uniform_int_distribution<long long>(lo, hi)(rng_); }
   double real(double lo, double hi) {
     static const double special[] = {0.0, 1.0, 0.5, -1.0, 2.0, 0.25};
@@ -191,6 +198,7 @@ class RandomArgs {
   std::string show(GLboolean x) { return std::to_string(int(x)); }
   std::string show(GLushort x) { return std::to_string(int(x)); }
   std::string show(GLfloat x) { return std::to_string(x); }
+  std::string show(const void* p) { return p ? "(void*)" + std::to_string(reinterpret_cast<uintptr_t>(p)) : "nullptr"; }
   template <typename T>
   std::string show(const T* p) {
     std::string s = "{";

@@ -41,6 +41,39 @@ std::string compare_texture_objects(const GlsDispatch& gl, const Context& t, con
 // takes them (a rectangle texture's max level, once 0, stays 0). `current`: the tracker's
 // objects before. Needs the default bindings (0 everywhere, GL_TEXTURE0 active).
 void reset_texture_objects(const GlsDispatch* table, const NamePools& pools, const Context& current);
+// Buffer objects (buffer_oracle.cpp): glIsBuffer of 0 and every pool name, every covered
+// pname through glGetNamedBufferParameter{iv,i64v} of every pool buffer and through
+// glGetBufferParameter{iv,i64v} of every tracked target (and one GL refuses), errors
+// included; "" if all agree. Objects the tracker leaves to GL (opaque) are counted in
+// `stats` as forwarded, the others as compared.
+struct BufferComparison {
+  long compared = 0, forwarded = 0;
+};
+std::string compare_buffer_objects(const GlsDispatch& gl, const Context& t, const NamePools& pools,
+                                   BufferComparison* stats = nullptr);
+// One random call of those that touch buffer objects and their bindings.
+void random_buffer_call(RandomArgs& r, const GlsDispatch* table);
+// Buffer objects outlive a sequence in the real context: deletes the pool buffers
+// through `table` (the tracking dispatch, both sides).
+void reset_buffer_objects(const GlsDispatch* table, const NamePools& pools);
+// Vertex array objects (vertex_array_oracle.cpp): the bound VAO through
+// glGetVertexAttrib{i,f,d,Ii,Iui,Ld}v, glGetVertexAttribPointerv and glGet*i_v of every
+// binding; the default and every pool VAO through glGetVertexArray{,Indexed,Indexed64}iv;
+// glIsVertexArray of each; values, errors and whether each side wrote; "" if all agree.
+std::string compare_vertex_arrays(const GlsDispatch& gl, const Context& t, const NamePools& pools);
+// VAOs outlive a sequence in the real context. Gives the default VAO (bound, with
+// GL_ARRAY_BUFFER_BINDING 0) its initial state through `d`; deletes and generates again
+// the pool VAOs through `table` (the tracking dispatch: new names replace the pool's).
+void reset_default_vertex_array(const GlsDispatch* d);
+bool remake_pool_vertex_arrays(const GlsDispatch* table, NamePools& pools, std::string& error);
+// Framebuffer and renderbuffer objects (framebuffer_oracle.cpp): glIs{Framebuffer,
+// Renderbuffer} of 0 and every pool name, the default parameters through
+// glGetNamedFramebufferParameteriv of those and glGetFramebufferParameteriv of every
+// target (and one GL refuses), errors included; "" if all agree.
+std::string compare_framebuffer_objects(const GlsDispatch& gl, const Context& t, const NamePools& pools);
+// They outlive a sequence in the real context: deleted through `table` (the tracking
+// dispatch), new names generated in `gl` (no objects yet) replace the pool's.
+bool remake_pool_framebuffers(const GlsDispatch& gl, const GlsDispatch* table, NamePools& pools, std::string& error);
 // The tracked values of two contexts, field by field (all units); "" if equal.
 std::string compare_values(const Context& a, const Context& b);
 

@@ -5,31 +5,18 @@
 // is compared with a real Mesa context driven through the tracking dispatch.
 #include <gtest/gtest.h>
 
-#include "state_oracle.h"
+#include "tracked_mesa_test.h"
 
 namespace gls::state::test {
 namespace {
 
-class StateTextures : public ::testing::Test {
+class StateTextures : public TrackedMesaTest {
  protected:
-  void SetUp() override {
-    std::string error;
-    ASSERT_TRUE(open_real_gl(real, 1, error)) << error;
-    gl = &real.mesa->gl();
-    t = fresh_context();
-    current_tracking() = {&t, gl};
-  }
-  void TearDown() override { current_tracking() = {}; }
   // The tracker and Mesa agree: the last call's error, the tracked state, the objects.
   void expect_same(const char* step, const NamePools& pools) {
-    EXPECT_EQ(gl->glGetError(), t.get_error()) << step;
-    EXPECT_EQ(compare_state(*gl, t), "") << step;
+    expect_same_error_and_state(step);
     EXPECT_EQ(compare_texture_objects(*gl, t, pools), "") << step;
   }
-  RealGl real;
-  const GlsDispatch* gl = nullptr;
-  Context t;
-  const GlsDispatch* track = tracking_table();
 };
 
 TEST_F(StateTextures, GeneratedNamesSecondTargetsAndDeletionAsMesa) {

@@ -30,12 +30,16 @@ if(GLS_BUILD_FUZZERS)
   target_link_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
   # The session's seeds also come from streams recorded from the test apps when
   # GLS_FUZZ_RECORD_BUILD names a build directory with the launcher and the test apps
-  # (the gcc build: scripts/fuzz.sh passes it); this build has neither.
+  # (the gcc build: scripts/fuzz.sh passes it); this build has neither. That build's seed
+  # tools are used too: they need the packer, whose generated code would be the longest
+  # compile of this build, and seeds need no instrumentation.
   set(GLS_FUZZ_SECONDS 60 CACHE STRING "Seconds of the wire.fuzz_unpacker session")
   set(GLS_FUZZ_RECORD_BUILD "" CACHE PATH "A glstream build whose bin/glstream records the test apps for seeds")
   set(record_args "")
+  set(make_seeds $<TARGET_FILE:glstream_wire_make_seeds>)
   if(GLS_FUZZ_RECORD_BUILD)
-    set(record_args --file-seeds $<TARGET_FILE:glstream_wire_file_seeds>
+    set(make_seeds ${GLS_FUZZ_RECORD_BUILD}/bin/glstream_wire_make_seeds)
+    set(record_args --file-seeds ${GLS_FUZZ_RECORD_BUILD}/bin/glstream_wire_file_seeds
         --record ${GLS_FUZZ_RECORD_BUILD}/bin/glstream --config ${PROJECT_SOURCE_DIR}/configs/record.toml
         --with-xvfb ${PROJECT_SOURCE_DIR}/tests/harness/with-xvfb)
     foreach(app textures vertex_arrays core33 display_lists)
@@ -44,7 +48,7 @@ if(GLS_BUILD_FUZZERS)
   endif()
   add_test(NAME wire.fuzz_unpacker
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/fuzz-session
-            --fuzzer $<TARGET_FILE:fuzz_unpacker> --make-seeds $<TARGET_FILE:glstream_wire_make_seeds>
+            --fuzzer $<TARGET_FILE:fuzz_unpacker> --make-seeds ${make_seeds}
             --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz --seconds ${GLS_FUZZ_SECONDS} ${record_args})
   math(EXPR fuzz_timeout "${GLS_FUZZ_SECONDS} + 420")
   set_tests_properties(wire.fuzz_unpacker PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout})

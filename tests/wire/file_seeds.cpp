@@ -15,11 +15,12 @@ namespace {
 // and object set-up, the first frame) and every later one apart cover what they hold.
 constexpr int kMostSeedsPerFile = 200;
 
-bool write_seed(const std::string& path, const gls::wire::FileFrame& frame) {
+// pause: the fuzzer pauses and resumes the decoder after every pause-th call (0: never).
+bool write_seed(const std::string& path, const gls::wire::FileFrame& frame, uint32_t pause) {
   FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) return false;
   const size_t blob = frame.sizes.size() > 1 ? frame.sizes[1] : 0;
-  const uint32_t header[2] = {static_cast<uint32_t>(blob), 0u};
+  const uint32_t header[2] = {static_cast<uint32_t>(blob), pause};
   bool ok = std::fwrite(header, 1, gls::wire::test::kFuzzHeaderBytes, f) == gls::wire::test::kFuzzHeaderBytes;
   ok = ok && std::fwrite(frame.parts[0].data(), 1, frame.sizes[0], f) == frame.sizes[0];
   if (blob) ok = ok && std::fwrite(frame.parts[1].data(), 1, blob, f) == blob;
@@ -55,7 +56,9 @@ int main(int argc, char** argv) {
       ++frames;
       if (!keep || frame.sizes.empty()) continue;
       const std::string path = out + "/recorded-" + std::to_string(i - 1) + "-" + std::to_string(frames);
-      if (!write_seed(path, frame)) {
+      // Every third seed pauses (every 1st..7th call): recorded runs resume mid-run.
+      const uint32_t pause = kept % 3 == 2 ? static_cast<uint32_t>(kept % 7 + 1) : 0u;
+      if (!write_seed(path, frame, pause)) {
         std::fprintf(stderr, "%s: cannot write %s\n", argv[0], path.c_str());
         return 1;
       }

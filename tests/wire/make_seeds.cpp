@@ -1,6 +1,7 @@
 // Writes a seed corpus for fuzz_unpacker: valid messages (fuzz_message.h) with random
 // arguments, up to 64 packable commands per file, queries and creates included; every
-// other file sends void* arrays as blobs (a tiny blob threshold) and ends at the first. Usage: glstream_wire_make_seeds DIR
+// other file sends void* arrays as blobs (a tiny blob threshold) and ends at the first;
+// every third asks for pauses (fuzz_message.h). Usage: glstream_wire_make_seeds DIR
 #include <cstdio>
 #include <string>
 
@@ -44,7 +45,9 @@ int main(int argc, char** argv) {
     if (!f) return false;
     auto parts = context().writer.pending_parts();
     // The fuzz format has one blob: a file ends after the first call that made one.
-    uint32_t header[2] = {parts.size() > 1 ? static_cast<uint32_t>(parts[1].size()) : 0u, 0u};
+    // Every third file asks the fuzzer to pause and resume the decoder (every 1st..5th call).
+    const uint32_t pause = files % 3 == 2 ? static_cast<uint32_t>(files % 5 + 1) : 0u;
+    uint32_t header[2] = {parts.size() > 1 ? static_cast<uint32_t>(parts[1].size()) : 0u, pause};
     std::fwrite(header, 1, sizeof header, f);
     std::fwrite(parts[0].data(), 1, parts[0].size(), f);
     if (parts.size() > 1) std::fwrite(parts[1].data(), 1, parts[1].size(), f);

@@ -44,11 +44,15 @@ class Recorder {
     for (int64_t i = 0; i < (count < 0 ? 0 : count); ++i)
       array(s[i], static_cast<int64_t>(gls::wire::string_length(s, i, lengths)));
   }
+  // Called after every call (the fuzzer pauses the decoder from here); may be null.
+  void (*after_call)(void* user) = nullptr;
+  void* after_call_user = nullptr;
   // Ends the call; returns a hash of its bytes, from which a query's answer is made.
   uint64_t end() {
     uint64_t h = 1469598103934665603ull;
     for (uint8_t b : current_) h = (h ^ b) * 1099511628211ull;
     calls.push_back(std::move(current_));
+    if (after_call) after_call(after_call_user);
     return h;
   }
   // A query's outputs and return values: bytes that depend on the call's inputs.

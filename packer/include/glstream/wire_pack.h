@@ -25,12 +25,14 @@
 
 namespace gls::wire {
 
-// The memory of one message part: a heap block whose address never changes.
+// The memory of one message part: a heap block whose address never changes, or a
+// borrowed blob (Writer::borrow_threshold): the caller's own memory, not copied.
 struct PartBuffer {
   std::unique_ptr<uint64_t[]> words;  // uint64_t storage keeps every part 8-aligned
   size_t bytes = 0;
   size_t pooled_block = 0;  // a blob's block from glstream/wire_part_pool.h (its size): given back, not freed
-  const uint8_t* data() const { return reinterpret_cast<const uint8_t*>(words.get()); }
+  const uint8_t* borrowed = nullptr;  // valid only until the GL call that packed it returns
+  const uint8_t* data() const { return borrowed ? borrowed : reinterpret_cast<const uint8_t*>(words.get()); }
   PartBuffer() = default;
   PartBuffer(const PartBuffer&) = delete;
   PartBuffer& operator=(const PartBuffer&) = delete;
@@ -48,7 +50,8 @@ class OutMessage {
   struct Part {
     const uint8_t* data;
     size_t size;
-    void* owner;  // a PartBuffer*
+    void* owner;            // a PartBuffer*
+    bool borrowed = false;  // the caller's memory (Writer::borrow_threshold): send before the call returns
   };
   OutMessage() = default;
   OutMessage(OutMessage&&) noexcept;
@@ -89,6 +92,12 @@ class Writer {
  public:
   uint64_t max_record_bytes = kDefaultMaxRecordBytes;
   uint64_t blob_threshold = kDefaultBlobThreshold;
+  // Blobs of at least this many bytes are borrowed, not copied: their part points at the
+  // caller's memory, which GL lets the application reuse once the call returns, so a
+  // transport must have sent them (and the socket let go of them) before it returns:
+  // after each record, borrowed_count() > 0 means "send now and wait" (the send SPU's
+  // zero_copy_bytes). 0: every blob is copied.
+  uint64_t borrow_threshold = 0;
 
   Writer() = default;
   Writer(Writer&& o) noexcept { *this = std::move(o); }
@@ -124,9 +133,12 @@ class Writer {
   void finish_record() const {
     if (last_at_ != kNone) fold_last();
   }
-  // Copies `bytes` bytes into a new part; returns its part number (1..n).
+  // Copies `bytes` bytes into a new part (or borrows them, see borrow_threshold); returns
+  // its part number (1..n).
   uint32_t add_blob(const void* data, uint64_t bytes);
   size_t blob_count() const { return blobs_.size(); }
+  // Borrowed blobs pending since the last take_message()/clear().
+  size_t borrowed_count() const { return borrowed_; }
   // Part 0 and the blobs' bytes, pending since the last take_message()/clear().
   size_t pending_bytes() const { return size() + blob_bytes_; }
   // The pending message, viewed in place (valid until the next change of the writer).
@@ -158,6 +170,7 @@ class Writer {
   mutable size_t size_ = 0;
   std::vector<std::unique_ptr<PartBuffer>> blobs_;
   size_t blob_bytes_ = 0;
+  size_t borrowed_ = 0;
   // Run forming: the record reserved last (maybe still being filled in), and the record
   // that ends where it starts, when calls of its opcode may join it: a plain record
   // (run_count_ 1) or a wire.Run of run_count_ calls of run_opcode_.

@@ -31,6 +31,12 @@ struct ServerConfig {
   // A connection may queue at most this many unexecuted bytes (a client ignoring flow
   // control is dropped).
   uint64_t max_queued_bytes = 2ull << 30;
+  // A parallel job's ranks (the clients' Hello says rank and rank count) are waited for
+  // this long after the job's first rank connected; a rank still missing then is taken
+  // for dead (it exited before it connected). Until then a rank that is only late is not
+  // mistaken for a dead one: the deadlock breaker waits (docs/network.md §7). The default
+  // is the send SPU's connect_timeout_ms: a rank later than that has failed anyway.
+  std::chrono::milliseconds rank_wait{10000};
   std::function<void(const std::string&)> log;  // default: stderr, "glstream server: ..."
 };
 

@@ -27,12 +27,14 @@
 namespace gls::net {
 
 class SocketMonitor;
+struct BorrowedParts;
 
 struct ClientOptions {
   std::string address;                 // tcp://HOST:PORT, ipc://PATH, inproc://NAME
   std::string server_name = "server";  // how errors name the peer: "server 'render'"
   std::string client_name;             // sent in the Hello, shown in the server's logs
   uint64_t process_token = 0;          // groups a process's connections on the server
+  uint32_t rank = 0, ranks = 0;        // a parallel job's rank and rank count (Hello); ranks 0: none
   std::chrono::milliseconds connect_timeout{10000};
   std::chrono::milliseconds reply_timeout{60000};
   Heartbeat heartbeat;
@@ -45,6 +47,7 @@ struct ClientStats {
   uint64_t messages = 0, bytes = 0;        // sent
   uint64_t replies = 0, reply_bytes = 0;   // received
   uint64_t flow_control_waits = 0;         // send() had to wait for acknowledgements
+  uint64_t borrowed_parts = 0, borrowed_bytes = 0;  // sent without a copy, waited for
 };
 
 class ClientConnection {
@@ -54,7 +57,9 @@ class ClientConnection {
   ClientConnection(const ClientConnection&) = delete;
   ClientConnection& operator=(const ClientConnection&) = delete;
 
-  // Sends one wire message; returns its sequence number (1, 2, ...).
+  // Sends one wire message; returns its sequence number (1, 2, ...). With borrowed parts
+  // (message.h) it returns once ZeroMQ has let go of them (at most reply_timeout; after
+  // a failure ZeroMQ may still hold them: the caller must not reuse that memory).
   Result<uint64_t> send(OutgoingMessage&& message);
   // Waits until the server has executed every message up to `sequence`.
   Result<void> wait_executed(uint64_t sequence);
@@ -75,6 +80,7 @@ class ClientConnection {
  private:
   explicit ClientConnection(const ClientOptions& options);
   Result<void> handshake();
+  Hello own_hello() const;
   // Receives what is queued; returns false once the connection failed.
   bool drain();
   void handle(std::vector<zmq::message_t>& parts);
@@ -84,6 +90,7 @@ class ClientConnection {
   ClientOptions options_;
   zmq::socket_t socket_;
   std::unique_ptr<SocketMonitor> monitor_;
+  std::shared_ptr<BorrowedParts> borrowed_;  // shared with ZeroMQ's free callbacks
   bool hello_received_ = false;
   Hello server_hello_;
   uint64_t next_sequence_ = 1;

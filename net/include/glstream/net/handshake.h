@@ -19,8 +19,10 @@ constexpr uint32_t kHelloMagic = 0x534C4720;  // "GLS "
 // Bumped on any change to the record/message format (wire-protocol §1-§3) or to this file.
 // 2: the HelloReply carries the server's constant GL state (gl_constants.h).
 // 3: wire.Run (opcode 9) shares one header among consecutive scalar-only calls (wire-protocol §2a).
-constexpr uint32_t kProtocolVersion = 3;
+// 4: the Hello carries the client's rank and rank count (a parallel job's GLSTREAM_RANK/_RANKS).
+constexpr uint32_t kProtocolVersion = 4;
 constexpr uint32_t kMaxPeerNameBytes = 1024;
+constexpr uint32_t kMaxRanks = 1u << 20;  // ranks of one parallel job (a sanity bound on untrusted input)
 
 struct Limits {
   uint64_t max_record_bytes = 0;
@@ -39,6 +41,12 @@ struct Hello {
   // Groups one client process's connections (one per app thread) on the server:
   // they share contexts, windows and object names. 0 in a HelloReply.
   uint64_t process_token = 0;
+  // A client of a parallel job (glstream run with count = N: GLSTREAM_RANK, GLSTREAM_RANKS):
+  // its rank 0..ranks-1 and the job's rank count; ranks 0: not part of a job. The server
+  // waits for every rank before it takes a missing one for dead (docs/network.md §7).
+  // 0 in a HelloReply.
+  uint32_t rank = 0;
+  uint32_t ranks = 0;
   std::string peer_name;  // "glxgears[1234]@host thread 2" / "server 'render' on host"
   // HelloReply only: the server's strings and implementation limits, after the name.
   GlConstants constants;

@@ -1,6 +1,9 @@
 // An outgoing wire message (docs/wire-protocol.md §3): part 0 = records, parts 1..n =
 // blobs. Each part is handed to ZeroMQ without a copy (zmq_msg_init_data): `release`
 // is called with (data, owner) once ZeroMQ is done with it, possibly on its I/O thread.
+// A `borrowed` part is memory the caller must get back when send() returns (an
+// application's array, which GL lets it reuse once the call returns): send() then waits
+// until ZeroMQ has written it to the socket.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -13,6 +16,7 @@ struct OutgoingPart {
   size_t size = 0;
   void (*release)(void* data, void* owner) = nullptr;  // NULL: static data, nothing to free
   void* owner = nullptr;
+  bool borrowed = false;
 };
 
 struct OutgoingMessage {

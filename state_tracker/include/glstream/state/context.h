@@ -13,6 +13,8 @@
 #include "glstream/state/bits.h"
 #include "glstream/state/server_strings.h"
 #include "glstream/state/texture_objects.h"
+#include "glstream/state/framebuffer_objects.h"
+#include "glstream/state/vertex_arrays.h"
 #include "glstream/state/values.h"
 
 namespace gls::state {
@@ -44,6 +46,11 @@ struct Limits {
   float max_shininess = 128.0f;   // GL_SHININESS is refused above it (Mesa's MaxShininess)
   int max_clip_planes = 8;
   int max_vertex_attribs = 16;
+  int max_vertex_attrib_bindings = 16;           // at most kVertexAttribArrays
+  int max_vertex_attrib_stride = 2048;           // GL_MAX_VERTEX_ATTRIB_STRIDE
+  int max_vertex_attrib_relative_offset = 2047;  // GL_MAX_VERTEX_ATTRIB_RELATIVE_OFFSET
+  int max_framebuffer_width = 16384, max_framebuffer_height = 16384;  // glFramebufferParameteri's bounds
+  int max_framebuffer_layers = 2048, max_framebuffer_samples = 4;
   float max_texture_max_anisotropy = 16.0f;  // GL_MAX_TEXTURE_MAX_ANISOTROPY (glTexParameter clamps to it)
   // Texture environment extensions (llvmpipe has them all).
   bool ext_texture_env_dot3 = true;
@@ -152,7 +159,8 @@ class Context {
   bool get_tex_gendv(GLenum coord, GLenum pname, GLdouble* out) const;
   // glGetVertexAttribfv/iv/dv for the covered pnames (GL_CURRENT_VERTEX_ATTRIB), as
   // Mesa: false for others; index 0 records GL_INVALID_OPERATION (the position), an
-  // index past GL_MAX_VERTEX_ATTRIBS GL_INVALID_VALUE (nothing written).
+  // index past GL_MAX_VERTEX_ATTRIBS GL_INVALID_VALUE (nothing written). The bound VAO's
+  // array pnames too (vertex_arrays.cpp: one value; 0 written with an index error).
   bool get_vertex_attribfv(GLuint index, GLenum pname, GLfloat* out) const;
   bool get_vertex_attribiv(GLuint index, GLenum pname, GLint* out) const;
   bool get_vertex_attribdv(GLuint index, GLenum pname, GLdouble* out) const;
@@ -173,6 +181,18 @@ class Context {
   static int tex_parameter_component_count(GLenum pname);
   // glIsTexture: a name bound once (or made by a tracked call) and not deleted.
   bool is_texture(GLuint texture, GLboolean* out) const;
+  // glGetBufferParameter{iv,i64v} for the buffer bound to `target`, and
+  // glGetNamedBufferParameter{iv,i64v} by name, as Mesa (buffer_objects.cpp): false (the
+  // caller asks GL) for a pname not covered, an opaque object and AMD_pinned_memory's
+  // target (its binding is not kept); a bad target records GL_INVALID_ENUM, no buffer bound or
+  // a name that is no buffer GL_INVALID_OPERATION.
+  bool get_buffer_parameteriv(GLenum target, GLenum pname, GLint* out) const;
+  bool get_buffer_parameteri64v(GLenum target, GLenum pname, GLint64* out) const;
+  bool get_named_buffer_parameteriv(GLuint buffer, GLenum pname, GLint* out) const;
+  bool get_named_buffer_parameteri64v(GLuint buffer, GLenum pname, GLint64* out) const;
+  // glIsBuffer: a name bound once (or made by glCreateBuffers) and not deleted.
+  bool is_buffer(GLuint buffer, GLboolean* out) const;
+  const BufferObjects& buffer_objects() const { return objects_.buffers(); }
   // Contexts of one share group see the same objects (a copy of a context has its own).
   void share_objects_with(const Context& other) { objects_.share_with(other.objects_); }
   const TextureObjects& texture_objects() const { return objects_.textures(); }
@@ -181,6 +201,29 @@ class Context {
   // For a context whose share group has contexts this tracker does not see (the send
   // SPU's shared contexts): texture names are not validated, object queries go to GL.
   void leave_objects_to_gl() { objects_left_to_gl_ = true; }
+  // Vertex array objects (vertex_arrays.cpp), as Mesa: glGetVertexAttrib{Iiv,Iuiv,Ldv}
+  // for the array pnames of the bound VAO (GL_CURRENT_VERTEX_ATTRIB is left to GL; the
+  // f/i/d forms are get_vertex_attribfv...), glGetVertexAttribPointerv,
+  // glGetVertexArrayiv/Indexediv/Indexed64iv by name, glIsVertexArray. False (GL answers)
+  // for a pname not covered; errors recorded (index, name, pname) as Mesa raises them.
+  bool get_vertex_attrib_iiv(GLuint index, GLenum pname, GLint* out) const;
+  bool get_vertex_attrib_iuiv(GLuint index, GLenum pname, GLuint* out) const;
+  bool get_vertex_attrib_ldv(GLuint index, GLenum pname, GLdouble* out) const;
+  bool get_vertex_attrib_pointerv(GLuint index, GLenum pname, void** out) const;
+  bool get_vertex_arrayiv(GLuint vaobj, GLenum pname, GLint* out) const;
+  bool get_vertex_array_indexediv(GLuint vaobj, GLuint index, GLenum pname, GLint* out) const;
+  bool get_vertex_array_indexed64iv(GLuint vaobj, GLuint index, GLenum pname, GLint64* out) const;
+  bool is_vertex_array(GLuint array, GLboolean* out) const;
+  const VertexArrays& vertex_arrays() const { return vertex_arrays_; }
+  // Framebuffer and renderbuffer objects (framebuffer_objects.cpp), as Mesa: glIsFramebuffer,
+  // glIsRenderbuffer, glGet{,Named}FramebufferParameteriv of the default parameters (false:
+  // GL answers, for the other pnames and objects left to GL).
+  bool is_framebuffer(GLuint framebuffer, GLboolean* out) const;
+  bool is_renderbuffer(GLuint renderbuffer, GLboolean* out) const;
+  bool get_framebuffer_parameteriv(GLenum target, GLenum pname, GLint* out) const;
+  bool get_named_framebuffer_parameteriv(GLuint framebuffer, GLenum pname, GLint* out) const;
+  const FramebufferObjects& framebuffer_objects() const { return framebuffer_objects_; }
+  const VertexArrayObject& bound_vertex_array() const;
   static const GLfloat kIdentityMatrix[16];
   // The constant strings of the destination's GL (from its handshake). Until they are
   // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
@@ -318,6 +361,74 @@ class Context {
   bool read_tex_parameter(const TextureObject& o, GLenum pname, TexParamForm form, void* out) const;
   bool query_tex_parameter(GLenum target, GLenum pname, TexParamForm form, void* out) const;
   bool query_texture_parameter(GLuint texture, GLenum pname, TexParamForm form, void* out) const;
+  // glCreateTextures (after GL wrote the names): objects of `target` at once.
+  void create_textures(GLenum target, GLsizei n, const GLuint* textures);
+  // Buffer objects (buffer_objects.cpp). glBindBuffer*'s object: made at its first binding.
+  void bind_buffer_object(GLuint buffer);
+  void create_buffers(GLsizei n, const GLuint* buffers);  // after GL wrote the names
+  // Unbinds each name from every binding point of the context (generic and indexed).
+  void delete_buffers(GLsizei n, const GLuint* buffers);
+  // The object a call by target / by name changes: nullptr when GL refuses it (recorded)
+  // or when the tracker cannot tell (an untracked binding, objects left to GL).
+  BufferObject* buffer_of_target(GLenum target);
+  BufferObject* buffer_of_name(GLuint buffer);
+  // The name bound to a buffer target this context tracks; false for others. The setter
+  // of a generic binding by its index in buffer_objects.cpp's table.
+  bool bound_buffer(GLenum target, GLuint* name) const;
+  void set_bound_buffer(size_t binding, GLuint name);
+  void buffer_data(BufferObject* o, GLsizeiptr size, GLenum usage);
+  void buffer_storage(BufferObject* o, GLsizeiptr size, GLbitfield flags);
+  // glMapBuffer's access as map bits (0: not an access).
+  static GLbitfield map_access_flags(GLenum access);
+  void map_buffer_range(BufferObject* o, GLintptr offset, GLsizeiptr length, GLbitfield access);
+  void unmap_buffer(BufferObject* o);
+  // glBindBufferBase/Range set slot `index` of the bound transform feedback object.
+  void feedback_slot_bound(GLuint index);
+  // The object a query asks about: nullptr when answered already (an error recorded)
+  // or left to GL (`*forward`).
+  const BufferObject* buffer_for_target_query(GLenum target, bool* forward) const;
+  const BufferObject* buffer_for_name_query(GLuint buffer, bool* forward) const;
+  bool read_buffer_parameter(const BufferObject* o, bool forward, GLenum pname, GLint64* out) const;
+  // Framebuffer and renderbuffer objects (framebuffer_objects.cpp).
+  void bind_framebuffer_object(GLuint framebuffer);
+  void bind_renderbuffer_object(GLuint renderbuffer);
+  void create_framebuffers(GLsizei n, const GLuint* framebuffers);  // after GL wrote the names
+  void create_renderbuffers(GLsizei n, const GLuint* renderbuffers);
+  void delete_framebuffers(GLsizei n, const GLuint* framebuffers);
+  void delete_renderbuffers(GLsizei n, const GLuint* renderbuffers);
+  bool framebuffer_of_target(GLenum target, FramebufferObject** fb);
+  bool framebuffer_of_name(GLuint framebuffer, FramebufferObject** fb) const;
+  void framebuffer_parameteri(FramebufferObject* fb, GLenum pname, GLint param);
+  void framebuffer_parameteri_target(GLenum target, GLenum pname, GLint param);
+  void framebuffer_parameteri_named(GLuint framebuffer, GLenum pname, GLint param);
+  bool read_framebuffer_parameter(const FramebufferObject* fb, GLenum pname, GLint* out) const;
+  // Vertex array objects (vertex_arrays.cpp). DSA lookups record GL_INVALID_OPERATION
+  // and return nullptr for a name GL refuses.
+  enum class VertexAttribKind { floats, integer, doubles };
+  VertexArrayObject& bound_vertex_array();
+  VertexArrayObject* lookup_vertex_array(GLuint array) const;
+  VertexArrayObject* vertex_array_for_dsa(GLuint vaobj) const;
+  bool bind_vertex_array_object(GLuint array);
+  void gen_vertex_arrays(GLsizei n, const GLuint* arrays, bool create);  // after GL wrote the names
+  void delete_vertex_arrays(GLsizei n, const GLuint* arrays);
+  void vertex_attrib_enable(VertexArrayObject* o, GLuint index, bool enabled);
+  bool vertex_format_valid(VertexAttribKind kind, GLint size, GLenum type, bool normalized, GLuint relative_offset);
+  void set_vertex_format(VertexArrayObject& o, GLuint index, VertexAttribKind kind, GLint size, GLenum type,
+                         GLboolean normalized, GLuint relative_offset);
+  void vertex_attrib_pointer(GLuint index, VertexAttribKind kind, GLint size, GLenum type, GLboolean normalized,
+                             GLsizei stride, const void* pointer);
+  void vertex_attrib_format(VertexArrayObject* o, GLuint index, VertexAttribKind kind, GLint size, GLenum type,
+                            GLboolean normalized, GLuint relative_offset);
+  void vertex_attrib_binding(VertexArrayObject* o, GLuint index, GLuint binding);
+  void vertex_binding_divisor(VertexArrayObject* o, GLuint binding, GLuint divisor);
+  void vertex_attrib_divisor(GLuint index, GLuint divisor);
+  void bind_vertex_buffer(VertexArrayObject* o, GLuint binding, GLuint buffer, GLintptr offset, GLsizei stride);
+  void bind_element_array_buffer(GLuint buffer);
+  void unbind_buffer_from_vertex_array(GLuint buffer);  // glDeleteBuffers (buffer_objects.cpp)
+  bool vertex_attrib_array_value(const VertexArrayObject& o, GLuint index, GLenum pname, GLuint* value) const;
+  // glGet*i_v(GL_VERTEX_BINDING_*, index) of the bound VAO: false if pname is not one;
+  // `*refused`: an index past the bindings (GL_INVALID_VALUE recorded, nothing written).
+  bool vertex_binding_indexed(GLenum pname, GLuint index, GLint64* value, bool* refused) const;
   // glBindTransformFeedback: keeps the indexed bindings of the object unbound and loads
   // those of `id` (zero for an object not seen before).
   void switch_transform_feedback_object(GLuint id);
@@ -351,7 +462,13 @@ class Context {
     std::array<GLint64, kMaxTransformFeedbackBuffers> start{}, size{};
   };
   std::map<GLuint, TransformFeedbackSlots> transform_feedback_objects_;
+  // Per transform feedback object, a bit per slot that holds a deleted buffer (deleted
+  // while the object was not bound): Mesa keeps the object, not the name, so deleting a
+  // new buffer of that name does not unbind it (buffer_objects.cpp).
+  std::map<GLuint, uint32_t> stale_feedback_slots_;
   SharedObjects objects_;  // texture objects, per share group
+  VertexArrays vertex_arrays_;  // this context's own (container objects are not shared)
+  FramebufferObjects framebuffer_objects_;  // Mesa shares them: left to GL in share groups
   bool objects_left_to_gl_ = false;
   // Constant, shared by copies of the context (the same server).
   std::shared_ptr<const ServerStrings> strings_;
@@ -388,7 +505,9 @@ Tracking& current_tracking();
 void install_tracking(GlsDispatch* table);
 // Points glGet{Boolean,Integer,Integer64,Float,Double}v, their i_v forms,
 // glGetLight{f,i}v, glGetMaterial{f,i}v, glGetClipPlane, glGetTexEnv{f,i}v, glGetTexGen{f,i,d}v,
-// glGetVertexAttrib{f,i,d}v, glGet{Tex,Texture}Parameter{fv,iv,Iiv,Iuiv}, glIsTexture,
+// glGetVertexAttrib{f,i,d,Ii,Iui,Ld}v, glGetVertexAttribPointerv, glGetVertexArray{,Indexed,Indexed64}iv,
+// glIsVertexArray, glGet{Tex,Texture}Parameter{fv,iv,Iiv,Iuiv}, glIsTexture,
+// glGet{,Named}BufferParameter{iv,i64v}, glIsBuffer,
 // glIsEnabled, glIsEnabledi, glGetString and glGetStringi (once the
 // context has server strings) at entries that answer covered pnames from the tracked
 // context and pass the others to the child.

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "glstream/gl_api.h"
+#include "glstream/state/buffer_objects.h"
 
 namespace gls::state {
 
@@ -88,23 +89,34 @@ extern const size_t kTexParameterPnameCount;
 // destination's active unit, whose parameters are `from`'s, those of `to`.
 void emit_texture_parameters(const TextureObject& from, const TextureObject& to, GLenum target, const GlsDispatch* d);
 
-// Owns a share group's objects; copying it copies them (see TextureObjects).
+// Owns a share group's objects (textures, buffers); copying it copies them (see
+// TextureObjects).
 class SharedObjects {
  public:
-  SharedObjects() : textures_(std::make_shared<TextureObjects>()) {}
-  SharedObjects(const SharedObjects& o) : textures_(std::make_shared<TextureObjects>(*o.textures_)) {}
+  SharedObjects() : textures_(std::make_shared<TextureObjects>()), buffers_(std::make_shared<BufferObjects>()) {}
+  SharedObjects(const SharedObjects& o)
+      : textures_(std::make_shared<TextureObjects>(*o.textures_)), buffers_(std::make_shared<BufferObjects>(*o.buffers_)) {}
   SharedObjects& operator=(const SharedObjects& o) {
-    if (this != &o) textures_ = std::make_shared<TextureObjects>(*o.textures_);
+    if (this != &o) {
+      textures_ = std::make_shared<TextureObjects>(*o.textures_);
+      buffers_ = std::make_shared<BufferObjects>(*o.buffers_);
+    }
     return *this;
   }
   SharedObjects(SharedObjects&&) noexcept = default;
   SharedObjects& operator=(SharedObjects&&) noexcept = default;
-  void share_with(const SharedObjects& o) { textures_ = o.textures_; }
+  void share_with(const SharedObjects& o) {
+    textures_ = o.textures_;
+    buffers_ = o.buffers_;
+  }
   TextureObjects& textures() { return *textures_; }
   const TextureObjects& textures() const { return *textures_; }
+  BufferObjects& buffers() { return *buffers_; }
+  const BufferObjects& buffers() const { return *buffers_; }
 
  private:
   std::shared_ptr<TextureObjects> textures_;
+  std::shared_ptr<BufferObjects> buffers_;
 };
 
 }  // namespace gls::state

@@ -1,0 +1,17 @@
+// The generated decoders' opcode table (wire_unpack.cpp), for the Decoder's record loop:
+// one indirect call per record, as the one switch of cases once was a jump (a call to
+// decode_record first would add a call and a return per record).
+#pragma once
+#include <cstdint>
+
+#include "glstream/wire_unpack.h"
+
+namespace gls::wire {
+
+using RecordDecoder = DecodeStatus (*)(const uint8_t* r, uint32_t len, const GlsDispatch& d, RecordContext& rc);
+
+// GLS_WIRE_OPCODE_COUNT entries, indexed by opcode; nullptr: transport, retired or not
+// packable (decode_record answers not_decodable).
+extern const RecordDecoder record_decoders[];
+
+}  // namespace gls::wire
