@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -25,128 +26,124 @@ bool in_group(const char* groups, const char* group) {
   return false;
 }
 
-// glGetTexParameter*/glGetTextureParameter*: the pnames answered per texture object
-// against gl.xml's GetTextureParameter group (and those answered outside it).
-void texture_parameter_coverage() {
+// The pnames of one object family: those of its gl.xml groups the tracker answers, those
+// it forwards, and those it answers that the groups do not list.
+struct FamilyCoverage {
   std::vector<const char*> covered, missing, extra;
+};
+
+bool in_any_group(const char* groups, std::initializer_list<const char*> wanted) {
+  for (const char* g : wanted)
+    if (in_group(groups, g)) return true;
+  return false;
+}
+
+// One entry per value (gls_enum_table is sorted by value, preferred name first) of any of
+// `groups`, split by `answered(value)`.
+template <class Answered>
+FamilyCoverage group_coverage(std::initializer_list<const char*> groups, Answered answered) {
+  FamilyCoverage c;
   uint64_t last = ~uint64_t{0};
   for (size_t i = 0; i < gls_enum_count; ++i) {
     const GlsEnumInfo& e = gls_enum_table[i];
-    if (!in_group(e.groups, "GetTextureParameter") || e.value == last) continue;
+    if (!in_any_group(e.groups, groups) || e.value == last) continue;
     last = e.value;
-    (state::Context::tex_parameter_component_count(GLenum(e.value)) ? covered : missing).push_back(e.name);
+    (answered(e.value) ? c.covered : c.missing).push_back(e.name);
   }
-  for (size_t k = 0; k < state::kTexParameterPnameCount; ++k) {
+  return c;
+}
+
+// A tracker table of pnames (.pname, .name): whether it holds `value`.
+template <class Pname>
+bool in_table(const Pname* table, size_t count, uint64_t value) {
+  for (size_t k = 0; k < count; ++k)
+    if (table[k].pname == value) return true;
+  return false;
+}
+
+// The table's pnames that gl.xml does not put in `group` go to `c.extra`.
+template <class Pname>
+void add_unlisted(FamilyCoverage& c, const Pname* table, size_t count, const char* group) {
+  for (size_t k = 0; k < count; ++k) {
     bool listed = false;
     for (size_t i = 0; i < gls_enum_count; ++i)
-      listed = listed || (gls_enum_table[i].value == state::kTexParameterPnames[k].pname &&
-                          in_group(gls_enum_table[i].groups, "GetTextureParameter"));
-    if (!listed) extra.push_back(state::kTexParameterPnames[k].name);
+      listed = listed || (gls_enum_table[i].value == table[k].pname && in_group(gls_enum_table[i].groups, group));
+    if (!listed) c.extra.push_back(table[k].name);
   }
+}
+
+// The lists under a family's heading; `extra_group` names the group of the "covered, not
+// in" list (null: the family has none).
+void print_lists(const FamilyCoverage& c, const char* extra_group) {
+  std::printf("  covered:");
+  for (const char* n : c.covered) std::printf(" %s", n);
+  if (extra_group) {
+    std::printf("\n  covered, not in %s:", extra_group);
+    for (const char* n : c.extra) std::printf(" %s", n);
+  }
+  std::printf("\n  not covered (forwarded):");
+  for (const char* n : c.missing) std::printf(" %s", n);
+  std::printf("\n");
+}
+
+// glGetTexParameter*/glGetTextureParameter*: the pnames answered per texture object
+// against gl.xml's GetTextureParameter group (and those answered outside it).
+void texture_parameter_coverage() {
+  FamilyCoverage c = group_coverage({"GetTextureParameter"}, [](uint64_t value) {
+    return state::Context::tex_parameter_component_count(GLenum(value)) != 0;
+  });
+  add_unlisted(c, state::kTexParameterPnames, state::kTexParameterPnameCount, "GetTextureParameter");
   std::printf("\ntexture parameters (glGetTexParameter*, glGetTextureParameter*; level parameters are "
               "forwarded): %zu of %zu pnames of gl.xml group GetTextureParameter answered locally, %zu more\n",
-              covered.size(), covered.size() + missing.size(), extra.size());
-  std::printf("  covered:");
-  for (const char* n : covered) std::printf(" %s", n);
-  std::printf("\n  covered, not in GetTextureParameter:");
-  for (const char* n : extra) std::printf(" %s", n);
-  std::printf("\n  not covered (forwarded):");
-  for (const char* n : missing) std::printf(" %s", n);
-  std::printf("\n");
+              c.covered.size(), c.covered.size() + c.missing.size(), c.extra.size());
+  print_lists(c, "GetTextureParameter");
 }
 
 // glGetBufferParameter*/glGetNamedBufferParameter*: the pnames answered per buffer
 // object against gl.xml's BufferPNameARB group.
 void buffer_parameter_coverage() {
-  std::vector<const char*> covered, missing;
-  uint64_t last = ~uint64_t{0};
-  for (size_t i = 0; i < gls_enum_count; ++i) {
-    const GlsEnumInfo& e = gls_enum_table[i];
-    if (!in_group(e.groups, "BufferPNameARB") || e.value == last) continue;
-    last = e.value;
-    bool answered = false;
-    for (size_t k = 0; k < state::kBufferParameterPnameCount; ++k)
-      answered = answered || state::kBufferParameterPnames[k].pname == GLenum(e.value);
-    (answered ? covered : missing).push_back(e.name);
-  }
+  const FamilyCoverage c = group_coverage({"BufferPNameARB"}, [](uint64_t value) {
+    return in_table(state::kBufferParameterPnames, state::kBufferParameterPnameCount, value);
+  });
   std::printf("\nbuffer parameters (glGetBufferParameter{iv,i64v}, glGetNamedBufferParameter{iv,i64v}; "
               "those through AMD_pinned_memory's target are forwarded): %zu of %zu pnames of gl.xml group BufferPNameARB "
               "answered locally\n",
-              covered.size(), covered.size() + missing.size());
-  std::printf("  covered:");
-  for (const char* n : covered) std::printf(" %s", n);
-  std::printf("\n  not covered (forwarded):");
-  for (const char* n : missing) std::printf(" %s", n);
-  std::printf("\n");
+              c.covered.size(), c.covered.size() + c.missing.size());
+  print_lists(c, nullptr);
 }
 
 // Vertex array objects: the attribute pnames of glGetVertexAttrib*/glGetVertexArrayIndexediv
 // and the binding pnames of glGet*i_v/glGetVertexArrayIndexed{,64}iv, against gl.xml's
 // VertexAttribEnum/VertexArrayPName groups.
 void vertex_array_coverage() {
-  std::vector<const char*> covered, missing;
-  uint64_t last = ~uint64_t{0};
-  for (size_t i = 0; i < gls_enum_count; ++i) {
-    const GlsEnumInfo& e = gls_enum_table[i];
-    if (!(in_group(e.groups, "VertexAttribEnum") || in_group(e.groups, "VertexArrayPName") ||
-          in_group(e.groups, "VertexAttribPropertyARB")) ||
-        e.value == last)
-      continue;
-    last = e.value;
-    bool answered = e.value == GL_ELEMENT_ARRAY_BUFFER_BINDING || e.value == GL_CURRENT_VERTEX_ATTRIB;
-    for (size_t k = 0; k < state::kVertexAttribArrayPnameCount; ++k)
-      answered = answered || state::kVertexAttribArrayPnames[k].pname == e.value;
-    for (size_t k = 0; k < state::kVertexBindingPnameCount; ++k)
-      answered = answered || state::kVertexBindingPnames[k].pname == e.value;
-    (answered ? covered : missing).push_back(e.name);
-  }
+  const FamilyCoverage c =
+      group_coverage({"VertexAttribEnum", "VertexArrayPName", "VertexAttribPropertyARB"}, [](uint64_t value) {
+        return value == GL_ELEMENT_ARRAY_BUFFER_BINDING || value == GL_CURRENT_VERTEX_ATTRIB ||
+               in_table(state::kVertexAttribArrayPnames, state::kVertexAttribArrayPnameCount, value) ||
+               in_table(state::kVertexBindingPnames, state::kVertexBindingPnameCount, value);
+      });
   std::printf("\nvertex array objects (glGetVertexAttrib*v, glGetVertexAttribPointerv, glGetVertexArray*iv, "
               "glGet*i_v of the bindings; GL_CURRENT_VERTEX_ATTRIB through glGetVertexAttrib{f,i,d}v only): %zu of "
               "%zu pnames of gl.xml groups VertexAttribEnum/VertexAttribPropertyARB/VertexArrayPName answered "
               "locally\n",
-              covered.size(), covered.size() + missing.size());
-  std::printf("  covered:");
-  for (const char* n : covered) std::printf(" %s", n);
-  std::printf("\n  not covered (forwarded):");
-  for (const char* n : missing) std::printf(" %s", n);
-  std::printf("\n");
+              c.covered.size(), c.covered.size() + c.missing.size());
+  print_lists(c, nullptr);
 }
 
 // glGet{,Named}FramebufferParameteriv: the default parameters answered per framebuffer
 // object, against gl.xml's GetFramebufferParameter group (and glIsFramebuffer,
 // glIsRenderbuffer).
 void framebuffer_parameter_coverage() {
-  std::vector<const char*> covered, missing, extra;
-  uint64_t last = ~uint64_t{0};
-  const auto answered = [](uint64_t value) {
-    for (size_t k = 0; k < state::kFramebufferParameterPnameCount; ++k)
-      if (state::kFramebufferParameterPnames[k].pname == value) return true;
-    return false;
-  };
-  for (size_t i = 0; i < gls_enum_count; ++i) {
-    const GlsEnumInfo& e = gls_enum_table[i];
-    if (!in_group(e.groups, "GetFramebufferParameter") || e.value == last) continue;
-    last = e.value;
-    (answered(e.value) ? covered : missing).push_back(e.name);
-  }
-  for (size_t k = 0; k < state::kFramebufferParameterPnameCount; ++k) {
-    bool listed = false;
-    for (size_t i = 0; i < gls_enum_count; ++i)
-      listed = listed || (gls_enum_table[i].value == state::kFramebufferParameterPnames[k].pname &&
-                          in_group(gls_enum_table[i].groups, "GetFramebufferParameter"));
-    if (!listed) extra.push_back(state::kFramebufferParameterPnames[k].name);
-  }
+  FamilyCoverage c = group_coverage({"GetFramebufferParameter"}, [](uint64_t value) {
+    return in_table(state::kFramebufferParameterPnames, state::kFramebufferParameterPnameCount, value);
+  });
+  add_unlisted(c, state::kFramebufferParameterPnames, state::kFramebufferParameterPnameCount,
+               "GetFramebufferParameter");
   std::printf("\nframebuffer objects (glGet{,Named}FramebufferParameteriv; glIsFramebuffer, glIsRenderbuffer; "
               "attachments and renderbuffer storage are forwarded): %zu of %zu pnames of gl.xml group "
               "GetFramebufferParameter answered locally, %zu more\n",
-              covered.size(), covered.size() + missing.size(), extra.size());
-  std::printf("  covered:");
-  for (const char* n : covered) std::printf(" %s", n);
-  std::printf("\n  covered, not in GetFramebufferParameter:");
-  for (const char* n : extra) std::printf(" %s", n);
-  std::printf("\n  not covered (forwarded):");
-  for (const char* n : missing) std::printf(" %s", n);
-  std::printf("\n");
+              c.covered.size(), c.covered.size() + c.missing.size(), c.extra.size());
+  print_lists(c, "GetFramebufferParameter");
 }
 
 }  // namespace
@@ -162,8 +159,8 @@ int state_coverage(bool summary_only) {
     bool answered =
         state::field_for_pname(GLenum(e.value)) >= 0 || state::field_for_indexed_pname(GLenum(e.value)) >= 0;
     answered = answered || e.value == GL_ELEMENT_ARRAY_BUFFER_BINDING;  // the bound VAO's (vertex_arrays.cpp)
-    for (size_t k = 0; k < state::kVertexBindingPnameCount; ++k)  // the bound VAO's bindings (glGet*i_v)
-      answered = answered || state::kVertexBindingPnames[k].pname == e.value;
+    answered = answered ||  // the bound VAO's bindings (glGet*i_v)
+               in_table(state::kVertexBindingPnames, state::kVertexBindingPnameCount, e.value);
     (answered ? covered : missing).push_back(&e);
   }
   // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).

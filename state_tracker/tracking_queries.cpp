@@ -20,16 +20,20 @@ struct AnswerOrForward<Local, Slot, void(GLAPIENTRY*)(Args...)> {
     if (t.child) (t.child->*Slot)(args...);
   }
 };
+// A glIs* query: the tracker's `Local` writes the answer to its last argument (and
+// returns true), or the child's `Slot` answers.
+template <auto Local, auto Slot, typename... Args>
+struct AnswerOrForward<Local, Slot, GLboolean(GLAPIENTRY*)(Args...)> {
+  static GLboolean GLAPIENTRY entry(Args... args) {
+    Tracking& t = current_tracking();
+    GLboolean v = GL_FALSE;
+    if (t.context && (t.context->*Local)(args..., &v)) return v;
+    return t.child ? (t.child->*Slot)(args...) : GL_FALSE;
+  }
+};
 template <auto Local, auto Slot>
 void answer_locally(GlsDispatch* table) {
   table->*Slot = AnswerOrForward<Local, Slot>::entry;
-}
-
-GLboolean GLAPIENTRY is_enabledi(GLenum cap, GLuint index) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_enabledi(cap, index, &v)) return v;
-  return t.child ? t.child->glIsEnabledi(cap, index) : GL_FALSE;
 }
 
 const GLubyte* GLAPIENTRY get_string(GLenum name) {
@@ -45,48 +49,6 @@ const GLubyte* GLAPIENTRY get_stringi(GLenum name, GLuint index) {
   const GLubyte* s = t.context ? t.context->get_stringi(name, index, &answered) : nullptr;
   if (answered) return s;
   return t.child ? t.child->glGetStringi(name, index) : nullptr;
-}
-
-GLboolean GLAPIENTRY is_texture(GLuint texture) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_texture(texture, &v)) return v;
-  return t.child ? t.child->glIsTexture(texture) : GL_FALSE;
-}
-
-GLboolean GLAPIENTRY is_buffer(GLuint buffer) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_buffer(buffer, &v)) return v;
-  return t.child ? t.child->glIsBuffer(buffer) : GL_FALSE;
-}
-
-GLboolean GLAPIENTRY is_vertex_array(GLuint array) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_vertex_array(array, &v)) return v;
-  return t.child ? t.child->glIsVertexArray(array) : GL_FALSE;
-}
-
-GLboolean GLAPIENTRY is_framebuffer(GLuint framebuffer) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_framebuffer(framebuffer, &v)) return v;
-  return t.child ? t.child->glIsFramebuffer(framebuffer) : GL_FALSE;
-}
-
-GLboolean GLAPIENTRY is_renderbuffer(GLuint renderbuffer) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_renderbuffer(renderbuffer, &v)) return v;
-  return t.child ? t.child->glIsRenderbuffer(renderbuffer) : GL_FALSE;
-}
-
-GLboolean GLAPIENTRY is_enabled(GLenum cap) {
-  Tracking& t = current_tracking();
-  GLboolean v = GL_FALSE;
-  if (t.context && t.context->is_enabled(cap, &v)) return v;
-  return t.child ? t.child->glIsEnabled(cap) : GL_FALSE;
 }
 
 GLenum GLAPIENTRY get_error_with_child() {
@@ -142,7 +104,7 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_buffer_parameteri64v, &GlsDispatch::glGetBufferParameteri64v>(table);
   answer_locally<&Context::get_named_buffer_parameteriv, &GlsDispatch::glGetNamedBufferParameteriv>(table);
   answer_locally<&Context::get_named_buffer_parameteri64v, &GlsDispatch::glGetNamedBufferParameteri64v>(table);
-  table->glIsBuffer = is_buffer;
+  answer_locally<&Context::is_buffer, &GlsDispatch::glIsBuffer>(table);
   answer_locally<&Context::get_vertex_attrib_iiv, &GlsDispatch::glGetVertexAttribIiv>(table);
   answer_locally<&Context::get_vertex_attrib_iuiv, &GlsDispatch::glGetVertexAttribIuiv>(table);
   answer_locally<&Context::get_vertex_attrib_ldv, &GlsDispatch::glGetVertexAttribLdv>(table);
@@ -150,14 +112,14 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_vertex_arrayiv, &GlsDispatch::glGetVertexArrayiv>(table);
   answer_locally<&Context::get_vertex_array_indexediv, &GlsDispatch::glGetVertexArrayIndexediv>(table);
   answer_locally<&Context::get_vertex_array_indexed64iv, &GlsDispatch::glGetVertexArrayIndexed64iv>(table);
-  table->glIsVertexArray = is_vertex_array;
+  answer_locally<&Context::is_vertex_array, &GlsDispatch::glIsVertexArray>(table);
   answer_locally<&Context::get_framebuffer_parameteriv, &GlsDispatch::glGetFramebufferParameteriv>(table);
   answer_locally<&Context::get_named_framebuffer_parameteriv, &GlsDispatch::glGetNamedFramebufferParameteriv>(table);
-  table->glIsFramebuffer = is_framebuffer;
-  table->glIsRenderbuffer = is_renderbuffer;
-  table->glIsTexture = is_texture;
-  table->glIsEnabled = is_enabled;
-  table->glIsEnabledi = is_enabledi;
+  answer_locally<&Context::is_framebuffer, &GlsDispatch::glIsFramebuffer>(table);
+  answer_locally<&Context::is_renderbuffer, &GlsDispatch::glIsRenderbuffer>(table);
+  answer_locally<&Context::is_texture, &GlsDispatch::glIsTexture>(table);
+  answer_locally<&Context::is_enabled, &GlsDispatch::glIsEnabled>(table);
+  answer_locally<&Context::is_enabledi, &GlsDispatch::glIsEnabledi>(table);
   table->glGetString = get_string;
   table->glGetStringi = get_stringi;
 }

@@ -17,18 +17,7 @@ std::string name_of(GLenum e) {
 template <typename Real, typename Mine>
 void compare_parameter(const GlsDispatch& gl, const Context& t, const std::string& what, Real real, Mine mine,
                        std::string& out) {
-  if (out.size() > 2000) return;
-  GLint r = 0x5a5a5a5a, m = 0x5a5a5a5a;
-  real(&r);
-  const bool answered = mine(&m);
-  const GLenum real_error = gl.glGetError(), mine_error = t.get_error();
-  if (!answered) {
-    out += what + ": tracker does not answer\n";
-    return;
-  }
-  if (r != m) out += what + ": mesa " + std::to_string(r) + " tracker " + std::to_string(m) + "\n";
-  if (real_error != mine_error)
-    out += what + ": mesa raised " + std::to_string(real_error) + ", tracker " + std::to_string(mine_error) + "\n";
+  compare_answer<GLint>(gl, t, what, 0x5a5a5a5a, real, mine, out);
 }
 
 std::vector<GLuint> pool_names(const NamePools& pools, const char* pool) {

@@ -1,8 +1,10 @@
 // Shared by the state oracles: real Mesa contexts prepared with the same object names,
 // and the comparison of every covered pname between a real context and a tracker.
 #pragma once
+#include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "glstream/state/context.h"
 #include "osmesa_gl.h"
@@ -82,6 +84,29 @@ inline Context fresh_context() {
   Context c;
   c.set_initial_drawable(OsMesa::kWidth, OsMesa::kHeight);
   return c;
+}
+
+// One query of one value through both sides: `real` and `mine` write a Value that
+// starts as `unwritten`; `mine` returns false where the tracker leaves the query to GL
+// (a defect for the queries the oracles ask). Appends the disagreements (value, NaN
+// equal to NaN, and the error each side raised) to `out`, up to about 2,000 bytes.
+template <typename Value, typename Real, typename Mine>
+void compare_answer(const GlsDispatch& gl, const Context& t, const std::string& what, Value unwritten, Real real,
+                    Mine mine, std::string& out) {
+  if (out.size() > 2000) return;
+  Value r = unwritten, m = unwritten;
+  real(&r);
+  const bool answered = mine(&m);
+  const GLenum real_error = gl.glGetError(), mine_error = t.get_error();
+  if (!answered) {
+    out += what + ": tracker does not answer\n";
+    return;
+  }
+  bool same = r == m;
+  if constexpr (std::is_floating_point_v<Value>) same = same || (std::isnan(r) && std::isnan(m));
+  if (!same) out += what + ": mesa " + std::to_string(r) + " tracker " + std::to_string(m) + "\n";
+  if (real_error != mine_error)
+    out += what + ": mesa raised " + std::to_string(real_error) + ", tracker " + std::to_string(mine_error) + "\n";
 }
 
 // One random setter call (random_calls.inc) into `table`.

@@ -17,19 +17,7 @@ constexpr GLint64 kUnwritten = 0x5a5a5a5a5a5aLL;
 template <typename Real, typename Mine>
 void compare_value(const GlsDispatch& gl, const Context& t, const std::string& what, Real real, Mine mine,
                    std::string& out) {
-  if (out.size() > 2000) return;
-  double r = double(kUnwritten), m = double(kUnwritten);
-  real(&r);
-  const bool answered = mine(&m);
-  const GLenum real_error = gl.glGetError(), mine_error = t.get_error();
-  if (!answered) {
-    out += what + ": tracker does not answer\n";
-    return;
-  }
-  if (!(r == m || (r != r && m != m)))
-    out += what + ": mesa " + std::to_string(r) + " tracker " + std::to_string(m) + "\n";
-  if (real_error != mine_error)
-    out += what + ": mesa raised " + std::to_string(real_error) + ", tracker " + std::to_string(mine_error) + "\n";
+  compare_answer<double>(gl, t, what, double(kUnwritten), real, mine, out);
 }
 
 // A getter of type T as a function writing one double (T's sentinel: unwritten).
