@@ -243,6 +243,24 @@
       <param><ptype>GLsizei</ptype> <name>maxdrawcount</name></param>
       <param><ptype>GLsizei</ptype> <name>stride</name></param>
     </command>
+    <!-- A multi-draw the client resolved, made one multi-draw on the server so that
+         gl_DrawID counts its draws: glMultiDrawElements(BaseVertex) (`opcode`: the core
+         command), and the indirect draws whose commands the client read (from client
+         memory, or from the buffer because client arrays are enabled). `commands`:
+         `drawcount` commands of five GLuints, (count, instanceCount, first or firstIndex,
+         baseVertex, baseInstance). `indices`: the client indices of every draw, firstIndex
+         counting in them; none (indexBytes 0): firstIndex counts in the bound element
+         buffer. The server draws the indirect ones from a scratch DRAW_INDIRECT_BUFFER. -->
+    <command>
+      <proto>void <name>glsMultiDraw</name></proto>
+      <param><ptype>GLuint</ptype> <name>opcode</name></param>
+      <param group="PrimitiveType"><ptype>GLenum</ptype> <name>mode</name></param>
+      <param group="DrawElementsType"><ptype>GLenum</ptype> <name>type</name></param>
+      <param><ptype>GLsizei</ptype> <name>drawcount</name></param>
+      <param len="drawcount*5">const <ptype>GLuint</ptype> *<name>commands</name></param>
+      <param><ptype>GLsizeiptr</ptype> <name>indexBytes</name></param>
+      <param len="indexBytes">const void *<name>indices</name></param>
+    </command>
     <!-- Readbacks into client memory (glReadPixels, glGetTexImage, glGetPolygonStipple,
          glGetPixelMap*, glGetCompressedTexImage, glGetMap*v, their robust glGetn* forms
          and the DSA glGetTexture(Sub)Image, glGetCompressed*Texture*Image): the client

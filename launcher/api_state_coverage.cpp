@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "glstream/gl_api_info.h"
 #include "glstream/state/context.h"
+#include "gl_constants_probe.h"
 
 namespace gls::launcher {
 
@@ -93,23 +94,45 @@ void texture_parameter_coverage() {
     return state::Context::tex_parameter_component_count(GLenum(value)) != 0;
   });
   add_unlisted(c, state::kTexParameterPnames, state::kTexParameterPnameCount, "GetTextureParameter");
-  std::printf("\ntexture parameters (glGetTexParameter*, glGetTextureParameter*; level parameters are "
-              "forwarded): %zu of %zu pnames of gl.xml group GetTextureParameter answered locally, %zu more\n",
+  std::printf("\ntexture parameters (glGetTexParameter*, glGetTextureParameter*; level parameters below): "
+              "%zu of %zu pnames of gl.xml group GetTextureParameter answered locally, %zu more\n",
               c.covered.size(), c.covered.size() + c.missing.size(), c.extra.size());
   print_lists(c, "GetTextureParameter");
+}
+
+// glGetTexLevelParameter*/glGetTextureLevelParameter*: the level pnames answered per
+// level image. gl.xml puts them in GetTextureParameter too: the group's pnames that are
+// no texture parameter the tracker answers are listed as not covered.
+void texture_level_coverage() {
+  FamilyCoverage c = group_coverage({"GetTextureParameter"}, [](uint64_t value) {
+    return in_table(state::kTexLevelPnames, state::kTexLevelPnameCount, value) ||
+           state::Context::tex_parameter_component_count(GLenum(value)) != 0;
+  });
+  c.covered.clear();  // (the texture parameters: listed above)
+  for (size_t k = 0; k < state::kTexLevelPnameCount; ++k) c.covered.push_back(state::kTexLevelPnames[k].name);
+  std::printf("\ntexture level parameters (glGetTexLevelParameter{iv,fv}, glGetTextureLevelParameter{iv,fv}, "
+              "levels 0-%d of images the tracker applied; proxies, buffer textures and formats it cannot match are "
+              "forwarded): %zu pnames answered locally, %zu other pnames of gl.xml group GetTextureParameter\n",
+              state::kKnownLevels - 1, c.covered.size(), c.missing.size());
+  print_lists(c, nullptr);
+}
+
+// One object family's pnames (a tracker table) against one gl.xml group: "`title`: N of
+// M pnames of gl.xml group G answered locally", then the lists.
+template <class Pname>
+void table_coverage(const char* group, const Pname* table, size_t count, const char* title) {
+  const FamilyCoverage c = group_coverage({group}, [&](uint64_t value) { return in_table(table, count, value); });
+  std::printf("\n%s: %zu of %zu pnames of gl.xml group %s answered locally\n", title, c.covered.size(),
+              c.covered.size() + c.missing.size(), group);
+  print_lists(c, nullptr);
 }
 
 // glGetBufferParameter*/glGetNamedBufferParameter*: the pnames answered per buffer
 // object against gl.xml's BufferPNameARB group.
 void buffer_parameter_coverage() {
-  const FamilyCoverage c = group_coverage({"BufferPNameARB"}, [](uint64_t value) {
-    return in_table(state::kBufferParameterPnames, state::kBufferParameterPnameCount, value);
-  });
-  std::printf("\nbuffer parameters (glGetBufferParameter{iv,i64v}, glGetNamedBufferParameter{iv,i64v}; "
-              "those through AMD_pinned_memory's target are forwarded): %zu of %zu pnames of gl.xml group BufferPNameARB "
-              "answered locally\n",
-              c.covered.size(), c.covered.size() + c.missing.size());
-  print_lists(c, nullptr);
+  table_coverage("BufferPNameARB", state::kBufferParameterPnames, state::kBufferParameterPnameCount,
+                 "buffer parameters (glGetBufferParameter{iv,i64v}, glGetNamedBufferParameter{iv,i64v}; "
+                 "those through AMD_pinned_memory's target are forwarded)");
 }
 
 // Vertex array objects: the attribute pnames of glGetVertexAttrib*/glGetVertexArrayIndexediv
@@ -140,10 +163,19 @@ void framebuffer_parameter_coverage() {
   add_unlisted(c, state::kFramebufferParameterPnames, state::kFramebufferParameterPnameCount,
                "GetFramebufferParameter");
   std::printf("\nframebuffer objects (glGet{,Named}FramebufferParameteriv; glIsFramebuffer, glIsRenderbuffer; "
-              "attachments and renderbuffer storage are forwarded): %zu of %zu pnames of gl.xml group "
+              "draw/read buffers through glGet; attachments are forwarded): %zu of %zu pnames of gl.xml group "
               "GetFramebufferParameter answered locally, %zu more\n",
               c.covered.size(), c.covered.size() + c.missing.size(), c.extra.size());
   print_lists(c, "GetFramebufferParameter");
+}
+
+// glGet{,Named}RenderbufferParameteriv: renderbuffer storage (a followed format, no
+// multisampling) against gl.xml's RenderbufferParameterName group.
+void renderbuffer_parameter_coverage() {
+  table_coverage("RenderbufferParameterName", state::kRenderbufferParameterPnames,
+                 state::kRenderbufferParameterPnameCount,
+                 "renderbuffer storage (glGet{,Named}RenderbufferParameteriv; the *_SIZE pnames, multisample "
+                 "storage and other formats are forwarded)");
 }
 
 }  // namespace
@@ -161,6 +193,8 @@ int state_coverage(bool summary_only) {
     answered = answered || e.value == GL_ELEMENT_ARRAY_BUFFER_BINDING;  // the bound VAO's (vertex_arrays.cpp)
     answered = answered ||  // the bound VAO's bindings (glGet*i_v)
                in_table(state::kVertexBindingPnames, state::kVertexBindingPnameCount, e.value);
+    answered = answered ||  // the bound framebuffers' draw and read buffers (framebuffer_buffers.cpp)
+               in_table(state::kFramebufferBufferPnames, state::kFramebufferBufferPnameCount, e.value);
     (answered ? covered : missing).push_back(&e);
   }
   // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).
@@ -194,11 +228,25 @@ int state_coverage(bool summary_only) {
   for (const GlsEnumInfo* e : covered) std::printf("  %s\n", e->name);
   std::printf("\ncovered, not in GetPName (%zu):\n", extra.size());
   for (const state::FieldInfo* f : extra) std::printf("  %s\n", f->pname_name);
-  std::printf("\nnot covered (%zu): forwarded to the real GL\n", missing.size());
-  for (const GlsEnumInfo* e : missing) std::printf("  %s\n", e->name);
+  // The limits a server probes and sends in its handshake: the send SPU answers those
+  // from the handshake (spu/send/local_state.cpp), other SPUs ask the real GL.
+  std::vector<const GlsEnumInfo*> constants, forwarded;
+  for (const GlsEnumInfo* e : missing) {
+    bool probed = false;
+    for (size_t i = 0; i < server::kConstantPnameCount; ++i) probed = probed || server::kConstantPnames[i].pname == e->value;
+    (probed ? constants : forwarded).push_back(e);
+  }
+  std::printf("\nnot covered, server constants (%zu): the send SPU answers them from the server's handshake, "
+              "other SPUs ask the real GL\n",
+              constants.size());
+  for (const GlsEnumInfo* e : constants) std::printf("  %s\n", e->name);
+  std::printf("\nnot covered (%zu): forwarded to the real GL\n", forwarded.size());
+  for (const GlsEnumInfo* e : forwarded) std::printf("  %s\n", e->name);
   texture_parameter_coverage();
+  texture_level_coverage();
   vertex_array_coverage();
   framebuffer_parameter_coverage();
+  renderbuffer_parameter_coverage();
   buffer_parameter_coverage();
   return kExitOk;
 }

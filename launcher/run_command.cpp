@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "app_ranks.h"
+#include "glstream/net/job_id.h"
 #include "child_process.h"
 #include "server_nodes.h"
 #include "commands.h"
@@ -53,6 +54,24 @@ Result<const config::NodeSpec*> choose_node(const config::Config& cfg, const std
   return Error{fmt::format("{} has no app node (kind = \"app\") for the program", cfg.file.string())};
 }
 
+// The job id every process of this run gets (docs/network.md §7 "Jobs"): one inherited
+// from the launcher's environment is kept (several runs forming one job); ranks set by
+// hand without one get none (the id-less job of their rank count); else a fresh one.
+// Returns the value to set, "" for none.
+Result<std::string> job_for_run(int count) {
+  const char* inherited = std::getenv(net::kJobEnvironmentVariable);
+  if (inherited && *inherited) {
+    auto id = net::parse_job_id(inherited);
+    if (!id) return Error{fmt::format("{} in the environment: {}", net::kJobEnvironmentVariable, id.error().message)};
+    return std::string(inherited);
+  }
+  const char* ranks_by_hand = std::getenv("GLSTREAM_RANKS");
+  if (count <= 1 && ranks_by_hand && *ranks_by_hand) return std::string();
+  auto fresh = net::new_job_id();
+  if (!fresh) return fresh.error();
+  return net::format_job_id(*fresh);
+}
+
 // In a sanitizer build the interposer needs ASan's runtime loaded before anything else
 // in programs that were not built with it (the build system names the runtime).
 std::string sanitizer_runtime_preload() {
@@ -93,6 +112,15 @@ int run(const RunArgs& args) {
   if (args.config != kEmbeddedDefaultConfig)
     env["GLSTREAM_CONFIG"] = std::filesystem::absolute(args.config).lexically_normal().string();
   env["GLSTREAM_NODE"] = node.value()->name;
+  // One job per run: its ranks (or what an mpirun/srun in the command starts, which pass
+  // the environment on) share the id, so a server keeps this job's barriers apart from
+  // another job's of the same size (net/job_id.h).
+  auto job = job_for_run(node.value()->count);
+  if (!job) {
+    print_error(job.error().message);
+    return kExitUsage;
+  }
+  if (!job->empty()) env[net::kJobEnvironmentVariable] = *job;
   env["GLSTREAM_SET"] = joined(args.sets, "\n");
   std::vector<std::string> dirs;
   for (const auto& d : registry.dirs()) dirs.push_back(d.string());

@@ -3,6 +3,7 @@
 pkg_check_modules(ZMQ REQUIRED IMPORTED_TARGET libzmq)
 add_library(glstream_net STATIC
   handshake.cpp
+  job_id.cpp
   gl_constants.cpp
   envelope.cpp
   message.cpp
@@ -10,6 +11,8 @@ add_library(glstream_net STATIC
   monitor.cpp
   client_connection.cpp
   server_socket.cpp
+  shared_segment.cpp
+  shared_mapping.cpp
   curve_keys.cpp
   zap_handler.cpp
   process_context.cpp)

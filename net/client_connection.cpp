@@ -4,11 +4,14 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstring>
 
 #include <fmt/format.h>
 
 #include "glstream/net/envelope.h"
 #include "glstream/net/process_context.h"
+#include "glstream/net/shared_memory.h"
+#include "glstream/wire_format.h"
 #include "monitor.h"
 #include "socket_options.h"
 #include "transport_opcodes.h"
@@ -81,6 +84,10 @@ Result<std::unique_ptr<ClientConnection>> ClientConnection::open(const ClientOpt
     return Error{fmt::format("cannot connect to {} at {}: {}", options.server_name, options.address, e.what())};
   }
   if (auto ok = c->handshake(); !ok) return ok.error();
+  if (options.shared_memory && options.address.rfind("inproc://", 0) != 0) {
+    c->offer_shared_memory();
+    if (!c->failure_.empty()) return Error{c->failure_};
+  }
   return c;
 }
 
@@ -88,6 +95,7 @@ Hello ClientConnection::own_hello() const {
   Hello h = local_hello(options_.client_name, options_.process_token);
   h.rank = options_.rank;
   h.ranks = options_.ranks;
+  h.job = options_.job;
   return h;
 }
 
@@ -101,6 +109,29 @@ Result<void> ClientConnection::handshake() {
     return Error{fmt::format("{} refused: {}", describe_server(), compatible.error().message)};
   }
   return {};
+}
+
+// The server answers the offer before it reads any later message of this connection,
+// so the wait is one round trip; until the answer, nothing is sent.
+void ClientConnection::offer_shared_memory() {
+  auto segment = SharedSegment::create(std::min(options_.max_bytes_in_flight, kMaxSharedMemoryBytes - kSharedHeaderBytes));
+  if (!segment) return no_shared_memory(fmt::format("cannot create the segment: {}", segment.error().message));
+  shared_ = std::move(segment.value());
+  try {
+    send_bytes(socket_, encode_shared_memory_offer(shared_->offer()), false);
+  } catch (const zmq::error_t& e) {
+    return fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
+  }
+  (void)wait_until(options_.connect_timeout, "the answer to the shared-memory offer (wire.SharedMemoryAnswer)",
+                   [&] { return shared_answered_; });
+  if (shared_) shared_->close_descriptor();  // the server has its own now
+}
+
+void ClientConnection::no_shared_memory(std::string why) {
+  shared_.reset();
+  shared_refusal_ = std::move(why);
+  if (options_.log)
+    options_.log(fmt::format("{}: no shared memory, blobs go through the socket: {}", describe_server(), shared_refusal_));
 }
 
 void ClientConnection::fail(std::string reason) {
@@ -149,6 +180,7 @@ void ClientConnection::handle(std::vector<zmq::message_t>& parts) {
         return fail(fmt::format("{} acknowledged message {}, but {} were sent and {} acknowledged", describe_server(),
                                 t->sequence, next_sequence_ - 1, executed_));
       executed_ = t->sequence;
+      if (shared_) shared_->release_through(executed_);
       while (!in_flight_.empty() && in_flight_.front().first <= executed_) {
         bytes_in_flight_ -= in_flight_.front().second;
         in_flight_.pop_front();
@@ -165,6 +197,14 @@ void ClientConnection::handle(std::vector<zmq::message_t>& parts) {
       replies_.push_back({r->sequence, std::move(parts[1])});
       return;
     }
+    case kOpSharedMemoryAnswer: {
+      auto a = decode_shared_memory_answer(head);
+      if (!a) return fail(fmt::format("{}: {}", describe_server(), a.error().message));
+      if (!shared_ || shared_answered_) return fail(fmt::format("{} answered a shared-memory offer that was not made", describe_server()));
+      shared_answered_ = true;
+      if (a->code != 0) no_shared_memory(fmt::format("the server refused it: {}", a->reason));
+      return;
+    }
     case kOpError: {
       auto e = decode_error(head);
       if (!e) return fail(fmt::format("{} sent a bad wire.Error: {}", describe_server(), e.error().message));
@@ -177,21 +217,28 @@ void ClientConnection::handle(std::vector<zmq::message_t>& parts) {
 }
 
 Result<void> ClientConnection::wait_until(std::chrono::milliseconds timeout, const char* waiting_for, const auto& done) {
+  auto finished = wait_for(timeout, done);
+  if (!finished) return finished.error();
+  if (!*finished) {
+    std::string why = hello_received_
+                          ? fmt::format("no answer from {} within {} ms while waiting for {} (a stalled server?)",
+                                        describe_server(), timeout.count(), waiting_for)
+                          : fmt::format("no answer from {} within {} ms while waiting for {} (is the server running, "
+                                        "and is the address right?)",
+                                        describe_server(), timeout.count(), waiting_for);
+    fail(why);
+    return Error{why};
+  }
+  return {};
+}
+
+Result<bool> ClientConnection::wait_for(std::chrono::milliseconds timeout, const auto& done) {
   const auto deadline = Clock::now() + timeout;
   for (;;) {
     if (!drain()) return Error{failure_};
-    if (done()) return {};
+    if (done()) return true;
     auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-    if (left.count() <= 0) {
-      std::string why = hello_received_
-                            ? fmt::format("no answer from {} within {} ms while waiting for {} (a stalled server?)",
-                                          describe_server(), timeout.count(), waiting_for)
-                            : fmt::format("no answer from {} within {} ms while waiting for {} (is the server running, "
-                                          "and is the address right?)",
-                                          describe_server(), timeout.count(), waiting_for);
-      fail(why);
-      return Error{why};
-    }
+    if (left.count() <= 0) return false;
     zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0},
                                {monitor_->socket().handle(), 0, ZMQ_POLLIN, 0},
                                {nullptr, borrowed_->wake, ZMQ_POLLIN, 0}};
@@ -211,19 +258,23 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
     });
     if (!ok) return ok.error();
   }
+  std::vector<uint32_t> references;
+  if (shared_) {
+    auto placed = place_in_shared_memory(message);
+    if (!placed) return placed.error();
+    references = std::move(*placed);
+  }
   if (borrowed_->wake < 0)  // no eventfd to wait with: copy what is borrowed
-    for (OutgoingPart& p : message.parts)
-      if (p.borrowed) {
-        OutgoingMessage copy;
-        copy.add_copy(p.data, p.size);
-        if (p.release) p.release(const_cast<void*>(p.data), p.owner);
-        p = copy.parts.back();
-        copy.parts.clear();
+    for (size_t i = 0; i < message.parts.size(); ++i)
+      if (message.parts[i].borrowed) {
+        auto* p = static_cast<const uint8_t*>(message.parts[i].data);
+        message.replace_part(i, std::vector<uint8_t>(p, p + message.parts[i].size));
       }
   const uint64_t sequence = next_sequence_++;
   uint64_t borrowed = 0;
   try {
-    send_bytes(socket_, encode_token({sequence}), !message.parts.empty());
+    auto envelope = references.empty() ? encode_token({sequence}) : encode_shared_token({sequence, references});
+    send_bytes(socket_, envelope, !message.parts.empty());
     for (size_t i = 0; i < message.parts.size(); ++i) {
       OutgoingPart& p = message.parts[i];
       void (*release)(void*, void*) = p.release;
@@ -244,6 +295,7 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
     fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
     return Error{failure_};
   }
+  if (!references.empty()) shared_->assign_to(sequence);
   in_flight_.push_back({sequence, bytes});
   bytes_in_flight_ += bytes;
   stats_.messages++;
@@ -255,6 +307,36 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
     if (!ok) return ok.error();
   }
   return sequence;
+}
+
+// One copy into the segment, then the part is a reference and the caller's memory is
+// free at once. A blob waits for room only while acknowledgements can still bring it;
+// without room by then (a stalled server: reply_timeout) or ever, it takes the socket.
+Result<std::vector<uint32_t>> ClientConnection::place_in_shared_memory(OutgoingMessage& message) {
+  std::vector<uint32_t> references;
+  for (size_t i = 1; i < message.parts.size(); ++i) {
+    const OutgoingPart& p = message.parts[i];
+    if (p.size < kSharedMinBlobBytes || !shared_->could_ever_fit(p.size)) continue;
+    std::optional<uint64_t> at = shared_->allocate(p.size);
+    if (!at) {
+      stats_.shared_waits++;
+      auto room = wait_for(options_.reply_timeout, [&] {
+        at = shared_->allocate(p.size);
+        return at.has_value() || executed_ + 1 >= next_sequence_;
+      });
+      if (!room) return room.error();
+      if (!at) continue;
+    }
+    std::memcpy(shared_->at(*at), p.data, p.size);
+    std::vector<uint8_t> reference(kSharedReferenceBytes);
+    wire::put_u64(&reference[0], *at);
+    wire::put_u64(&reference[8], p.size);
+    stats_.shared_parts++;
+    stats_.shared_bytes += p.size;
+    message.replace_part(i, std::move(reference));
+    references.push_back(static_cast<uint32_t>(i));
+  }
+  return references;
 }
 
 Result<void> ClientConnection::wait_executed(uint64_t sequence) {

@@ -13,7 +13,7 @@ namespace {
 
 // Field offsets of wire.Hello / wire.HelloReply (docs/network.md §Handshake).
 constexpr size_t kMagicAt = 8, kVersionAt = 12, kHashAt = 16, kCountAt = 24, kApiHashAt = 32, kLimitsAt = 40,
-                 kTokenAt = 72, kRankAt = 80, kRanksAt = 84, kNameLengthAt = 88, kNameAt = 96;
+                 kTokenAt = 72, kRankAt = 80, kRanksAt = 84, kNameLengthAt = 88, kJobAt = 96, kNameAt = 112;
 
 template <class T>
 void put(uint8_t* p, T v) {
@@ -63,6 +63,8 @@ std::vector<uint8_t> encode_hello(const Hello& h, bool reply) {
   put(&r[kTokenAt], h.process_token);
   put(&r[kRankAt], h.rank);
   put(&r[kRanksAt], h.ranks);
+  put(&r[kJobAt], h.job.high);
+  put(&r[kJobAt + 8], h.job.low);
   put<uint32_t>(&r[kNameLengthAt], static_cast<uint32_t>(name));
   std::memcpy(&r[kNameAt], h.peer_name.data(), name);
   if (!constants.empty()) std::memcpy(&r[constants_at], constants.data(), constants.size());
@@ -104,6 +106,7 @@ Result<Hello> decode_hello(std::span<const uint8_t> r, bool reply) {
   h.process_token = get<uint64_t>(&r[kTokenAt]);
   h.rank = get<uint32_t>(&r[kRankAt]);
   h.ranks = get<uint32_t>(&r[kRanksAt]);
+  h.job = {get<uint64_t>(&r[kJobAt]), get<uint64_t>(&r[kJobAt + 8])};
   if (h.ranks > kMaxRanks) return refuse(fmt::format("a job of {} ranks (at most {})", h.ranks, kMaxRanks));
   if (h.ranks ? h.rank >= h.ranks : h.rank != 0)
     return refuse(fmt::format("rank {} of {} ranks (a rank is 0..ranks-1, and 0 outside a job)", h.rank, h.ranks));

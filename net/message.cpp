@@ -33,8 +33,15 @@ size_t OutgoingMessage::bytes() const {
 }
 
 void OutgoingMessage::add_owned(std::vector<uint8_t>&& bytes) {
+  parts.emplace_back();
+  replace_part(parts.size() - 1, std::move(bytes));
+}
+
+void OutgoingMessage::replace_part(size_t i, std::vector<uint8_t>&& bytes) {
+  OutgoingPart& p = parts[i];
+  if (p.release) p.release(const_cast<void*>(p.data), p.owner);
   auto* owner = new std::vector<uint8_t>(std::move(bytes));
-  parts.push_back({owner->data(), owner->size(), delete_vector, owner});
+  p = {owner->data(), owner->size(), delete_vector, owner};
 }
 
 void OutgoingMessage::add_copy(const void* data, size_t size) {

@@ -3,10 +3,13 @@
 #include <arpa/inet.h>
 #include <netdb.h>
 #include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
 #include "glstream/net/envelope.h"
+#include "glstream/net/shared_memory.h"
 #include "monitor.h"
 #include "socket_options.h"
 #include "transport_opcodes.h"
@@ -174,8 +177,13 @@ void ServerSocket::handle(std::vector<zmq::message_t>& parts, std::vector<Server
     return;
   }
   switch (opcode) {
+    case kOpSharedMemoryOffer:
+      if (parts.size() != 2 || it->second.offered || it->second.last_sequence != 0)
+        return drop(peer, kProtocolError, "a shared-memory offer that is not the single message after the handshake");
+      return answer_shared_memory(peer, it->second, head);
+    case kOpSharedToken:
     case kOpToken: {
-      auto token = decode_token(head);
+      auto token = opcode == kOpToken ? decode_token(head) : resolve_references(it->second, head, parts);
       if (!token) return drop(peer, kProtocolError, token.error().message);
       if (token->sequence != it->second.last_sequence + 1)
         return drop(peer, kProtocolError, fmt::format("message {} after message {}", token->sequence, it->second.last_sequence));
@@ -203,6 +211,53 @@ void ServerSocket::handle(std::vector<zmq::message_t>& parts, std::vector<Server
     default:
       return drop(peer, kProtocolError, fmt::format("a message whose envelope has opcode {} (expected wire.Token)", opcode));
   }
+}
+
+void ServerSocket::answer_shared_memory(const PeerId& peer, Peer& p, std::span<const uint8_t> head) {
+  p.offered = true;
+  auto offer = decode_shared_memory_offer(head);
+  if (!offer) return drop(peer, kProtocolError, offer.error().message);
+  auto map = [&]() -> Result<std::shared_ptr<SharedMapping>> {
+    if (!options_.shared_memory) return Error{"this server does not map clients' memory (shared memory is off)"};
+    if (options_.address.rfind("tcp://", 0) == 0 && !is_loopback_host(p.address))
+      return Error{fmt::format("the client is on another host ({})", p.address)};
+    // On ipc the kernel names the peer: its user must be ours, its pid the offer's.
+    uint32_t peer_pid = 0;
+    ucred credentials{};
+    socklen_t length = sizeof credentials;
+    if (p.fd >= 0 && getsockopt(p.fd, SOL_SOCKET, SO_PEERCRED, &credentials, &length) == 0 && length == sizeof credentials &&
+        credentials.pid > 0) {
+      if (credentials.uid != geteuid())
+        return Error{fmt::format("the client runs as uid {}, this server as uid {}", credentials.uid, geteuid())};
+      peer_pid = static_cast<uint32_t>(credentials.pid);
+    }
+    return SharedMapping::open(*offer, peer_pid);
+  };
+  auto mapped = map();
+  if (mapped) p.shared = std::move(mapped.value());
+  else if (options_.log) options_.log(fmt::format("{}: shared memory refused: {}", describe(peer), mapped.error().message));
+  auto answer = encode_shared_memory_answer(
+      mapped ? ErrorRecord{0, fmt::format("mapped {} bytes", offer->size)} : ErrorRecord{kRefused, mapped.error().message});
+  send_parts(peer, {answer});
+}
+
+// The server never reads a length from the segment: offsets and lengths come from the
+// reference parts, checked against the size it mapped.
+Result<TokenRecord> ServerSocket::resolve_references(Peer& p, std::span<const uint8_t> head, std::vector<zmq::message_t>& parts) {
+  if (!p.shared) return Error{"a wire.SharedToken on a connection without mapped shared memory"};
+  if (parts.size() < 3) return Error{"a wire message without its record part"};
+  auto token = decode_shared_token(head, parts.size() - 3);
+  if (!token) return token.error();
+  for (uint32_t blob : token->parts) {
+    zmq::message_t& part = parts[2 + blob];
+    auto span = p.shared->resolve(bytes_of(part));
+    if (!span) return Error{fmt::format("blob part {} of message {}: {}", blob, token->sequence, span.error().message)};
+    // Copied out at once: the client can still write the segment, and the decoder and the
+    // client-memory layer check contents (a string's NUL, index ranges) that GL then reads
+    // again; from here on they all read this private copy.
+    part = span->empty() ? zmq::message_t() : zmq::message_t(span->data(), span->size());
+  }
+  return TokenRecord{token->sequence};
 }
 
 void ServerSocket::watch_monitor(std::vector<ServerEvent>& out) {

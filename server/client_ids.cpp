@@ -22,14 +22,16 @@ void ClientIds::remove_context(uint64_t process, uint32_t id) {
   if (p != processes_.end()) p->second.contexts.erase(id);
 }
 
-std::optional<ClientIds::WindowAdded> ClientIds::add_window(uint64_t process, uint32_t id) {
+std::optional<ClientIds::WindowAdded> ClientIds::add_window(uint64_t process, uint32_t id, uint64_t job) {
   auto& p = processes_[process];
   if (id == 0 || p.windows.count(id)) return std::nullopt;
+  p.job = job;
   if (shared_window_) {
-    bool create = shared_window_users_++ == 0;
-    if (create) shared_window_id_ = next_window_++;
-    p.windows[id] = shared_window_id_;
-    return WindowAdded{shared_window_id_, create};
+    SharedWindow& shared = shared_windows_[job];
+    bool create = shared.users++ == 0;
+    if (create) shared.server_id = next_window_++;
+    p.windows[id] = shared.server_id;
+    return WindowAdded{shared.server_id, create};
   }
   uint32_t server_id = next_window_++;
   p.windows[id] = server_id;
@@ -52,7 +54,12 @@ std::optional<std::pair<uint32_t, bool>> ClientIds::remove_window(uint64_t proce
   if (w == p->second.windows.end()) return std::nullopt;
   uint32_t server_id = w->second;
   p->second.windows.erase(w);
-  if (shared_window_) return std::make_pair(server_id, --shared_window_users_ == 0);
+  if (shared_window_) {
+    auto shared = shared_windows_.find(p->second.job);
+    bool last = shared != shared_windows_.end() && --shared->second.users == 0;
+    if (last) shared_windows_.erase(shared);
+    return std::make_pair(server_id, last);
+  }
   return std::make_pair(server_id, true);
 }
 

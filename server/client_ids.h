@@ -1,7 +1,8 @@
 // Context and window ids are allocated by each client process (the interposer's GLX), so
 // two clients both say "context 1". The server gives every (process, id) its own server
-// id. With a shared window (parallel clients, Chromium's mural), every client window maps
-// to one server window, created by the first and destroyed with the last.
+// id. With a shared window (parallel clients, Chromium's mural), every client window of a
+// job maps to the job's one server window, created by the first and destroyed with the
+// last (two jobs on one server draw two pictures).
 #pragma once
 #include <cstdint>
 #include <map>
@@ -24,7 +25,8 @@ class ClientIds {
     uint32_t server_id;
     bool create;  // false: the shared window exists already; do not create it again
   };
-  std::optional<WindowAdded> add_window(uint64_t process, uint32_t id);
+  // `job`: the server's number for the process's job (which shared window it draws in).
+  std::optional<WindowAdded> add_window(uint64_t process, uint32_t id, uint64_t job);
   std::optional<uint32_t> window(uint64_t process, uint32_t id) const;
   // Returns the server id and whether the server window is to be destroyed now.
   std::optional<std::pair<uint32_t, bool>> remove_window(uint64_t process, uint32_t id);
@@ -37,12 +39,15 @@ class ClientIds {
  private:
   struct Process {
     std::map<uint32_t, uint32_t> contexts, windows;
+    uint64_t job = 0;
+  };
+  struct SharedWindow {
+    uint32_t server_id = 0, users = 0;
   };
   bool shared_window_;
   std::map<uint64_t, Process> processes_;
   uint32_t next_context_ = 1, next_window_ = 1;
-  uint32_t shared_window_id_ = 0;
-  uint32_t shared_window_users_ = 0;
+  std::map<uint64_t, SharedWindow> shared_windows_;  // by job
 };
 
 }  // namespace gls::server

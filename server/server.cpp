@@ -25,6 +25,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// What the server tells jobs apart by (docs/network.md §7): the Hello's job id and rank
+// count. Clients without an id (ranks set by hand) form one job per rank count.
+struct JobKey {
+  net::JobId id;
+  uint32_t ranks = 0;
+  auto operator<=>(const JobKey&) const = default;
+};
+
+std::string describe(const JobKey& job) {
+  // Eight hex digits tell jobs apart in a log; the whole id would let a reader join one.
+  if (job.id.empty()) return fmt::format("the {}-rank job without a job id", job.ranks);
+  return fmt::format("job {}", net::format_job_id(job.id).substr(0, 8));
+}
+
 struct Binding {
   GLuint draw = 0, read = 0, context = 0;
   bool operator==(const Binding&) const = default;
@@ -35,6 +49,7 @@ struct Connection {
   StreamId id = 0;
   uint64_t process = 0;
   uint32_t rank = 0, ranks = 0;  // from the Hello; ranks 0: not part of a parallel job
+  JobKey job;
   std::string name;
   std::deque<net::ServerEvent> queue;  // received, not yet fully executed
   size_t offset = 0;                   // where the front message resumes
@@ -47,15 +62,20 @@ struct Connection {
   int deadlocks_reported = 0;  // releases by break_deadlock() logged
 };
 
-// The ranks of one parallel job (clients whose Hello says the same rank count) the server
-// has seen connect. Until every rank came (or rank_wait ran out), a blocked stream may be
-// waiting for a rank that is only late, so the deadlock breaker must not release it.
+// One job's clients (same JobKey): its barriers and semaphores, and for a parallel job
+// the ranks the server has seen connect. Until every rank came (or rank_wait ran out), a
+// blocked stream may be waiting for a rank that is only late, so the deadlock breaker
+// must not release it.
 struct Job {
+  uint64_t number = 0;  // the server's own, for ClientIds (a job's shared window)
+  SyncObjects sync;
   std::set<uint32_t> seen;
   Clock::time_point first;  // the job's first rank connected
   size_t live = 0;          // its connections now
   bool given_up = false;    // rank_wait ran out: the missing ranks were taken for dead
   bool complete(uint32_t ranks) const { return seen.size() >= ranks; }
+  // Ranks are still awaited: the job's streams must not be taken for deadlocked.
+  bool awaiting(uint32_t ranks) const { return ranks && !given_up && !complete(ranks); }
 };
 
 uint64_t message_bytes(const net::ServerEvent& e) {
@@ -85,13 +105,13 @@ struct Server::Impl final : StreamHandler {
   std::map<StreamId, Connection> connections;
   std::map<net::PeerId, StreamId> by_peer;
   std::map<uint64_t, int> live_per_process;
-  std::map<uint32_t, Job> jobs;  // by rank count: a server serves one job of each size at a time
+  std::map<JobKey, Job> jobs;
   ClientIds ids;
-  SyncObjects sync_objects;
   Connection* running = nullptr;
   StreamId current = 0;
   Binding chain_binding;
   StreamId next_stream = 1;
+  uint64_t next_job = 1;
   bool seen_client = false;
   ServerStats stats;
   std::vector<net::ServerEvent> events;
@@ -115,6 +135,7 @@ struct Server::Impl final : StreamHandler {
       c.process = e.hello.process_token;
       c.rank = e.hello.rank;
       c.ranks = e.hello.ranks;
+      c.job = {e.hello.job, e.hello.ranks};
       c.name = e.who;
       by_peer[e.peer] = c.id;
       live_per_process[c.process]++;
@@ -124,7 +145,7 @@ struct Server::Impl final : StreamHandler {
       seen_client = true;
       stats.connections++;
       log(fmt::format("{} connected", c.name));
-      if (c.ranks) rank_connected(c);
+      job_connected(c);
       connections.emplace(c.id, std::move(c));
       return;
     }
@@ -153,11 +174,12 @@ struct Server::Impl final : StreamHandler {
   void remove(Connection& c, const std::string& reason, bool abnormal = true) {
     log(fmt::format("{} is gone: {}", c.name, reason));
     stats.dropped++;
-    for (StreamId r : sync_objects.remove_stream(c.id, abnormal)) unblock(r);
     uint64_t process = c.process;
-    if (auto j = jobs.find(c.ranks); c.ranks && j != jobs.end() && --j->second.live == 0 &&
-                                     (j->second.complete(c.ranks) || j->second.given_up))
-      jobs.erase(j);  // the job is over: the next one of this size starts afresh
+    Job& j = jobs.at(c.job);
+    for (StreamId r : j.sync.remove_stream(c.id, abnormal)) unblock(r);
+    // The job is over once its last connection is gone and no rank is awaited: a job that
+    // comes with the same key later (the id-less job of a size) starts afresh.
+    if (--j.live == 0 && !j.awaiting(c.ranks)) jobs.erase(c.job);
     by_peer.erase(c.peer);
     if (current == c.id) current = 0;
     connections.erase(c.id);
@@ -179,47 +201,53 @@ struct Server::Impl final : StreamHandler {
     ids.forget_process(process);
   }
 
-  // --- the ranks of parallel jobs ---
-  void rank_connected(const Connection& c) {
-    auto [it, created] = jobs.try_emplace(c.ranks);
+  // --- jobs and the ranks of parallel jobs ---
+  void job_connected(const Connection& c) {
+    auto [it, created] = jobs.try_emplace(c.job);
     Job& j = it->second;
-    if (created) j.first = Clock::now();
+    if (created) {
+      j.first = Clock::now();
+      j.number = next_job++;
+    }
     j.live++;
-    if (j.given_up && !j.seen.count(c.rank))
-      log(fmt::format("{}: rank {} of {} connected after the server stopped waiting for it ({} ms): barriers already "
-                      "count one stream fewer for it",
-                      c.name, c.rank, c.ranks, config.rank_wait.count()));
+    if (!c.ranks) return;
+    if (j.given_up && !j.seen.count(c.rank)) {
+      j.sync.late_stream_connected();
+      log(fmt::format("{}: rank {} of {} ({}) connected after the server stopped waiting for it ({} ms): re-added, "
+                      "barriers count it again from its next glBarrierExecCR on (a barrier released without it "
+                      "stays released: its first glBarrierExecCR joins the round the others wait at then)",
+                      c.name, c.rank, c.ranks, describe(c.job), config.rank_wait.count()));
+    }
     j.seen.insert(c.rank);
   }
 
   // A job whose first rank connected rank_wait ago still misses ranks: they are taken
   // for dead (vanished before they connected), so the others stop waiting for them.
   void give_up_missing_ranks(Clock::time_point now) {
-    for (auto& [ranks, j] : jobs) {
-      if (j.given_up || j.complete(ranks) || now - j.first < config.rank_wait) continue;
-      j.given_up = true;
-      for (uint32_t r = 0; r < ranks; ++r) {
-        if (j.seen.count(r)) continue;
-        log(fmt::format("rank {} of a {}-rank job has not connected within {} ms of the job's first rank: taken for "
-                        "dead (it exited before it connected, or never started)",
-                        r, ranks, config.rank_wait.count()));
-        for (StreamId s : sync_objects.stream_never_connected()) unblock(s);
+    for (auto it = jobs.begin(); it != jobs.end();) {
+      auto& [key, j] = *it;
+      if (!j.awaiting(key.ranks) || now - j.first < config.rank_wait) {
+        ++it;
+        continue;
       }
+      j.given_up = true;
+      for (uint32_t r = 0; r < key.ranks; ++r) {
+        if (j.seen.count(r)) continue;
+        log(fmt::format("rank {} of a {}-rank job has not connected within {} ms of the job's first rank ({}): taken "
+                        "for dead (it exited before it connected, or never started)",
+                        r, key.ranks, config.rank_wait.count(), describe(key)));
+        for (StreamId s : j.sync.stream_never_connected()) unblock(s);
+      }
+      it = j.live == 0 ? jobs.erase(it) : std::next(it);  // every rank that came is gone already
     }
-  }
-
-  bool waiting_for_ranks() const {
-    for (const auto& [ranks, j] : jobs)
-      if (!j.given_up && !j.complete(ranks)) return true;
-    return false;
   }
 
   // How long a poll may sleep before give_up_missing_ranks() is due.
   std::chrono::milliseconds until_rank_wait_ends(std::chrono::milliseconds at_most) const {
     auto now = Clock::now();
     auto wait = at_most;
-    for (const auto& [ranks, j] : jobs) {
-      if (j.given_up || j.complete(ranks)) continue;
+    for (const auto& [key, j] : jobs) {
+      if (!j.awaiting(key.ranks)) continue;
       auto left = std::chrono::ceil<std::chrono::milliseconds>(j.first + config.rank_wait - now);
       wait = std::clamp(left, std::chrono::milliseconds(0), wait);
     }
@@ -263,21 +291,28 @@ struct Server::Impl final : StreamHandler {
     }
   }
 
-  // Every live stream waits on a barrier or semaphore, after a client vanished: nothing
-  // could ever wake them (sync_objects.h), so they all continue, each with a log line.
+  // Every live stream of a job waits on a barrier or semaphore, after one of the job's
+  // clients vanished: only the job's own streams could wake them (sync_objects.h), and
+  // none can, so they all continue, each with a log line.
   bool break_deadlock() {
-    if (connections.empty()) return false;
-    // A rank not connected yet may be the one they wait for: it is late, not dead.
-    if (waiting_for_ranks()) return false;
-    for (const auto& [id, c] : connections)
-      if (!c.blocked) return false;
-    auto released = sync_objects.break_deadlock();
+    bool any = false;
+    for (auto& [key, j] : jobs) {
+      // A rank not connected yet may be the one they wait for: it is late, not dead.
+      if (j.live == 0 || j.awaiting(key.ranks)) continue;
+      bool all_blocked = std::all_of(connections.begin(), connections.end(),
+                                     [&](const auto& entry) { return entry.second.job != key || entry.second.blocked; });
+      if (all_blocked) any |= release_deadlocked(j.sync.break_deadlock());
+    }
+    return any;
+  }
+
+  bool release_deadlocked(const std::vector<SyncObjects::Release>& released) {
     for (const auto& r : released) {
       auto it = connections.find(r.stream);
       if (it == connections.end()) continue;
       if (it->second.deadlocks_reported++ < 3)
-        log(fmt::format("{}: released from {}: every remaining client waits, and a client that vanished would have "
-                        "been the one to continue them{}",
+        log(fmt::format("{}: released from {}: every remaining client of its job waits, and a client that vanished "
+                        "would have been the one to continue them{}",
                         it->second.name, r.waited_on, it->second.deadlocks_reported == 3 ? " (not logged again)" : ""));
       it->second.blocked = false;
     }
@@ -351,7 +386,7 @@ struct Server::Impl final : StreamHandler {
     chain.glsContextDestroy(*id);
   }
   void window_create(GLuint window, GLuint64, const GLchar* display, const GLint* attribs) override {
-    auto added = ids.add_window(process(), window);
+    auto added = ids.add_window(process(), window, jobs.at(running->job).number);
     if (!added) return problem(fmt::format("glsWindowCreate({}): window id 0 or in use", window));
     // The client's native window belongs to its own X display: the server draws in its own.
     if (added->create) chain.glsWindowCreate(added->server_id, 0, display, attribs);
@@ -394,8 +429,11 @@ struct Server::Impl final : StreamHandler {
   void sync(Sync what, GLuint name, GLuint count) override {
     SyncObjects::Outcome o;
     StreamId s = running->id;
+    // Names are the job's own: another job's barrier 7 is another barrier (decisions.md).
+    Job& job = jobs.at(running->job);
+    SyncObjects& sync_objects = job.sync;
     switch (what) {
-      case Sync::BarrierCreate: o = sync_objects.barrier_create(s, name, count, connections.size()); break;
+      case Sync::BarrierCreate: o = sync_objects.barrier_create(s, name, count, job.live); break;
       case Sync::BarrierExec: o = sync_objects.barrier_exec(s, name); break;
       case Sync::BarrierDestroy: o = sync_objects.barrier_destroy(s, name); break;
       case Sync::SemaphoreCreate: o = sync_objects.semaphore_create(s, name, count); break;

@@ -31,7 +31,7 @@ namespace gls::server {
 namespace {
 
 struct ServerArgs {
-  std::string config, node, listen = "tcp://127.0.0.1:0", ready_file, curve_key, name;
+  std::string config, node, listen = "tcp://127.0.0.1:0", ready_file, curve_key, name, shared_memory = "auto";
   std::vector<std::string> sets, curve_allow;
   bool shared_window = false, once = false, stop_on_stdin_eof = false;
   int heartbeat_ms = 1000, heartbeat_timeout_ms = 5000;
@@ -107,6 +107,7 @@ int serve(const ServerArgs& a) {
   config.net.heartbeat.interval = std::chrono::milliseconds(a.heartbeat_ms);
   config.net.heartbeat.timeout = std::chrono::milliseconds(a.heartbeat_timeout_ms);
   config.rank_wait = std::chrono::milliseconds(a.rank_wait_ms);
+  config.net.shared_memory = a.shared_memory == "auto";
   std::vector<std::filesystem::path> allowed(a.curve_allow.begin(), a.curve_allow.end());
   auto keys = net::load_server_keys(a.curve_key, allowed);
   if (!keys) {
@@ -194,6 +195,10 @@ void add_server_command(CLI::App& app, std::function<int()>& action) {
                   "How long after a parallel job's first rank connected a rank still missing is taken for dead "
                   "(until then a deadlock is not broken: the rank may only be late)")
       ->check(CLI::Range(1, 3600000));
+  cmd->add_option("--shared-memory", a->shared_memory,
+                  "auto: map the shared memory a client on this host offers (large arrays without the socket); "
+                  "off: refuse it (clients fall back to the socket)")
+      ->check(CLI::IsMember({"auto", "off"}));
   cmd->add_option("--name", a->name, "The name clients see in messages (default NODE[pid])");
   cmd->callback([a, &action] { action = [a] { return serve(*a); }; });
 }

@@ -16,8 +16,13 @@ std::vector<StreamId> SyncObjects::release_if_complete(Barrier& b) {
 SyncObjects::Outcome SyncObjects::barrier_create(StreamId s, uint32_t name, uint32_t count, size_t streams_connected) {
   Outcome o;
   auto [it, created] = barriers_.try_emplace(name);
-  if (created)
-    it->second.count = count ? (count > vanished_ ? count - vanished_ : 1) : static_cast<uint32_t>(streams_connected);
+  if (created && count) {
+    uint32_t gone = vanished_ + absent_;
+    it->second.count = count > gone ? count - gone : 1;
+    it->second.lowered_for_absent = std::min(absent_, count - it->second.count);
+  } else if (created) {
+    it->second.count = static_cast<uint32_t>(streams_connected);
+  }
   it->second.participants.insert(s);
   return o;
 }
@@ -106,6 +111,32 @@ SyncObjects::Outcome SyncObjects::semaphore_destroy(StreamId, uint32_t name) {
   return o;
 }
 
+void SyncObjects::lower(Barrier& b, bool absent) {
+  if (b.count == 0) return;
+  b.count--;
+  if (absent) b.lowered_for_absent++;
+}
+
+std::vector<StreamId> SyncObjects::stream_never_connected() {
+  std::vector<StreamId> released;
+  absent_++;
+  for (auto& [name, b] : barriers_) {
+    lower(b, true);
+    for (StreamId r : release_if_complete(b)) released.push_back(r);
+  }
+  return released;
+}
+
+void SyncObjects::late_stream_connected() {
+  if (absent_ == 0) return;
+  absent_--;
+  for (auto& [name, b] : barriers_) {
+    if (b.lowered_for_absent == 0) continue;
+    b.lowered_for_absent--;
+    b.count++;
+  }
+}
+
 std::vector<StreamId> SyncObjects::remove_stream(StreamId s, bool abnormal) {
   std::vector<StreamId> released;
   if (abnormal) vanished_++;
@@ -113,7 +144,7 @@ std::vector<StreamId> SyncObjects::remove_stream(StreamId s, bool abnormal) {
     bool took_part = b.participants.erase(s) > 0;
     if (!took_part && !abnormal) continue;
     b.waiting.erase(std::remove(b.waiting.begin(), b.waiting.end(), s), b.waiting.end());
-    if (b.count > 0) b.count--;
+    lower(b, false);
     for (StreamId r : release_if_complete(b)) released.push_back(r);
   }
   for (auto& [name, sem] : semaphores_) {
@@ -129,7 +160,7 @@ std::vector<StreamId> SyncObjects::remove_stream(StreamId s, bool abnormal) {
 
 std::vector<SyncObjects::Release> SyncObjects::break_deadlock() {
   std::vector<Release> out;
-  if (vanished_ == 0) return out;
+  if (vanished_ == 0 && absent_ == 0) return out;
   for (auto& [name, b] : barriers_) {
     for (StreamId r : b.waiting) out.push_back({r, fmt::format("glBarrierExecCR({})", name)});
     b.waiting.clear();

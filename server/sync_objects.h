@@ -22,6 +22,9 @@
 // And when every remaining stream is blocked after such a departure (a semaphore only the
 // dead stream would have posted), break_deadlock() lets them all continue: the picture
 // may then differ, but no client waits forever.
+//
+// The server keeps one SyncObjects per job (net/job_id.h): names are the job's own, and
+// only the job's streams are counted, deducted and released here.
 #pragma once
 #include <cstdint>
 #include <deque>
@@ -52,10 +55,13 @@ class SyncObjects {
   Outcome semaphore_destroy(StreamId s, uint32_t name);
   // The stream is gone (`abnormal`: without a goodbye): released streams may continue.
   std::vector<StreamId> remove_stream(StreamId s, bool abnormal);
-  // A stream the server expected (a rank of a parallel job) never came: it counts as one
-  // that vanished before it took part anywhere.
-  std::vector<StreamId> stream_never_connected() { return remove_stream(kNoStream, true); }
-  static constexpr StreamId kNoStream = 0;  // the server numbers streams from 1
+  // A stream the server expected (a rank of a parallel job) has not come within the rank
+  // wait: it counts as one that vanished before it took part anywhere.
+  std::vector<StreamId> stream_never_connected();
+  // ... and then came after all (a late rank): the barriers that were lowered for it, and
+  // those created since with one stream fewer for it, count it again, so it takes part
+  // from its next glBarrierExecCR on. A barrier round released without it stays released.
+  void late_stream_connected();
   // Every live stream is blocked and one went away abnormally before: empties every
   // barrier and semaphore queue; returns the streams released (with what they waited on).
   struct Release {
@@ -69,6 +75,7 @@ class SyncObjects {
     uint32_t count = 0;
     std::vector<StreamId> waiting;
     std::set<StreamId> participants;
+    uint32_t lowered_for_absent = 0;  // of `count`'s deductions, those for streams never connected
   };
   struct Semaphore {
     uint64_t value = 0;
@@ -78,9 +85,12 @@ class SyncObjects {
   // Posts one unit: wakes the first waiting stream (which then holds it), else increments.
   static void post(Semaphore& sem, std::vector<StreamId>& released);
   static std::vector<StreamId> release_if_complete(Barrier& b);
+  // One stream fewer for `b` (absent: for a stream that never connected).
+  static void lower(Barrier& b, bool absent);
   std::map<uint32_t, Barrier> barriers_;
   std::map<uint32_t, Semaphore> semaphores_;
   uint32_t vanished_ = 0;  // streams gone without a goodbye (deducted from later barriers)
+  uint32_t absent_ = 0;    // expected streams never connected (deducted likewise, until they come)
 };
 
 }  // namespace gls::server

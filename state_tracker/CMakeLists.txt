@@ -10,8 +10,8 @@ set(state_gen_outputs
 add_custom_command(
   OUTPUT ${state_gen_outputs}
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/gen_state.py
-          --items ${CMAKE_CURRENT_SOURCE_DIR}/state_items.py --out-dir ${state_gen_dir}
-  DEPENDS gen_state.py state_items.py
+          --items ${CMAKE_CURRENT_SOURCE_DIR}/state_items.py --out-dir ${state_gen_dir} --gl-xml ${GLS_GL_XML}
+  DEPENDS gen_state.py state_items.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
   COMMENT "Generating the state tracker from state_items.py")
 add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
 
@@ -23,8 +23,13 @@ add_library(glstream_state STATIC
   planes.cpp
   texture_env.cpp
   texture_objects.cpp
+  texture_levels.cpp
   framebuffer_objects.cpp
+  framebuffer_buffers.cpp
+  renderbuffer_storage.cpp
+  attrib_stacks.cpp
   vertex_arrays.cpp
+  vertex_array_multi_binds.cpp
   vertex_attribs.cpp
   matrix_stacks.cpp
   server_strings.cpp

@@ -120,6 +120,7 @@ Context::Context(unsigned destinations, const Limits& limits)
   for (unsigned k = 1; k < kUnitKindCount; ++k)
     limits_.*kUnitLimits[k] = std::clamp<int>(limits_.*kUnitLimits[k], 0, int(kUnitBounds[k]));
   init_defaults(v);
+  init_window_buffers();
   v.point_size_max[0] = limits_.max_point_size;
   const GLfloat white[4] = {1, 1, 1, 1};  // light 0's diffuse and specular
   std::memcpy(v.light_diffuse[0], white, sizeof white);

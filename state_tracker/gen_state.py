@@ -11,6 +11,7 @@ import argparse
 import os
 import re
 import sys
+import xml.etree.ElementTree as ET
 
 CTYPE = {'bool': 'GLboolean', 'int': 'GLint', 'uint': 'GLuint', 'enum': 'GLenum', 'float': 'GLfloat',
          'double': 'GLdouble', 'int64': 'GLint64'}
@@ -48,7 +49,24 @@ def default_literal(f, d):
     return str(int(d))
 
 
-def generate(m, out_dir):
+def gl_aliases(gl_xml):
+    """{command: [gen_glapi.Command of each API-gl command gl.xml declares its alias]}"""
+    if not gl_xml:
+        return {}
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'glapi'))
+    import gen_glapi  # noqa: E402 (its gl.xml parsing: one reading of the registry's commands)
+    root = ET.parse(gl_xml).getroot()
+    names = set(gen_glapi.gl_command_names(root)[0])
+    out = {}
+    for elem in root.find('commands').findall('command'):
+        alias = elem.find('alias')
+        command = gen_glapi.Command(elem)
+        if alias is not None and command.name in names:
+            out.setdefault(alias.get('name'), []).append(command)
+    return out
+
+
+def generate(m, out_dir, aliases):
     items, commands, groups = m.items, m.commands, m.group_order
     kinds = m.UNIT_KINDS
     for k in kinds:
@@ -344,22 +362,29 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
     # Tracking dispatch.
     g.append('namespace {\nthread_local Tracking t_tracking;\n}')
     g.append('Tracking& current_tracking() { return t_tracking; }\n')
+    # Each command's entry, and one for each gl.xml alias of it (glBindBufferARB: the
+    # same setter, the alias's own slot of the child).
+    entries = []
+    tracked = {cmd.name for cmd in commands}
     for cmd in commands:
-        ps = params_of(cmd.params)
-        g.append('static void GLAPIENTRY track_%s(%s) {' % (cmd.name, cmd.params))
-        args = ', '.join(n for _, n in ps)
-        g.append('  Tracking& t = t_tracking;')
-        to_context = '  if (t.context) t.context->%s(%s);' % (cmd.name, args)
-        to_child = "  if (t.child && t.child->%s) t.child->%s(%s);" % (cmd.name, cmd.name, args)
+        entries.append((cmd, cmd.name, cmd.params, ', '.join(n for _, n in params_of(cmd.params))))
+        for alias in aliases.get(cmd.name, []):
+            if alias.name not in tracked:
+                entries.append((cmd, alias.name, alias.decl(), alias.args()))
+    for cmd, entry, params, args in entries:
+        g.append('static void GLAPIENTRY track_%s(%s) {' % (entry, params))
+        g.append('  Tracking& tracking_ = t_tracking;')  # (gl.xml names parameters t, r, q...)
+        to_context = '  if (tracking_.context) tracking_.context->%s(%s);' % (cmd.name, args)
+        to_child = "  if (tracking_.child && tracking_.child->%s) tracking_.child->%s(%s);" % (entry, entry, args)
         if cmd.returns:  # the child's result is the caller's (a map pointer): the child first
-            g[-2] = 'static %s GLAPIENTRY track_%s(%s) {' % (cmd.returns, cmd.name, cmd.params)
-            g += ['  %s result{};' % cmd.returns, to_child.replace(') t.child->', ') result = t.child->'),
+            g[-2] = 'static %s GLAPIENTRY track_%s(%s) {' % (cmd.returns, entry, params)
+            g += ['  %s result{};' % cmd.returns, to_child.replace(') tracking_.child->', ') result = tracking_.child->'),
                   to_context, '  return result;', '}']
             continue
         g += [to_child, to_context, '}'] if cmd.child_first else [to_context, to_child, '}']
     g.append('\nvoid install_tracking(GlsDispatch* table) {')
-    for cmd in commands:
-        g.append('  table->%s = track_%s;' % (cmd.name, cmd.name))
+    for cmd, entry, params, args in entries:
+        g.append('  table->%s = track_%s;' % (entry, entry))
     g.append('}\n')
     g.append('}  // namespace gls::state')
     write(d, 'generated.cpp', '\n'.join(g) + '\n')
@@ -504,6 +529,9 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
     if kind == 'names':  # a pointer to 4 names of any key of the pool
         return ('%s %s_store[4]; for (auto& e : %s_store) e = rnd_.any_name("%s"); const %s* %s = %s_store;'
                 % (base, name, name, rest[0], base, name, name))
+    if kind == 'enums':  # enums:N:LIST  a pointer to N members of LIST (sometimes any GL enum)
+        return ('%s %s_store[%s]; for (auto& e : %s_store) e = rnd_.enum_of({%s}); const %s* %s = %s_store;'
+                % (base, name, rest[0], name, ', '.join(lists[rest[1]]), base, name, name))
     if kind == 'texparam_value':  # a value for the previous argument, a glTexParameter pname
         return '%s %s = rnd_.tex_param_value<%s>(GLenum(%s));' % (base, name, base, prev)
     if kind == 'texparam_vector':  # 4 values for the previous argument, a glTexParameter pname
@@ -516,10 +544,10 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
         return 'const void* %s = nullptr;' % name
     if kind == 'texture_unit':
         return '%s %s = rnd_.texture_unit();' % (base, name)
-    if kind in ('fv', 'iv', 'dv'):
+    if kind in ('fv', 'iv', 'dv', 'intptrv'):  # intptrv: GLintptr values (offsets)
         n, lo, hi = rest
-        elem = {'fv': 'GLfloat', 'iv': 'GLint', 'dv': 'GLdouble'}[kind]
-        fill = 'rnd_.integer(%s, %s)' % (lo, hi) if kind == 'iv' else 'rnd_.real(%s, %s)' % (lo, hi)
+        elem = {'fv': 'GLfloat', 'iv': 'GLint', 'dv': 'GLdouble', 'intptrv': 'GLintptr'}[kind]
+        fill = 'rnd_.real(%s, %s)' % (lo, hi) if kind in ('fv', 'dv') else 'rnd_.integer(%s, %s)' % (lo, hi)
         return ('%s %s_store[%s]; for (auto& e : %s_store) e = %s(%s); const %s* %s = %s_store;'
                 % (elem, name, n, name, elem, fill, elem, name, name))
     raise SystemExit('gen_state.py: unknown gen spec %r for %s' % (spec, name))
@@ -537,8 +565,9 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--items', required=True)
     ap.add_argument('--out-dir', required=True)
+    ap.add_argument('--gl-xml', help='gl.xml: the tracking dispatch follows the aliases it declares')
     a = ap.parse_args()
-    generate(load(a.items), a.out_dir)
+    generate(load(a.items), a.out_dir, gl_aliases(a.gl_xml))
 
 
 if __name__ == '__main__':

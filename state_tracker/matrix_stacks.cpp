@@ -226,6 +226,12 @@ bool Context::derived_query(GLenum pname, double* values, int* count, bool* norm
   const GLfloat* m = nullptr;
   bool transpose = false;
   MatrixStack s;
+  // The bound framebuffers' draw and read buffers (framebuffer_buffers.cpp): object state
+  // too, not listed.
+  if (pname == GL_DRAW_BUFFER || pname == GL_READ_BUFFER || (pname >= GL_DRAW_BUFFER0 && pname <= GL_DRAW_BUFFER15)) {
+    *count = 1;
+    return framebuffer_buffer_query(pname, values);
+  }
   switch (pname) {
     case GL_NUM_EXTENSIONS:
       if (!strings_) return false;
@@ -235,6 +241,7 @@ bool Context::derived_query(GLenum pname, double* values, int* count, bool* norm
     // Object state (vertex_arrays.cpp), answered here but not listed in kDerivedPnames:
     // Diff/Switch leave it to the stream (their oracles compare the listed ones).
     case GL_ELEMENT_ARRAY_BUFFER_BINDING:
+      if (bound_vertex_array().opaque) return false;  // (vertex_array_multi_binds.cpp)
       values[0] = double(bound_vertex_array().element_array_buffer);
       *count = 1;
       return true;
@@ -263,7 +270,12 @@ bool Context::derived_query(GLenum pname, double* values, int* count, bool* norm
       // raises nothing past GL_MAX_TEXTURE_COORDS); mirrored.
       m = v.texture_top[0], transpose = true;
       break;
-    default: return false;
+    default:
+      // The attribute stack depths (attrib_stacks.cpp), not listed either: Diff/Switch
+      // leave the stacks to the stream.
+      if (!attrib_stack_query(pname, values)) return false;
+      *count = 1;
+      return true;
   }
   for (int i = 0; i < 16; ++i) values[i] = transpose ? m[(i % 4) * 4 + i / 4] : m[i];
   *count = 16;

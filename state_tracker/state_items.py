@@ -26,7 +26,8 @@
 #   int:lo:hi  uint:lo:hi  float:lo:hi  double:lo:hi  bool   name:POOL (objects the test made)
 #   any_name:POOL (of any key)  names:POOL (a pointer to 4)  texparam_value / texparam_vector (one or 4
 #   values for the previous argument, a glTexParameter pname; RandomArgs::tex_param_value)
-#   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi  a pointer to N values.
+#   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi / intptrv:N:lo:hi  a pointer to N values.
+#   enums:N:LIST  a pointer to N enums, mostly members of LIST.
 
 class F:
     # plain: glGet*v answers it (a per-index field: for index 0); indexed: glGet*i_v and
@@ -346,42 +347,56 @@ ALL_BUFFERS = 'for (unsigned buf = 0; buf < unsigned(limits_.max_draw_buffers); 
 BUFFER_INDEX_CHECK = '\n  if (buf >= GLuint(limits_.max_draw_buffers)) return error(GL_INVALID_VALUE);'
 cmd('glBlendFunc', 'GLenum sfactor, GLenum dfactor', 'enum:blend_factor enum:blend_factor', '''
   if (!is_blend_factor(sfactor) || !is_blend_factor(dfactor)) return error(GL_INVALID_ENUM);
+  note_blend_func(-1, sfactor, dfactor, sfactor, dfactor);
   ''' + ALL_BUFFERS + 'set_blend_func(buf, sfactor, dfactor, sfactor, dfactor);')
 cmd('glBlendFuncSeparate', 'GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha, GLenum dfactorAlpha',
     'enum:blend_factor enum:blend_factor enum:blend_factor enum:blend_factor', '''
   if (!is_blend_factor(sfactorRGB) || !is_blend_factor(dfactorRGB) || !is_blend_factor(sfactorAlpha) ||
       !is_blend_factor(dfactorAlpha))
     return error(GL_INVALID_ENUM);
+  note_blend_func(-1, sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha);
   ''' + ALL_BUFFERS + 'set_blend_func(buf, sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha);')
 cmd('glBlendFunci', 'GLuint buf, GLenum src, GLenum dst', 'uint:0:9 enum:blend_factor enum:blend_factor',
     BUFFER_INDEX_CHECK + '''
   if (!is_blend_factor(src) || !is_blend_factor(dst)) return error(GL_INVALID_ENUM);
+  note_blend_func(int(buf), src, dst, src, dst);
   set_blend_func(buf, src, dst, src, dst);''')
 cmd('glBlendFuncSeparatei', 'GLuint buf, GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha',
     'uint:0:9 enum:blend_factor enum:blend_factor enum:blend_factor enum:blend_factor', BUFFER_INDEX_CHECK + '''
   if (!is_blend_factor(srcRGB) || !is_blend_factor(dstRGB) || !is_blend_factor(srcAlpha) ||
       !is_blend_factor(dstAlpha))
     return error(GL_INVALID_ENUM);
+  note_blend_func(int(buf), srcRGB, dstRGB, srcAlpha, dstAlpha);
   set_blend_func(buf, srcRGB, dstRGB, srcAlpha, dstAlpha);''')
 cmd('glBlendEquation', 'GLenum mode', 'enum:blend_equation|enum:blend_equation_advanced', '''
   if (!is_blend_equation(mode) && !is_blend_equation_advanced(mode)) return error(GL_INVALID_ENUM);
+  note_blend_equation(-1, mode, mode);
   ''' + ALL_BUFFERS + 'set_blend_equation(buf, mode, mode);')
 cmd('glBlendEquationSeparate', 'GLenum modeRGB, GLenum modeAlpha', 'enum:blend_equation enum:blend_equation', '''
   if (!is_blend_equation(modeRGB) || !is_blend_equation(modeAlpha)) return error(GL_INVALID_ENUM);
+  note_blend_equation(-1, modeRGB, modeAlpha);
   ''' + ALL_BUFFERS + 'set_blend_equation(buf, modeRGB, modeAlpha);')
 cmd('glBlendEquationi', 'GLuint buf, GLenum mode', 'uint:0:9 enum:blend_equation|enum:blend_equation_advanced',
     BUFFER_INDEX_CHECK + '''
   if (!is_blend_equation(mode) && !is_blend_equation_advanced(mode)) return error(GL_INVALID_ENUM);
+  note_blend_equation(int(buf), mode, mode);
   set_blend_equation(buf, mode, mode);''')
 cmd('glBlendEquationSeparatei', 'GLuint buf, GLenum modeRGB, GLenum modeAlpha',
     'uint:0:9 enum:blend_equation enum:blend_equation', BUFFER_INDEX_CHECK + '''
   if (!is_blend_equation(modeRGB) || !is_blend_equation(modeAlpha)) return error(GL_INVALID_ENUM);
+  note_blend_equation(int(buf), modeRGB, modeAlpha);
   set_blend_equation(buf, modeRGB, modeAlpha);''')
 # Unlike glDepthMask, normalized by Mesa.
 cmd('glColorMask', 'GLboolean r, GLboolean g, GLboolean b, GLboolean a', 'bool bool bool bool',
     ALL_BUFFERS + 'set_color_writemask(buf, r != 0, g != 0, b != 0, a != 0);')
 cmd('glColorMaski', 'GLuint buf, GLboolean r, GLboolean g, GLboolean b, GLboolean a', 'uint:0:9 bool bool bool bool',
     BUFFER_INDEX_CHECK + '\n  set_color_writemask(buf, r != 0, g != 0, b != 0, a != 0);')
+# Attribute stacks (attrib_stacks.cpp, as Mesa 22.3's attrib.c); in the random tests
+# through tests/state/attrib_stack_oracle.cpp (masks the tracker restores exactly).
+cmd('glPushAttrib', 'GLbitfield mask', 'none', 'push_attrib(mask);')
+cmd('glPopAttrib', '', 'none', 'pop_attrib();')
+cmd('glPushClientAttrib', 'GLbitfield mask', 'none', 'push_client_attrib(mask);')
+cmd('glPopClientAttrib', '', 'none', 'pop_client_attrib();')
 cmd('glBlendColor', 'GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha',
     'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_blend_color(red, green, blue, alpha);')
 
@@ -1250,22 +1265,57 @@ for suffix, ctype in [('f', 'GLfloat param'), ('i', 'GLint param'), ('fv', 'cons
     cmd('glTextureParameter' + suffix, 'GLuint texture, GLenum pname, ' + ctype,
         'any_name:texture enum:tex_parameter_pname ' + value,
         'tex_parameter(texture_of_name(texture), pname, TexParamForm::%s, %s, true);' % (suffix, ref))
-# Immutable storage and views: the tracker does not validate them (formats, sizes), so
-# the object becomes opaque (its parameter queries go to GL; immutable levels clamp base
-# and max levels). Not in the random tests: StateTextures.ImmutableStorageIsLeftToGl.
-for name, params in [('glTexStorage1D', 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width'),
-                     ('glTexStorage2D', 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, '
-                                        'GLsizei height'),
-                     ('glTexStorage3D', 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, '
-                                        'GLsizei height, GLsizei depth'),
-                     ('glTexStorage2DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, '
+# Level images (texture_levels.cpp): glTexImage* and glTexStorage* are applied where the
+# tracker knows Mesa accepts them (listed formats, small sizes); any other call makes its
+# level unknown (glTexStorage*: the object opaque) and leaves the error to GL. Not in the
+# random tests (their errors are partly GL's): StateTextureLevels.*.
+cmd('glTexImage1D', 'GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border, GLenum format, '
+    'GLenum type, const void * pixels', 'none',
+    'tex_image(1, target, level, internalformat, width, 1, 1, border, format, type);')
+cmd('glTexImage2D', 'GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, GLint border, '
+    'GLenum format, GLenum type, const void * pixels', 'none',
+    'tex_image(2, target, level, internalformat, width, height, 1, border, format, type);')
+cmd('glTexImage3D', 'GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height, '
+    'GLsizei depth, GLint border, GLenum format, GLenum type, const void * pixels', 'none',
+    'tex_image(3, target, level, internalformat, width, height, depth, border, format, type);')
+for dims, params in [(1, 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width'),
+                     (2, 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, GLsizei height'),
+                     (3, 'GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, GLsizei height, '
+                         'GLsizei depth')]:
+    sizes = ['width', 'height', 'depth'][:dims] + ['1'] * (3 - dims)
+    cmd('glTexStorage%dD' % dims, params, 'none',
+        'tex_storage_bound(%d, target, levels, internalformat, %s);' % (dims, ', '.join(sizes)))
+    cmd('glTextureStorage%dD' % dims, params.replace('GLenum target', 'GLuint texture'), 'none',
+        'tex_storage_named(%d, texture, levels, internalformat, %s);' % (dims, ', '.join(sizes)))
+# Level-changing calls the tracker does not apply: their levels (the object's, for
+# mipmap generation) go to GL from then on.
+for name, params in [('glTexStorage2DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, '
                                                    'GLsizei width, GLsizei height, GLboolean fixedsamplelocations'),
                      ('glTexStorage3DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, '
                                                    'GLsizei width, GLsizei height, GLsizei depth, '
                                                    'GLboolean fixedsamplelocations')]:
-    cmd(name, params, 'none', 'texture_storage_bound(target);')
-    dsa = name.replace('glTexStorage', 'glTextureStorage')
-    cmd(dsa, params.replace('GLenum target', 'GLuint texture'), 'none', 'texture_storage_named(texture);')
+    cmd(name, params, 'none', 'texture_levels_unknown_bound(target); if (TextureObject* o = level_object(target)) '
+        'o->opaque = true;')
+    cmd(name.replace('glTexStorage', 'glTextureStorage'), params.replace('GLenum target', 'GLuint texture'), 'none',
+        'texture_storage_named(texture);')
+for name, params in [
+        ('glTexImage2DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, '
+                                    'GLsizei height, GLboolean fixedsamplelocations'),
+        ('glTexImage3DMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, '
+                                    'GLsizei height, GLsizei depth, GLboolean fixedsamplelocations'),
+        ('glCompressedTexImage1D', 'GLenum target, GLint level, GLenum internalformat, GLsizei width, GLint border, '
+                                   'GLsizei imageSize, const void * data'),
+        ('glCompressedTexImage2D', 'GLenum target, GLint level, GLenum internalformat, GLsizei width, '
+                                   'GLsizei height, GLint border, GLsizei imageSize, const void * data'),
+        ('glCompressedTexImage3D', 'GLenum target, GLint level, GLenum internalformat, GLsizei width, '
+                                   'GLsizei height, GLsizei depth, GLint border, GLsizei imageSize, const void * data'),
+        ('glCopyTexImage1D', 'GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, '
+                             'GLint border'),
+        ('glCopyTexImage2D', 'GLenum target, GLint level, GLenum internalformat, GLint x, GLint y, GLsizei width, '
+                             'GLsizei height, GLint border'),
+        ('glGenerateMipmap', 'GLenum target')]:
+    cmd(name, params, 'none', 'texture_levels_unknown_bound(target);')
+cmd('glGenerateTextureMipmap', 'GLuint texture', 'none', 'texture_levels_unknown_named(texture);')
 cmd('glTextureView', 'GLuint texture, GLenum target, GLuint origtexture, GLenum internalformat, GLuint minlevel, '
     'GLuint numlevels, GLuint minlayer, GLuint numlayers', 'none', 'texture_storage_named(texture);')
 cmd('glBindSampler', 'GLuint unit, GLuint sampler', 'uint:0:200 name:sampler', '''
@@ -1335,15 +1385,61 @@ cmd('glFramebufferParameteri', 'GLenum target, GLenum pname, GLint param',
 cmd('glNamedFramebufferParameteri', 'GLuint framebuffer, GLenum pname, GLint param',
     'any_name:framebuffer enum:framebuffer_parameter ' + FB_PARAM_GEN,
     'framebuffer_parameteri_named(framebuffer, pname, param);')
+# Renderbuffer storage (renderbuffer_storage.cpp): followed for the formats of
+# kRenderbufferFormats without multisampling (only those here: the others make the object
+# opaque, their errors GL's); widths around GL_MAX_RENDERBUFFER_SIZE, heights small (no
+# storage that may not fit in memory).
+ENUM_LISTS['renderbuffer_format'] = ['GL_' + n for n in '''RGBA RGB RGBA8 RGB8 RGBA4 RGB5_A1 RGB565 RGB10_A2
+  RGBA16F RGBA32F R8 RG8 R16F R32F R11F_G11F_B10F SRGB8_ALPHA8 RGBA8UI RGBA16I R32UI DEPTH_COMPONENT
+  DEPTH_COMPONENT16 DEPTH_COMPONENT24 DEPTH_COMPONENT32 DEPTH_COMPONENT32F DEPTH_STENCIL DEPTH24_STENCIL8
+  DEPTH32F_STENCIL8 STENCIL_INDEX8'''.split()]
+RB_SIZE_GEN = 'int:-1:64|int:16384:16385 int:-1:64|int:16385:16385'
+cmd('glRenderbufferStorage', 'GLenum target, GLenum internalformat, GLsizei width, GLsizei height',
+    'enum:renderbuffer_target only:renderbuffer_format ' + RB_SIZE_GEN,
+    'renderbuffer_storage_plain(target, internalformat, width, height);')
+cmd('glRenderbufferStorageMultisample', 'GLenum target, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height',
+    'enum:renderbuffer_target int:-1:0 only:renderbuffer_format ' + RB_SIZE_GEN,
+    'renderbuffer_storage_target(target, internalformat, samples, width, height);')
+cmd('glNamedRenderbufferStorage', 'GLuint renderbuffer, GLenum internalformat, GLsizei width, GLsizei height',
+    'any_name:renderbuffer only:renderbuffer_format ' + RB_SIZE_GEN,
+    'named_renderbuffer_storage_plain(renderbuffer, internalformat, width, height);')
+cmd('glNamedRenderbufferStorageMultisample',
+    'GLuint renderbuffer, GLsizei samples, GLenum internalformat, GLsizei width, GLsizei height',
+    'any_name:renderbuffer int:-1:0 only:renderbuffer_format ' + RB_SIZE_GEN,
+    'renderbuffer_storage_named(renderbuffer, internalformat, samples, width, height);')
+# Draw and read buffers per framebuffer (framebuffer_buffers.cpp, as Mesa 22.3's
+# buffers.c); glGet(GL_DRAW_BUFFERi, GL_READ_BUFFER) answers the bound framebuffers'.
+# Object state: Diff/Switch leave it to the stream.
+ENUM_LISTS['color_buffer'] = ['GL_' + n for n in '''NONE FRONT BACK LEFT RIGHT FRONT_AND_BACK FRONT_LEFT FRONT_RIGHT
+  BACK_LEFT BACK_RIGHT AUX0 AUX3 COLOR_ATTACHMENT0 COLOR_ATTACHMENT1 COLOR_ATTACHMENT2 COLOR_ATTACHMENT3
+  COLOR_ATTACHMENT4 COLOR_ATTACHMENT5 COLOR_ATTACHMENT6 COLOR_ATTACHMENT7 COLOR_ATTACHMENT8
+  COLOR_ATTACHMENT31'''.split()]
+# glDrawBuffers' entries: mostly what a framebuffer object takes (distinct attachments
+# are likely), and the default framebuffer's and the refused ones.
+ENUM_LISTS['draw_buffers_entry'] = ['GL_NONE'] + ['GL_COLOR_ATTACHMENT%d' % i for i in range(8)] + [
+    'GL_BACK', 'GL_FRONT_LEFT', 'GL_BACK_LEFT', 'GL_FRONT', 'GL_COLOR_ATTACHMENT8']
+DRAW_BUFFERS_GEN = 'int:0:3|int:-1:9 enums:9:draw_buffers_entry'
+FB_NAME_GEN = 'any_name:framebuffer|uint:0:0'
+cmd('glDrawBuffer', 'GLenum buf', 'enum:color_buffer', 'draw_buffer(v.draw_framebuffer_binding[0], buf);')
+cmd('glDrawBuffers', 'GLsizei n, const GLenum * bufs', DRAW_BUFFERS_GEN,
+    'draw_buffers(v.draw_framebuffer_binding[0], n, bufs);')
+cmd('glReadBuffer', 'GLenum src', 'enum:color_buffer', 'read_buffer(v.read_framebuffer_binding[0], src);')
+cmd('glNamedFramebufferDrawBuffer', 'GLuint framebuffer, GLenum buf', FB_NAME_GEN + ' enum:color_buffer', '''
+  if (named_framebuffer_for_buffers(framebuffer)) draw_buffer(framebuffer, buf);''')
+cmd('glNamedFramebufferDrawBuffers', 'GLuint framebuffer, GLsizei n, const GLenum * bufs',
+    FB_NAME_GEN + ' ' + DRAW_BUFFERS_GEN, '''
+  if (named_framebuffer_for_buffers(framebuffer)) draw_buffers(framebuffer, n, bufs);''')
+cmd('glNamedFramebufferReadBuffer', 'GLuint framebuffer, GLenum src', FB_NAME_GEN + ' enum:color_buffer', '''
+  if (named_framebuffer_for_buffers(framebuffer)) read_buffer(framebuffer, src);''')
 
 # --- Vertex array objects (vertex_arrays.cpp, as Mesa 22.3's arrayobj.c/varray.c) ------
 # Per VAO (the default one too): the generic attribute arrays (enable, format, stride,
 # pointer, binding index, relative offset) and the vertex buffer bindings (buffer,
 # offset, stride, divisor), the element array buffer; answered by glGetVertexAttrib*v,
 # glGetVertexAttribPointerv, glGet*i_v(GL_VERTEX_BINDING_*), glGetVertexArray*iv and
-# glIsVertexArray. Object state: Diff/Switch leave it to the stream. Multi-binds
-# (glBindVertexBuffers, glVertexArrayVertexBuffers) and glVertexArrayElementBuffer are
-# not followed: their errors depend on which buffer names are objects.
+# glIsVertexArray. Object state: Diff/Switch leave it to the stream. The multi-binds
+# (glBindVertexBuffers, glVertexArrayVertexBuffers) and glVertexArrayElementBuffer,
+# whose errors depend on which buffer names are objects: vertex_array_multi_binds.cpp.
 ENUM_LISTS['vertex_attrib_type'] = ['GL_' + n for n in '''BYTE UNSIGNED_BYTE SHORT UNSIGNED_SHORT INT UNSIGNED_INT
   HALF_FLOAT FLOAT DOUBLE FIXED INT_2_10_10_10_REV UNSIGNED_INT_2_10_10_10_REV UNSIGNED_INT_10F_11F_11F_REV
   HALF_FLOAT_OES UNSIGNED_INT64_ARB BOOL'''.split()]
@@ -1396,6 +1492,14 @@ cmd('glBindVertexBuffer', 'GLuint bindingindex, GLuint buffer, GLintptr offset, 
 cmd('glVertexArrayVertexBuffer', 'GLuint vaobj, GLuint bindingindex, GLuint buffer, GLintptr offset, GLsizei stride',
     'any_name:vertex_array uint:0:17 name:buffer int:-4:4096 ' + VA_STRIDE_GEN,
     'bind_vertex_buffer(vertex_array_for_dsa(vaobj), bindingindex, buffer, offset, stride);')
+MULTI_BIND_PARAMS = 'GLuint first, GLsizei count, const GLuint * buffers, const GLintptr * offsets, const GLsizei * strides'
+MULTI_BIND_GEN = 'uint:0:17 int:-1:4 names:buffer intptrv:4:-2:4096 iv:4:-2:2050'
+cmd('glBindVertexBuffers', MULTI_BIND_PARAMS, MULTI_BIND_GEN,
+    'bind_vertex_buffers(&bound_vertex_array(), first, count, buffers, offsets, strides);')
+cmd('glVertexArrayVertexBuffers', 'GLuint vaobj, ' + MULTI_BIND_PARAMS, 'any_name:vertex_array ' + MULTI_BIND_GEN,
+    'bind_vertex_buffers(vertex_array_for_dsa(vaobj), first, count, buffers, offsets, strides);')
+cmd('glVertexArrayElementBuffer', 'GLuint vaobj, GLuint buffer', 'any_name:vertex_array name:buffer',
+    'vertex_array_element_buffer(vaobj, buffer);')
 
 # --- Materials (glMaterial*, answered by glGetMaterial{f,i}v) and GL_COLOR_MATERIAL --------
 # While GL_COLOR_MATERIAL is on, the attributes glColorMaterial selects follow the

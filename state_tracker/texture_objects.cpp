@@ -3,7 +3,7 @@
 // compatibility profile (EXT_texture_filter_anisotropic, ARB_shadow, ARB_stencil_
 // texturing, EXT_texture_swizzle, EXT_texture_sRGB_decode, texture_filter_minmax,
 // AMD_seamless_cubemap_per_texture, EXT_memory_object, ARB_texture_view; no sparse or
-// bindless textures). Level images (glTexImage*) are not kept: their queries go to GL.
+// bindless textures). Level images: texture_levels.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -167,14 +167,6 @@ void Context::delete_textures(GLsizei n, const GLuint* textures) {
   }
 }
 
-void Context::texture_storage_bound(GLenum target) {
-  const int index = texture_target_index(target);
-  if (index < 0) return;  // GL refuses it (or a proxy: no object changes)
-  const GLuint name = bound_texture(active_unit(), index);
-  if (TextureObject* o = name ? objects_.textures().find(name) : &objects_.textures().default_object(index))
-    o->opaque = true;
-}
-
 void Context::texture_storage_named(GLuint texture) {
   if (TextureObject* o = texture ? objects_.textures().find(texture) : nullptr) o->opaque = true;
 }
@@ -250,14 +242,21 @@ void Context::set_tex_parameteri(TextureObject& o, GLenum pname, const GLint* p,
       if (o.base_level == x) return;
       if ((ms || o.target == GL_TEXTURE_RECTANGLE) && x != 0) return error(GL_INVALID_OPERATION);
       if (x < 0) return error(GL_INVALID_VALUE);
-      o.base_level = x;
+      // Immutable storage clamps the level to its levels (Mesa's ARB_texture_storage note).
+      o.base_level = o.immutable ? std::min(o.immutable_levels - 1, x) : x;
       return;
     case GL_TEXTURE_MAX_LEVEL:
       if (o.max_level == x) return;
       if (x < 0 || (o.target == GL_TEXTURE_RECTANGLE && x > 0)) return error(GL_INVALID_VALUE);
-      o.max_level = x;
+      // Mesa's CLAMP(x, base, levels - 1), whose low bound wins when base is the larger
+      if (o.immutable) o.max_level = x < o.base_level ? o.base_level : std::min(x, o.immutable_levels - 1);
+      else o.max_level = x;
       return;
-    case GL_GENERATE_MIPMAP: o.generate_mipmap = x ? GL_TRUE : GL_FALSE; return;
+    case GL_GENERATE_MIPMAP:
+      o.generate_mipmap = x ? GL_TRUE : GL_FALSE;
+      // Mesa then makes the other levels at every upload of the base level.
+      if (x) o.levels_unknown = true;
+      return;
     case GL_TEXTURE_COMPARE_MODE:
       if (ms) return error(sampler_error);
       if (GLint(o.compare_mode) == x) return;
@@ -308,7 +307,7 @@ void Context::set_tex_parameteri(TextureObject& o, GLenum pname, const GLint* p,
       o.cube_map_seamless = GLboolean(x);
       return;
     case GL_TEXTURE_TILING_EXT:
-      if (o.opaque) return;  // Mesa refuses it for immutable textures, which may be
+      if (o.immutable) return error(GL_INVALID_ENUM);  // Mesa refuses it for immutable textures
       o.tiling = uint16_t(x);  // Mesa keeps it in 16 bits
       return;
     default: return error(GL_INVALID_ENUM);
@@ -351,8 +350,8 @@ void Context::set_tex_parameterf(TextureObject& o, GLenum pname, const GLfloat* 
 void Context::tex_parameter(TextureObject* o, GLenum pname, TexParamForm form, const void* params, bool dsa) {
   if (!o || objects_left_to_gl_) return;
   if (o->opaque) {
-    // Immutable storage changes what some values become (clamped levels): the object's
-    // queries go to GL from now on; errors that do not depend on the object are kept.
+    // Changed by a call the tracker did not follow: the object's values and errors are GL's.
+    ++texture_calls_left_to_gl_;
     return;
   }
   switch (form) {
@@ -500,14 +499,14 @@ bool Context::read_tex_parameter(const TextureObject& o, GLenum pname, TexParamF
     case GL_TEXTURE_SRGB_DECODE_EXT: put_enum(o.srgb_decode); return true;
     case GL_TEXTURE_REDUCTION_MODE_ARB: put_enum(o.reduction_mode); return true;
     case GL_TEXTURE_TILING_EXT: put_enum(o.tiling); return true;
-    // Immutable storage and views are made by calls the tracker does not follow (they
-    // make the object opaque): a known object has none.
-    case GL_TEXTURE_IMMUTABLE_FORMAT:
-    case GL_TEXTURE_IMMUTABLE_LEVELS:
+    // Immutable storage the tracker applied starts at level and layer 0 (views make the
+    // object opaque).
+    case GL_TEXTURE_IMMUTABLE_FORMAT: put_int(o.immutable); return true;
+    case GL_TEXTURE_IMMUTABLE_LEVELS: put_int(o.immutable_levels); return true;
+    case GL_TEXTURE_VIEW_NUM_LEVELS: put_int(o.view_num_levels); return true;
+    case GL_TEXTURE_VIEW_NUM_LAYERS: put_int(o.view_num_layers); return true;
     case GL_TEXTURE_VIEW_MIN_LEVEL:
-    case GL_TEXTURE_VIEW_NUM_LEVELS:
-    case GL_TEXTURE_VIEW_MIN_LAYER:
-    case GL_TEXTURE_VIEW_NUM_LAYERS: put_int(0); return true;
+    case GL_TEXTURE_VIEW_MIN_LAYER: put_int(0); return true;
     case GL_IMAGE_FORMAT_COMPATIBILITY_TYPE: put_enum(GL_IMAGE_FORMAT_COMPATIBILITY_BY_SIZE); return true;
     default: return false;
   }

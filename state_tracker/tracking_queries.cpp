@@ -100,6 +100,10 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_texture_parameteriv, &GlsDispatch::glGetTextureParameteriv>(table);
   answer_locally<&Context::get_texture_parameter_iiv, &GlsDispatch::glGetTextureParameterIiv>(table);
   answer_locally<&Context::get_texture_parameter_iuiv, &GlsDispatch::glGetTextureParameterIuiv>(table);
+  answer_locally<&Context::get_tex_level_parameteriv, &GlsDispatch::glGetTexLevelParameteriv>(table);
+  answer_locally<&Context::get_tex_level_parameterfv, &GlsDispatch::glGetTexLevelParameterfv>(table);
+  answer_locally<&Context::get_texture_level_parameteriv, &GlsDispatch::glGetTextureLevelParameteriv>(table);
+  answer_locally<&Context::get_texture_level_parameterfv, &GlsDispatch::glGetTextureLevelParameterfv>(table);
   answer_locally<&Context::get_buffer_parameteriv, &GlsDispatch::glGetBufferParameteriv>(table);
   answer_locally<&Context::get_buffer_parameteri64v, &GlsDispatch::glGetBufferParameteri64v>(table);
   answer_locally<&Context::get_named_buffer_parameteriv, &GlsDispatch::glGetNamedBufferParameteriv>(table);
@@ -117,6 +121,8 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_named_framebuffer_parameteriv, &GlsDispatch::glGetNamedFramebufferParameteriv>(table);
   answer_locally<&Context::is_framebuffer, &GlsDispatch::glIsFramebuffer>(table);
   answer_locally<&Context::is_renderbuffer, &GlsDispatch::glIsRenderbuffer>(table);
+  answer_locally<&Context::get_renderbuffer_parameteriv, &GlsDispatch::glGetRenderbufferParameteriv>(table);
+  answer_locally<&Context::get_named_renderbuffer_parameteriv, &GlsDispatch::glGetNamedRenderbufferParameteriv>(table);
   answer_locally<&Context::is_texture, &GlsDispatch::glIsTexture>(table);
   answer_locally<&Context::is_enabled, &GlsDispatch::glIsEnabled>(table);
   answer_locally<&Context::is_enabledi, &GlsDispatch::glIsEnabledi>(table);

@@ -302,7 +302,7 @@ void Context::unbind_buffer_from_vertex_array(GLuint buffer) {
 bool Context::vertex_attrib_array_value(const VertexArrayObject& o, GLuint index, GLenum pname, GLuint* value) const {
   bool covered = false;
   for (const VertexArrayPname& p : kVertexAttribArrayPnames) covered = covered || p.pname == pname;
-  if (!covered) return false;
+  if (!covered || o.opaque) return false;
   *value = 0;
   if (index >= kVertexAttribArrays || index >= unsigned(limits_.max_vertex_attribs)) {
     error(GL_INVALID_VALUE);
@@ -360,6 +360,7 @@ bool Context::get_vertex_attrib_pointerv(GLuint index, GLenum pname, void** out)
 bool Context::get_vertex_arrayiv(GLuint vaobj, GLenum pname, GLint* out) const {
   const VertexArrayObject* o = vertex_array_for_dsa(vaobj);
   if (!o) return true;
+  if (o->opaque) return false;
   if (pname != GL_ELEMENT_ARRAY_BUFFER_BINDING) {
     error(GL_INVALID_ENUM);
     return true;
@@ -381,6 +382,7 @@ bool Context::get_vertex_array_indexediv(GLuint vaobj, GLuint index, GLenum pnam
   }
   const VertexArrayObject* o = vertex_array_for_dsa(vaobj);
   if (!o) return true;
+  if (o->opaque) return false;
   if (binding_pname) {
     const VertexBufferBinding& b = o->bindings[index];
     switch (pname) {
@@ -399,6 +401,7 @@ bool Context::get_vertex_array_indexediv(GLuint vaobj, GLuint index, GLenum pnam
 bool Context::get_vertex_array_indexed64iv(GLuint vaobj, GLuint index, GLenum pname, GLint64* out) const {
   const VertexArrayObject* o = vertex_array_for_dsa(vaobj);
   if (!o) return true;
+  if (o->opaque) return false;
   if (pname != GL_VERTEX_BINDING_OFFSET) {
     error(GL_INVALID_ENUM);
     return true;
@@ -416,7 +419,7 @@ bool Context::get_vertex_array_indexed64iv(GLuint vaobj, GLuint index, GLenum pn
 bool Context::vertex_binding_indexed(GLenum pname, GLuint index, GLint64* value, bool* refused) const {
   bool covered = false;
   for (const VertexArrayPname& p : kVertexBindingPnames) covered = covered || p.pname == pname;
-  if (!covered) return false;
+  if (!covered || bound_vertex_array().opaque) return false;
   *refused = index >= kVertexAttribArrays || index >= unsigned(limits_.max_vertex_attrib_bindings);
   if (*refused) {
     error(GL_INVALID_VALUE);

@@ -9,6 +9,6 @@ target_link_libraries(glstream_pixel_layout PUBLIC glstream_glapi glstream_wire_
 add_library(glstream_client_memory STATIC
   client_memory.cpp client_state.cpp client_tracking.cpp client_arrays.cpp
   client_array_element.cpp client_pixels.cpp client_maps.cpp client_queries.cpp
-  client_gets.cpp client_indirect.cpp client_readbacks.cpp
+  client_gets.cpp client_indirect.cpp client_multi_draw.cpp client_readbacks.cpp
   client_render_mode.cpp)
 target_link_libraries(glstream_client_memory PUBLIC glstream_packer glstream_pixel_layout)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "entries.h"
+#include "glstream/multi_draw.h"
 #include "glstream/wire_model.h"
 
 namespace gls::client_memory {
@@ -168,19 +169,10 @@ void GLAPIENTRY MultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* 
   packed.glMultiDrawArrays(mode, first, count, drawcount);
 }
 
-uint32_t index_size(GLenum type) {
-  switch (type) {
-    case GL_UNSIGNED_BYTE: return 1;
-    case GL_UNSIGNED_SHORT: return 2;
-    case GL_UNSIGNED_INT: return 4;
-    default: return 0;
-  }
-}
-
 // Smallest and largest index of `count` indices, restart indices excluded.
 bool index_range(const ContextState& s, GLenum type, const uint8_t* p, uint64_t count, uint64_t* lo,
                  uint64_t* hi) {
-  const uint32_t size = index_size(type);
+  const uint32_t size = index_type_bytes(type);
   uint64_t restart = ~0ull;
   if (s.primitive_restart_fixed) restart = size == 1 ? 0xFFu : size == 2 ? 0xFFFFu : 0xFFFFFFFFu;
   else if (s.primitive_restart) restart = s.restart_index;
@@ -205,7 +197,7 @@ void draw_elements(GlsFunctionId fn, uint32_t opcode, GLenum mode, GLsizei count
                    const void* indices, GLuint start, GLuint end, GLsizei instances, GLint base_vertex,
                    GLuint base_instance) {
   ContextState& s = st();
-  const uint32_t size = index_size(type);
+  const uint32_t size = index_type_bytes(type);
   const GLuint element_buffer = s.current_vao->element_buffer;
   const uint64_t bytes = count > 0 ? uint64_t(count) * size : 0;
   if (element_buffer == 0 && !indices && bytes > 0) {
@@ -221,14 +213,9 @@ void draw_elements(GlsFunctionId fn, uint32_t opcode, GLenum mode, GLsizei count
                                 GLsizeiptr(bytes), fetched.data());
       p = fetched.data();
     }
-    uint64_t lo, hi;
-    if (index_range(s, type, p, uint64_t(count), &lo, &hi)) {
-      int64_t first = int64_t(lo) + base_vertex, last = int64_t(hi) + base_vertex;
-      if (last >= 0) {
-        first = std::max<int64_t>(first, 0);
-        send_client_arrays(s, uint64_t(first), uint64_t(last - first + 1), uint64_t(instances), base_instance);
-      }
-    }
+    uint64_t first, vertices;
+    if (indexed_vertex_range(s, type, p, uint64_t(count), base_vertex, &first, &vertices))
+      send_client_arrays(s, first, vertices, uint64_t(instances), base_instance);
   }
   if (element_buffer != 0)
     packed.glsDrawElements(opcode, mode, count, type, start, end, instances, base_vertex, base_instance,
@@ -273,17 +260,36 @@ void GLAPIENTRY DrawElementsInstancedBaseVertexBaseInstance(GLenum mode, GLsizei
   draw_elements(GLS_FN_glDrawElementsInstancedBaseVertexBaseInstance,
                 OP_glDrawElementsInstancedBaseVertexBaseInstance, mode, count, type, indices, 0, 0, n, bv, bi);
 }
-// Multi-draws travel as one draw each (GL defines them so, gl_DrawID aside).
+// Multi-element-draws travel as one glsMultiDraw (client_multi_draw.cpp), which the
+// server makes one multi-draw, so that gl_DrawID counts the draws. Arguments GL refuses
+// go to the fallback; element-buffer offsets that are not whole indices travel as one
+// draw each (gl_DrawID is then 0 in each).
+void multi_draw_elements(GlsFunctionId fn, GLenum mode, const GLsizei* count, GLenum type,
+                         const void* const* indices, GLsizei drawcount, const GLint* bv) {
+  switch (send_multi_draw_elements(bv ? OP_glMultiDrawElementsBaseVertex : OP_glMultiDrawElements, mode, count,
+                                   type, indices, drawcount, bv)) {
+    case MultiDrawRoute::kSent: return;
+    case MultiDrawRoute::kSplit: break;
+    case MultiDrawRoute::kFallback: {
+      const GlsDispatch& f = *cannot_pack(fn).fallback;
+      if (fn == GLS_FN_glMultiDrawElementsEXT) return f.glMultiDrawElementsEXT(mode, count, type, indices, drawcount);
+      if (!bv) return f.glMultiDrawElements(mode, count, type, indices, drawcount);
+      return f.glMultiDrawElementsBaseVertex(mode, count, type, indices, drawcount, bv);
+    }
+  }
+  for (GLsizei i = 0; i < drawcount; ++i)
+    draw_elements(fn, bv ? OP_glDrawElementsBaseVertex : OP_glDrawElements, mode, count[i], type, indices[i], 0, 0,
+                  1, bv ? bv[i] : 0, 0);
+}
 void GLAPIENTRY MultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                   GLsizei drawcount) {
-  for (GLsizei i = 0; count && indices && i < drawcount; ++i)
-    draw_elements(GLS_FN_glMultiDrawElements, OP_glDrawElements, mode, count[i], type, indices[i], 0, 0, 1, 0, 0);
+  multi_draw_elements(GLS_FN_glMultiDrawElements, mode, count, type, indices, drawcount, nullptr);
 }
 void GLAPIENTRY MultiDrawElementsBaseVertex(GLenum mode, const GLsizei* count, GLenum type,
                                             const void* const* indices, GLsizei drawcount, const GLint* bv) {
-  for (GLsizei i = 0; count && indices && bv && i < drawcount; ++i)
-    draw_elements(GLS_FN_glMultiDrawElementsBaseVertex, OP_glDrawElementsBaseVertex, mode, count[i], type,
-                  indices[i], 0, 0, 1, bv[i], 0);
+  if (!bv) return cannot_pack(GLS_FN_glMultiDrawElementsBaseVertex)
+                      .fallback->glMultiDrawElementsBaseVertex(mode, count, type, indices, drawcount, bv);
+  multi_draw_elements(GLS_FN_glMultiDrawElementsBaseVertex, mode, count, type, indices, drawcount, bv);
 }
 
 // ARB/EXT spellings: the same arrays travel; the draw keeps the application's name
@@ -317,8 +323,7 @@ void GLAPIENTRY DrawElementsInstancedEXT(GLenum mode, GLsizei count, GLenum type
 }
 void GLAPIENTRY MultiDrawElementsEXT(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
                                      GLsizei drawcount) {
-  for (GLsizei i = 0; count && indices && i < drawcount; ++i)
-    draw_elements(GLS_FN_glMultiDrawElementsEXT, OP_glDrawElements, mode, count[i], type, indices[i], 0, 0, 1, 0, 0);
+  multi_draw_elements(GLS_FN_glMultiDrawElementsEXT, mode, count, type, indices, drawcount, nullptr);
 }
 // Transform-feedback draws take their vertex count from the server: with client arrays
 // the client cannot know the range to send.
@@ -345,14 +350,24 @@ void GLAPIENTRY DrawTransformFeedbackStreamInstanced(GLenum mode, GLuint id, GLu
 
 }  // namespace
 
+bool indexed_vertex_range(const ContextState& s, GLenum type, const uint8_t* p, uint64_t count, GLint base_vertex,
+                          uint64_t* first, uint64_t* vertices) {
+  uint64_t lo, hi;
+  if (!index_range(s, type, p, count, &lo, &hi)) return false;
+  int64_t low = int64_t(lo) + base_vertex, last = int64_t(hi) + base_vertex;
+  if (last < 0) return false;
+  low = std::max<int64_t>(low, 0);
+  *first = uint64_t(low), *vertices = uint64_t(last - low + 1);
+  return true;
+}
+
 bool has_client_arrays(const ContextState& s) {
   for (const ArrayPointer& a : s.current_vao->arrays)
     if (sendable(a)) return true;
   return false;
 }
 
-void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, uint64_t instances,
-                        uint64_t base_instance) {
+void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, std::span<const InstanceRange> instances) {
   const GLuint array_buffer = s.binding(GL_ARRAY_BUFFER);
   bool unbound = false;
   GLenum active = s.client_active_texture;
@@ -361,8 +376,15 @@ void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, uint64_
     if (!sendable(a)) continue;
     uint64_t lo_element = first, elements = count;
     if (i >= kGeneric0 && a.divisor != 0) {
-      lo_element = base_instance;
-      elements = (instances + a.divisor - 1) / a.divisor;
+      // Instance n of a draw reads element base + n / divisor: the union over the draws.
+      uint64_t lo_i = ~0ull, hi_i = 0;
+      for (const InstanceRange& r : instances) {
+        if (r.count == 0) continue;
+        lo_i = std::min(lo_i, r.base);
+        hi_i = std::max(hi_i, r.base + (r.count + a.divisor - 1) / a.divisor);
+      }
+      lo_element = lo_i == ~0ull ? 0 : lo_i;
+      elements = lo_i == ~0ull ? 0 : hi_i - lo_i;
     }
     const uint64_t size = element_bytes(a), stride = element_stride(a);
     uint64_t lo, span, bytes;

@@ -5,9 +5,9 @@
 //     commands' drawcount, an offset into the bound PARAMETER_BUFFER.
 //   - In client memory (compatibility contexts), or with client arrays enabled (whose
 //     referenced range the client must know to send it): the client reads the commands
-//     (from a buffer with glGetBufferSubData) and makes each the direct draw GL defines it
-//     as, through the client-memory draw entries (which send the client arrays).
-//     gl_DrawID then counts from 0 in each draw: shaders that read it see 0.
+//     (from a buffer with glGetBufferSubData) and sends them as one glsMultiDraw
+//     (client_multi_draw.cpp), which the server draws as one multi-draw: gl_DrawID
+//     counts the draws, as natively.
 #include <cstring>
 #include <vector>
 
@@ -23,25 +23,13 @@ using namespace gls::wire;
 struct ArraysCommand {
   GLuint count, instance_count, first, base_instance;
 };
-struct ElementsCommand {
-  GLuint count, instance_count, first_index;
-  GLint base_vertex;
-  GLuint base_instance;
-};
+// The elements commands are DrawElementsIndirectCommand, glsMultiDraw's layout.
+using ElementsCommand = MultiDrawCommand;
 
 constexpr uint64_t kMostIndirectBytes = 64ull << 20;  // a resolved multi-draw's commands
 
 ContextState& st() { return current_state(); }
 uint64_t offset_of(const void* p) { return uint64_t(reinterpret_cast<uintptr_t>(p)); }
-
-uint64_t index_bytes(GLenum type) {
-  switch (type) {
-    case GL_UNSIGNED_BYTE: return 1;
-    case GL_UNSIGNED_SHORT: return 2;
-    case GL_UNSIGNED_INT: return 4;
-    default: return 0;
-  }
-}
 
 // Reads `bytes` of commands: from the bound DRAW_INDIRECT_BUFFER at offset `indirect`, or
 // from client memory. Empty when the size is absurd (GL would raise an error instead).
@@ -63,34 +51,36 @@ GLsizei parameter_count(GLintptr offset, GLsizei max_count) {
   return n < max_count ? n : max_count;
 }
 
-void draw_arrays(GLenum mode, const void* indirect, GLsizei drawcount, GLsizei stride) {
-  if (drawcount <= 0) return;
+// The commands of a resolved indirect draw as one glsMultiDraw (`opcode`: the
+// application's command). False when they cannot travel: the caller hands the call to
+// the fallback. Absurd sizes are GL's errors: nothing is drawn.
+bool draw_arrays(uint32_t opcode, GLenum mode, const void* indirect, GLsizei drawcount, GLsizei stride) {
+  if (drawcount <= 0) return true;
+  if (drawcount > kMostMultiDraws) return false;
   const uint64_t step = stride ? uint64_t(stride) : sizeof(ArraysCommand);
   std::vector<uint8_t> cmds = read_commands(indirect, (uint64_t(drawcount) - 1) * step + sizeof(ArraysCommand));
-  if (cmds.empty()) return;
+  if (cmds.empty()) return true;
+  std::vector<MultiDrawCommand> commands(static_cast<size_t>(drawcount));
   for (GLsizei i = 0; i < drawcount; ++i) {
     ArraysCommand c;
     std::memcpy(&c, cmds.data() + uint64_t(i) * step, sizeof c);
-    if (c.count && c.instance_count)
-      client_memory_entries.glDrawArraysInstancedBaseInstance(mode, GLint(c.first), GLsizei(c.count),
-                                                              GLsizei(c.instance_count), c.base_instance);
+    commands[size_t(i)] = {c.count, c.instance_count, c.first, 0, c.base_instance};
   }
+  return send_multi_draw(opcode, mode, 0, commands, nullptr, 0);
 }
 
-void draw_elements(GLenum mode, GLenum type, const void* indirect, GLsizei drawcount, GLsizei stride) {
-  if (drawcount <= 0) return;
+// The indices are in the bound element buffer: firstIndex counts in it.
+bool draw_elements(uint32_t opcode, GLenum mode, GLenum type, const void* indirect, GLsizei drawcount,
+                   GLsizei stride) {
+  if (drawcount <= 0) return true;
+  if (drawcount > kMostMultiDraws) return false;
   const uint64_t step = stride ? uint64_t(stride) : sizeof(ElementsCommand);
   std::vector<uint8_t> cmds = read_commands(indirect, (uint64_t(drawcount) - 1) * step + sizeof(ElementsCommand));
-  if (cmds.empty()) return;
-  for (GLsizei i = 0; i < drawcount; ++i) {
-    ElementsCommand c;
-    std::memcpy(&c, cmds.data() + uint64_t(i) * step, sizeof c);
-    if (!c.count || !c.instance_count) continue;
-    // The indices are in the bound element buffer: firstIndex is an offset in it.
-    const void* offset = reinterpret_cast<const void*>(uintptr_t(uint64_t(c.first_index) * index_bytes(type)));
-    client_memory_entries.glDrawElementsInstancedBaseVertexBaseInstance(
-        mode, GLsizei(c.count), type, offset, GLsizei(c.instance_count), c.base_vertex, c.base_instance);
-  }
+  if (cmds.empty()) return true;
+  std::vector<MultiDrawCommand> commands(static_cast<size_t>(drawcount));
+  for (GLsizei i = 0; i < drawcount; ++i)
+    std::memcpy(&commands[size_t(i)], cmds.data() + uint64_t(i) * step, sizeof(ElementsCommand));
+  return send_multi_draw(opcode, mode, type, commands, nullptr, 0);
 }
 
 // Whether the call can travel as an offset draw, and else whether the client can resolve it.
@@ -102,7 +92,7 @@ Route route(bool elements, GLenum type, bool counted, const void* indirect) {
   if (!in_buffer && !indirect) return Route::kGlError;  // no commands to read (GL: an error)
   // What GL refuses (no element buffer, a bad index type, no parameter buffer) is left to
   // GL: sent as recorded when a buffer makes it an offset, else handed to the fallback.
-  const bool gl_error = (elements && (s.current_vao->element_buffer == 0 || index_bytes(type) == 0)) ||
+  const bool gl_error = (elements && (s.current_vao->element_buffer == 0 || index_type_bytes(type) == 0)) ||
                         (counted && s.binding(GL_PARAMETER_BUFFER) == 0);
   if (in_buffer && (gl_error || !has_client_arrays(s))) return Route::kOffsets;
   return gl_error ? Route::kGlError : Route::kResolve;
@@ -111,7 +101,9 @@ Route route(bool elements, GLenum type, bool counted, const void* indirect) {
 void GLAPIENTRY DrawArraysIndirect(GLenum mode, const void* indirect) {
   switch (route(false, 0, false, indirect)) {
     case Route::kOffsets: return packed.glsDrawIndirect(OP_glDrawArraysIndirect, mode, 0, offset_of(indirect), 1, 0, 0);
-    case Route::kResolve: return draw_arrays(mode, indirect, 1, 0);
+    case Route::kResolve:
+      if (draw_arrays(OP_glDrawArraysIndirect, mode, indirect, 1, 0)) return;
+      [[fallthrough]];
     case Route::kGlError: return cannot_pack(GLS_FN_glDrawArraysIndirect).fallback->glDrawArraysIndirect(mode, indirect);
   }
 }
@@ -119,7 +111,9 @@ void GLAPIENTRY DrawElementsIndirect(GLenum mode, GLenum type, const void* indir
   switch (route(true, type, false, indirect)) {
     case Route::kOffsets:
       return packed.glsDrawIndirect(OP_glDrawElementsIndirect, mode, type, offset_of(indirect), 1, 0, 0);
-    case Route::kResolve: return draw_elements(mode, type, indirect, 1, 0);
+    case Route::kResolve:
+      if (draw_elements(OP_glDrawElementsIndirect, mode, type, indirect, 1, 0)) return;
+      [[fallthrough]];
     case Route::kGlError:
       return cannot_pack(GLS_FN_glDrawElementsIndirect).fallback->glDrawElementsIndirect(mode, type, indirect);
   }
@@ -128,7 +122,9 @@ void GLAPIENTRY MultiDrawArraysIndirect(GLenum mode, const void* indirect, GLsiz
   switch (route(false, 0, false, indirect)) {
     case Route::kOffsets:
       return packed.glsDrawIndirect(OP_glMultiDrawArraysIndirect, mode, 0, offset_of(indirect), n, 0, stride);
-    case Route::kResolve: return draw_arrays(mode, indirect, n, stride);
+    case Route::kResolve:
+      if (draw_arrays(OP_glMultiDrawArraysIndirect, mode, indirect, n, stride)) return;
+      [[fallthrough]];
     case Route::kGlError:
       return cannot_pack(GLS_FN_glMultiDrawArraysIndirect).fallback->glMultiDrawArraysIndirect(mode, indirect, n, stride);
   }
@@ -137,7 +133,9 @@ void GLAPIENTRY MultiDrawElementsIndirect(GLenum mode, GLenum type, const void* 
   switch (route(true, type, false, indirect)) {
     case Route::kOffsets:
       return packed.glsDrawIndirect(OP_glMultiDrawElementsIndirect, mode, type, offset_of(indirect), n, 0, stride);
-    case Route::kResolve: return draw_elements(mode, type, indirect, n, stride);
+    case Route::kResolve:
+      if (draw_elements(OP_glMultiDrawElementsIndirect, mode, type, indirect, n, stride)) return;
+      [[fallthrough]];
     case Route::kGlError:
       return cannot_pack(GLS_FN_glMultiDrawElementsIndirect)
           .fallback->glMultiDrawElementsIndirect(mode, type, indirect, n, stride);
@@ -148,7 +146,9 @@ void GLAPIENTRY MultiDrawArraysIndirectCount(GLenum mode, const void* indirect, 
   switch (route(false, 0, true, indirect)) {
     case Route::kOffsets:
       return packed.glsDrawIndirect(OP_glMultiDrawArraysIndirectCount, mode, 0, offset_of(indirect), count, max, stride);
-    case Route::kResolve: return draw_arrays(mode, indirect, parameter_count(count, max), stride);
+    case Route::kResolve:
+      if (draw_arrays(OP_glMultiDrawArraysIndirectCount, mode, indirect, parameter_count(count, max), stride)) return;
+      [[fallthrough]];
     case Route::kGlError:
       return cannot_pack(GLS_FN_glMultiDrawArraysIndirectCount)
           .fallback->glMultiDrawArraysIndirectCount(mode, indirect, count, max, stride);
@@ -160,7 +160,10 @@ void GLAPIENTRY MultiDrawElementsIndirectCount(GLenum mode, GLenum type, const v
     case Route::kOffsets:
       return packed.glsDrawIndirect(OP_glMultiDrawElementsIndirectCount, mode, type, offset_of(indirect), count, max,
                                     stride);
-    case Route::kResolve: return draw_elements(mode, type, indirect, parameter_count(count, max), stride);
+    case Route::kResolve:
+      if (draw_elements(OP_glMultiDrawElementsIndirectCount, mode, type, indirect, parameter_count(count, max), stride))
+        return;
+      [[fallthrough]];
     case Route::kGlError:
       return cannot_pack(GLS_FN_glMultiDrawElementsIndirectCount)
           .fallback->glMultiDrawElementsIndirectCount(mode, type, indirect, count, max, stride);

@@ -62,17 +62,29 @@ bool readback(const PixelRead& r, int64_t need, bool fits, std::vector<uint8_t>&
   return fits;
 }
 
-// GL applies the pack store's image height and image skips to the textures it reads as
-// three-dimensional (Mesa: _mesa_get_texture_dimensions of the texture's target).
-int pack_dimensions(const PixelRead& r) {
+// The pack store as Mesa applies it to a readback (texgetimage.c): image skips only to
+// the textures it reads as three-dimensional (_mesa_get_texture_dimensions of the
+// target), the image height to every image after the first: a 3D image's, an array
+// layer's (a 1D array's layers are images of one row) and, read as one, a cube map's
+// faces. `r`'s shape becomes the one the store addresses (a 1D array: w x 1 x layers,
+// whose normal layout is the same bytes as w x layers).
+PixelStore pack_store(PixelRead& r) {
+  PixelStore s = st().pack;
   if (r.opcode == OP_glReadPixels || r.opcode == OP_glReadnPixels || r.opcode == OP_glGetPolygonStipple ||
       r.opcode == OP_glGetnPolygonStipple)
-    return 2;
+    return for_dimensions(s, 2);
   switch (r.target) {
     case GL_TEXTURE_3D: case GL_TEXTURE_2D_ARRAY: case GL_TEXTURE_CUBE_MAP_ARRAY: case GL_TEXTURE_2D_MULTISAMPLE_ARRAY:
-      return 3;
+      return s;
+    case GL_TEXTURE_1D_ARRAY:
+      r.depth = r.height, r.height = 1;
+      s.skip_images = 0;
+      return s;
+    case GL_TEXTURE_CUBE_MAP:
+      s.skip_images = 0;
+      return s;
     default:
-      return 2;
+      return for_dimensions(s, 2);
   }
 }
 
@@ -87,12 +99,19 @@ void read_pixels(PixelRead r, GlsFunctionId fn, void* pixels) {
     readback(r, 0, true, none);
     return;
   }
-  PixelStore app = for_dimensions(st().pack, pack_dimensions(r));
-  auto to = pixel_layout(app, r.width, r.height, r.depth, r.format, r.type);
-  auto from = pixel_layout(kNormalStore, r.width, r.height, r.depth, r.format, r.type);
-  if (!from || !to) return unpacked(fn, r, pixels);
+  PixelRead shape = r;  // the record keeps GL's arguments
+  const PixelStore app = pack_store(shape);
+  auto to = pixel_layout(app, shape.width, shape.height, shape.depth, r.format, r.type);
+  auto from = pixel_layout(kNormalStore, shape.width, shape.height, shape.depth, r.format, r.type);
+  // Mesa checks a robust call's bufSize against GL's own arguments under the store (a 1D
+  // array's layers as rows, where the image height does not count), and then writes
+  // with the image height, as the client does.
+  auto checked = shape.depth == r.depth ? to
+                                        : pixel_layout(for_dimensions(st().pack, 2), r.width, r.height, r.depth,
+                                                       r.format, r.type);
+  if (!from || !to || !checked) return unpacked(fn, r, pixels);
   if (!pixels) return;  // nothing to write (GL reads nothing either)
-  const bool ok = fits(r, int64_t(to->extent));
+  const bool ok = fits(r, int64_t(checked->extent));
   std::vector<uint8_t> normal(ok ? from->extent : 0);
   const bool wrote = readback(r, int64_t(from->extent), ok, normal);
   if (ok && wrote && !normal.empty())

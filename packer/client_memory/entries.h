@@ -1,9 +1,11 @@
 // Internal to packer/client_memory: what the entry files share.
 #pragma once
 #include <cstdint>
+#include <span>
 
 #include "client_state.h"
 #include "glstream/gl_api.h"
+#include "glstream/multi_draw.h"
 #include "glstream/wire_pack.h"
 
 namespace gls::client_memory {
@@ -30,11 +32,39 @@ void fill_get_entries(GlsDispatch* d);       // after the query entries (it wrap
 void fill_indirect_entries(GlsDispatch* d);
 void fill_render_mode_entries(GlsDispatch* d);
 
-// Sends the elements [first, first + count) of every enabled client array (and the
-// per-instance elements of arrays with a divisor) as glsClientArrayData records.
-void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, uint64_t instances,
-                        uint64_t base_instance);
+// The instances of one draw: `count` from `base` (baseinstance).
+struct InstanceRange {
+  uint64_t count, base;
+};
+// Sends the elements [first, first + count) of every enabled client array (and for
+// arrays with a divisor the per-instance elements of every range in `instances`) as
+// glsClientArrayData records.
+void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, std::span<const InstanceRange> instances);
+inline void send_client_arrays(ContextState& s, uint64_t first, uint64_t count, uint64_t instances,
+                               uint64_t base_instance) {
+  const InstanceRange one{instances, base_instance};
+  send_client_arrays(s, first, count, {&one, 1});
+}
 bool has_client_arrays(const ContextState& s);
+// The vertices `count` indices of `type` at `p` (+ base_vertex) reference, restart
+// indices excluded: [*first, *first + *vertices). False when they reference none.
+bool indexed_vertex_range(const ContextState& s, GLenum type, const uint8_t* p, uint64_t count, GLint base_vertex,
+                          uint64_t* first, uint64_t* vertices);
+
+// Multi-draws as one glsMultiDraw (client_multi_draw.cpp): the client arrays the
+// commands reference, then the record. `indices`: the client indices of every command
+// (their `first` counts in them, `index_bytes` long) or null (`first` counts in the
+// bound element buffer); array draws have `type` 0. False when it cannot travel (too many
+// draws or indices): the caller hands the application's call to the fallback.
+bool send_multi_draw(uint32_t opcode, GLenum mode, GLenum type, std::span<const MultiDrawCommand> commands,
+                     const uint8_t* indices, uint64_t index_bytes);
+// glMultiDrawElements(BaseVertex) (`base_vertex` null: without): sent as one record, or
+// what the caller must do instead: hand the call to the fallback (arguments GL refuses,
+// too many draws), or send one draw each (element-buffer offsets that are not whole
+// indices, which a command cannot express).
+enum class MultiDrawRoute { kSent, kFallback, kSplit };
+MultiDrawRoute send_multi_draw_elements(uint32_t opcode, GLenum mode, const GLsizei* count, GLenum type,
+                                        const void* const* indices, GLsizei drawcount, const GLint* base_vertex);
 // Makes the server's pack (or unpack) pixel store `want`, sending glPixelStorei records
 // for what differs (client_pixels.cpp).
 void sync_server_store(bool pack, const PixelStore& want);

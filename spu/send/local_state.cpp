@@ -18,6 +18,8 @@ namespace {
 struct AppContext {
   bool attributes_ok = true;  // created without version/profile/flags attributes
   int stencil_bits = -1;      // GLS_STENCIL_SIZE of its visual; -1: not given
+  int doublebuffer = -1;      // GLS_DOUBLEBUFFER of its visual; -1: not given
+  GLuint draw = 0, read = 0;  // the drawables it was last made current with
   bool started = false;       // made current once
   std::unique_ptr<state::Context> state;      // null: state queries go to the server
   const net::GlConstants* constants = nullptr;  // null: limits go to the server
@@ -65,7 +67,7 @@ float limit_float(const net::GlConstants& c, GLenum pname, float fallback, int c
 
 // The tracker's limits as the server's GL has them (defaults: llvmpipe's, for a limit
 // the server did not report).
-state::Limits limits_from(const net::GlConstants& c, int stencil_bits) {
+state::Limits limits_from(const net::GlConstants& c, int stencil_bits, int doublebuffer) {
   state::Limits l;
   l.max_combined_texture_image_units = limit_int(c, GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, l.max_combined_texture_image_units);
   l.max_texture_units = limit_int(c, GL_MAX_TEXTURE_UNITS, l.max_texture_units);
@@ -100,7 +102,10 @@ state::Limits limits_from(const net::GlConstants& c, int stencil_bits) {
   l.max_framebuffer_height = limit_int(c, GL_MAX_FRAMEBUFFER_HEIGHT, l.max_framebuffer_height);
   l.max_framebuffer_layers = limit_int(c, GL_MAX_FRAMEBUFFER_LAYERS, l.max_framebuffer_layers);
   l.max_framebuffer_samples = limit_int(c, GL_MAX_FRAMEBUFFER_SAMPLES, l.max_framebuffer_samples);
+  l.max_color_attachments = limit_int(c, GL_MAX_COLOR_ATTACHMENTS, l.max_color_attachments);
+  l.max_renderbuffer_size = limit_int(c, GL_MAX_RENDERBUFFER_SIZE, l.max_renderbuffer_size);
   if (stencil_bits >= 0) l.stencil_bits = stencil_bits;
+  if (doublebuffer >= 0) l.doublebuffer = doublebuffer != 0;
   return l;
 }
 
@@ -137,7 +142,7 @@ void start(AppContext* a, GLuint draw) {
     untracked++;  // the initial viewport would be a guess
     return;
   }
-  a->state = std::make_unique<state::Context>(1u, limits_from(c, a->stencil_bits));
+  a->state = std::make_unique<state::Context>(1u, limits_from(c, a->stencil_bits, a->doublebuffer));
   a->state->set_server_strings(strings_from(c));
   a->state->set_initial_drawable(size.first, size.second);
   if (a->shares_objects) a->state->leave_objects_to_gl();
@@ -151,6 +156,7 @@ void GLAPIENTRY context_create(GLuint id, GLuint share, const GLint* attribs) {
         (name == GLS_CONTEXT_FLAGS && value != 0))
       a->attributes_ok = false;
     if (name == GLS_STENCIL_SIZE) a->stencil_bits = value;
+    if (name == GLS_DOUBLEBUFFER) a->doublebuffer = value;
   });
   {
     std::lock_guard lock(mutex);
@@ -183,7 +189,12 @@ void GLAPIENTRY make_current(GLuint draw, GLuint read, GLuint context) {
     std::lock_guard lock(mutex);
     if (auto it = contexts.find(context); it != contexts.end()) a = it->second.get();
   }
+  // Mesa skips a MakeCurrent of the context and drawables already current; any other
+  // gives the window its draw buffers anew (the tracker leaves them to GL until set).
+  if (a && a->started && a->state && !(a == current && a->draw == draw && a->read == read))
+    a->state->made_current_again();
   if (a && !a->started) start(a, draw);
+  if (a) a->draw = draw, a->read = read;
   current = a;
   point_tracking();
 }
@@ -283,6 +294,10 @@ GLS_QUERY(GetTextureParameterfv, (GLuint t, GLenum p, GLfloat* o), (t, p, o))
 GLS_QUERY(GetTextureParameteriv, (GLuint t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetTextureParameterIiv, (GLuint t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetTextureParameterIuiv, (GLuint t, GLenum p, GLuint* o), (t, p, o))
+GLS_QUERY(GetTexLevelParameteriv, (GLenum t, GLint l, GLenum p, GLint* o), (t, l, p, o))
+GLS_QUERY(GetTexLevelParameterfv, (GLenum t, GLint l, GLenum p, GLfloat* o), (t, l, p, o))
+GLS_QUERY(GetTextureLevelParameteriv, (GLuint t, GLint l, GLenum p, GLint* o), (t, l, p, o))
+GLS_QUERY(GetTextureLevelParameterfv, (GLuint t, GLint l, GLenum p, GLfloat* o), (t, l, p, o))
 GLS_QUERY(GetBufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetBufferParameteri64v, (GLenum t, GLenum p, GLint64* o), (t, p, o))
 GLS_QUERY(GetNamedBufferParameteriv, (GLuint b, GLenum p, GLint* o), (b, p, o))
@@ -303,6 +318,8 @@ GLS_QUERY(GetFramebufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetNamedFramebufferParameteriv, (GLuint f, GLenum p, GLint* o), (f, p, o))
 GLS_QUERY_RETURNING(GLboolean, IsFramebuffer, (GLuint f), (f))
 GLS_QUERY_RETURNING(GLboolean, IsRenderbuffer, (GLuint rb), (rb))
+GLS_QUERY(GetRenderbufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
+GLS_QUERY(GetNamedRenderbufferParameteriv, (GLuint rb, GLenum p, GLint* o), (rb, p, o))
 GLS_QUERY_RETURNING(GLboolean, IsTexture, (GLuint t), (t))
 GLS_QUERY_RETURNING(GLboolean, IsEnabled, (GLenum c), (c))
 GLS_QUERY_RETURNING(GLboolean, IsEnabledi, (GLenum c, GLuint i), (c, i))
@@ -321,16 +338,64 @@ GLenum GLAPIENTRY query_GetError() {
   return e;
 }
 
+// --- buffer maps: the packer maps a client shadow and never sends glMapBuffer*/
+// glUnmapBuffer* (client_maps.cpp), so the server raises none of their errors; the
+// tracker validates them as Mesa does, and its error is kept here for glGetError (after
+// an error the server already holds it comes one glGetError later than GL's).
+GlsDispatch tracked_maps{};  // the tracking entries of the map commands
+
+template <class F>
+auto keep_map_error(F call) {
+  AppContext* a = current;
+  const bool tracked = a && a->state && a->in_sync;
+  if (tracked) a->state->get_error();  // earlier tracked errors: the server raised them itself
+  auto r = call();
+  if (tracked)
+    if (GLenum e = a->state->get_error(); e != GL_NO_ERROR && a->query_error == GL_NO_ERROR) a->query_error = e;
+  return r;
+}
+
+#define GLS_MAP(Type, Name, Params, Args) \
+  Type GLAPIENTRY map_##Name Params { return keep_map_error([&] { return tracked_maps.gl##Name Args; }); }
+GLS_MAP(void*, MapBuffer, (GLenum t, GLenum a), (t, a))
+GLS_MAP(void*, MapBufferRange, (GLenum t, GLintptr o, GLsizeiptr l, GLbitfield a), (t, o, l, a))
+GLS_MAP(void*, MapNamedBuffer, (GLuint b, GLenum a), (b, a))
+GLS_MAP(void*, MapNamedBufferRange, (GLuint b, GLintptr o, GLsizeiptr l, GLbitfield a), (b, o, l, a))
+GLS_MAP(GLboolean, UnmapBuffer, (GLenum t), (t))
+GLS_MAP(GLboolean, UnmapNamedBuffer, (GLuint b), (b))
+GLS_MAP(void*, MapBufferARB, (GLenum t, GLenum a), (t, a))
+GLS_MAP(GLboolean, UnmapBufferARB, (GLenum t), (t))
+#undef GLS_MAP
+
 // --- calls the tracker cannot follow ---
-void lose_sync(void*, const GlsCall* call) {
+// The current context's tracker stops answering (`name`: the call it could not follow).
+void stop_local_answers(const char* name) {
   if (AppContext* a = current; a && a->state && a->in_sync) {
     a->in_sync = false;
     lost_sync++;
     const char* expected = nullptr;
-    first_lost_sync.compare_exchange_strong(expected, gls_function_table[call->function].name);
+    first_lost_sync.compare_exchange_strong(expected, name);
     point_tracking();
   }
+}
+void lose_sync(void*, const GlsCall* call) {
+  stop_local_answers(gls_function_table[call->function].name);
   host->forward(&follow_lost, call);
+}
+
+// glPopAttrib/glPopClientAttrib: tracked, but a pop that restored state the tracker does
+// not hold (texture objects, vertex array objects, draw buffers) ends local answers.
+GlsDispatch tracked_pops{};
+void lost_at_pop(const char* name) {
+  if (AppContext* a = current; a && a->state && a->in_sync && a->state->take_inexact_pop()) stop_local_answers(name);
+}
+void GLAPIENTRY pop_PopAttrib() {
+  tracked_pops.glPopAttrib();
+  lost_at_pop("glPopAttrib");
+}
+void GLAPIENTRY pop_PopClientAttrib() {
+  tracked_pops.glPopClientAttrib();
+  lost_at_pop("glPopClientAttrib");
 }
 
 // The command without its type suffix: glColor3ub, glColor4fv -> glColor.
@@ -342,10 +407,10 @@ std::string family(const std::string& name) {
 // Untracked commands that change state the tracker answers: untracked variants of a
 // tracked setter (same family), and these, which change tracked state as a side effect.
 const std::regex kSideEffects(
-    "gl(CallLists?|NewList|EndList|PopAttrib|PopClientAttrib|ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
+    "gl(CallLists?|NewList|EndList|ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
     "RasterPos.*|WindowPos.*|Bitmap|Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
-    "BindImageTextures?|BindVertexBuffers?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
-    "RenderbufferStorage.*|NamedRenderbufferStorage.*|DrawBuffers?|ReadBuffer|"
+    "BindImageTextures?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
+    "Framebuffer(Draw|Read)Buffers?EXT|(Named)?RenderbufferStorage.*(EXT|AMD|NV)|"
     "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
     "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax|"
     // texture and buffer objects made or given storage by calls the tracker does not follow
@@ -391,6 +456,18 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
     return Error{"cannot intercept the calls the state tracker does not follow"};
 
   state::install_tracking(self);
+  tracked_pops = *self;
+  self->glPopAttrib = pop_PopAttrib;
+  self->glPopClientAttrib = pop_PopClientAttrib;
+  tracked_maps = *self;
+  self->glMapBuffer = map_MapBuffer;
+  self->glMapBufferRange = map_MapBufferRange;
+  self->glMapNamedBuffer = map_MapNamedBuffer;
+  self->glMapNamedBufferRange = map_MapNamedBufferRange;
+  self->glUnmapBuffer = map_UnmapBuffer;
+  self->glUnmapNamedBuffer = map_UnmapNamedBuffer;
+  self->glMapBufferARB = map_MapBufferARB;  // (the tracking follows gl.xml's aliases)
+  self->glUnmapBufferARB = map_UnmapBufferARB;
   state::install_local_queries(&local_entries);
   // Queries the tracker answers that are not wrapped below are answered by it directly.
   state::install_local_queries(self);
@@ -414,11 +491,18 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glGetTextureParameteriv = query_GetTextureParameteriv;
   self->glGetTextureParameterIiv = query_GetTextureParameterIiv;
   self->glGetTextureParameterIuiv = query_GetTextureParameterIuiv;
+  self->glGetTexLevelParameteriv = query_GetTexLevelParameteriv;
+  self->glGetTexLevelParameterfv = query_GetTexLevelParameterfv;
+  self->glGetTextureLevelParameteriv = query_GetTextureLevelParameteriv;
+  self->glGetTextureLevelParameterfv = query_GetTextureLevelParameterfv;
   self->glGetBufferParameteriv = query_GetBufferParameteriv;
   self->glGetBufferParameteri64v = query_GetBufferParameteri64v;
   self->glGetNamedBufferParameteriv = query_GetNamedBufferParameteriv;
   self->glGetNamedBufferParameteri64v = query_GetNamedBufferParameteri64v;
   self->glIsBuffer = query_IsBuffer;
+  // ARB_vertex_buffer_object's names of the same queries (the tracker follows its setters).
+  self->glGetBufferParameterivARB = query_GetBufferParameteriv;
+  self->glIsBufferARB = query_IsBuffer;
   self->glGetVertexAttribfv = query_GetVertexAttribfv;
   self->glGetVertexAttribiv = query_GetVertexAttribiv;
   self->glGetVertexAttribdv = query_GetVertexAttribdv;
@@ -434,6 +518,8 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glGetNamedFramebufferParameteriv = query_GetNamedFramebufferParameteriv;
   self->glIsFramebuffer = query_IsFramebuffer;
   self->glIsRenderbuffer = query_IsRenderbuffer;
+  self->glGetRenderbufferParameteriv = query_GetRenderbufferParameteriv;
+  self->glGetNamedRenderbufferParameteriv = query_GetNamedRenderbufferParameteriv;
   self->glIsTexture = query_IsTexture;
   self->glIsEnabled = query_IsEnabled;
   self->glIsEnabledi = query_IsEnabledi;

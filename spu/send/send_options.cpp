@@ -22,6 +22,11 @@ const GlsOptionDecl kOptions[] = {
      .help = "arrays of at least this many bytes (texture images, buffer data) are sent from the application's memory "
              "without a copy; the call returns once the socket has them (0: always copy)",
      .min_value = 0, .max_value = 1 << 30},
+    {.name = "shared_memory", .type = GLS_OPTION_ENUM, .default_value = "\"off\"",
+     .help = "auto: a server on this host (ipc, tcp to 127.0.0.1) gets large arrays through shared memory "
+             "(max_bytes_in_flight of it), one copy and no socket; off (the default until buffer uploads are as "
+             "fast as through the socket, docs/performance.md): always the socket",
+     .choices = "auto|off"},
     {.name = "max_bytes_in_flight", .type = GLS_OPTION_INT, .default_value = "67108864",
      .help = "unexecuted bytes allowed per connection; beyond it the app waits for the server (back-pressure)",
      .min_value = 4096, .max_value = 1e12},
@@ -75,6 +80,25 @@ Result<void> read_rank(net::ClientOptions& c) {
   return {};
 }
 
+// The job it belongs to (net/job_id.h): GLSTREAM_JOB, which glstream run sets for every
+// process it starts (and mpirun/srun under it pass on). Without it the process is a job
+// of its own, unless its ranks were set by hand: then the ranks of that rank count are
+// one job, as before the job id existed (the empty id).
+Result<void> read_job(net::ClientOptions& c) {
+  const char* job = std::getenv(net::kJobEnvironmentVariable);
+  if (job && *job) {
+    auto id = net::parse_job_id(job);
+    if (!id) return Error{fmt::format("{}: {}", net::kJobEnvironmentVariable, id.error().message)};
+    c.job = *id;
+    return {};
+  }
+  if (c.ranks) return {};
+  auto own = net::new_job_id();
+  if (!own) return own.error();
+  c.job = *own;
+  return {};
+}
+
 }  // namespace
 
 Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const char* node) {
@@ -93,7 +117,10 @@ Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const c
   c.heartbeat.interval = std::chrono::milliseconds(host.option_int(o, "heartbeat_ms"));
   c.heartbeat.timeout = std::chrono::milliseconds(host.option_int(o, "heartbeat_timeout_ms"));
   c.max_bytes_in_flight = static_cast<uint64_t>(host.option_int(o, "max_bytes_in_flight"));
+  c.shared_memory = host.option_string(o, "shared_memory") == std::string("auto");
+  c.log = [h = &host](const std::string& line) { h->log(GLS_LOG_INFO, "send", line.c_str()); };
   if (auto ranked = read_rank(c); !ranked) return ranked.error();
+  if (auto job = read_job(c); !job) return job.error();
   auto keys = net::load_client_keys(host.option_string(o, "curve_server_key"), host.option_string(o, "curve_client_key"));
   if (!keys) return Error{fmt::format("option curve_server_key/curve_client_key: {}", keys.error().message)};
   c.curve = *keys;

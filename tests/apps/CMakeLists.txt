@@ -20,7 +20,8 @@ set(GLS_TEST_APPS
   textures
   display_lists
   core33
-  two_threads)
+  two_threads
+  draw_id)
 # An odd width makes the rows of the RGBA readback (GL_PACK_ALIGNMENT 8) padded,
 # so the stream has to carry pack state right; non-square catches swapped sizes.
 set(GLS_TEST_APP_SIZE 253x197)

@@ -15,7 +15,7 @@ set(harness ${CMAKE_CURRENT_SOURCE_DIR}/../harness)
 # The apps whose every call the packer handles today, so that a recording holds the whole
 # run (calls passed straight through are not recorded). two_threads is left out: it
 # saves one image per window, which the replay check does not split yet.
-set(GLS_RECORD_REPLAY_APPS display_lists immediate_lighting textures vertex_arrays core33)
+set(GLS_RECORD_REPLAY_APPS display_lists immediate_lighting textures vertex_arrays core33 draw_id)
 set(configs ${PROJECT_SOURCE_DIR}/configs)
 
 foreach(app ${GLS_TEST_APPS})

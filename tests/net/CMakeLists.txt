@@ -8,6 +8,9 @@ if(TARGET gls_test_app_common)
   add_executable(state_queries state_queries.cpp)
   target_link_libraries(state_queries PRIVATE gls_test_app_common)
   set_target_properties(state_queries PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  add_executable(buffer_errors buffer_errors.cpp)
+  target_link_libraries(buffer_errors PRIVATE gls_test_app_common)
+  set_target_properties(buffer_errors PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
 endif()
 
 add_executable(net_probe net_probe.cpp)
@@ -17,7 +20,7 @@ set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # Integration scenarios (net-scenario documents each). They need the launcher, the
 # interposer, the send and render SPUs and pngdiff.
 if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts
-   AND TARGET state_queries)
+   AND TARGET state_queries AND TARGET buffer_errors)
   set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
                --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
   add_test(NAME net.send_equals_native
@@ -32,20 +35,21 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
     COMMAND ${harness}/with-xvfb ${scenario} frames parallel-4.toml --app-args "--sync barriers --frames 5"
             --reference-args "--all-ranks --ranks 4 --sync barriers --frames 5")
   add_test(NAME net.send_answers_queries_locally COMMAND ${harness}/with-xvfb ${scenario} local-queries)
+  add_test(NAME net.send_buffer_errors_as_native COMMAND ${harness}/with-xvfb ${scenario} buffer-errors)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
   add_test(NAME net.remote_server_through_ssh
     COMMAND ${harness}/with-xvfb ${scenario} remote-ssh
             ${CMAKE_CURRENT_SOURCE_DIR}/configs/remote-send.toml --app-args "--all-ranks --ranks 3 --frames 3")
   add_test(NAME net.kill_clients_barriers COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync barriers")
   add_test(NAME net.kill_clients_semaphores COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync semaphores")
-  foreach(s kill-server kill-client rank-never-connects garbage mismatch curve)
+  foreach(s kill-server kill-client rank-never-connects two-jobs garbage mismatch curve)
     add_test(NAME net.${s} COMMAND ${harness}/with-xvfb ${scenario} ${s})
   endforeach()
   get_property(net_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${net_tests} PROPERTIES LABELS "integration;net" TIMEOUT 180)
 endif()
 
-add_executable(glstream_net_tests net_unit_test.cpp remote_command_test.cpp ${PROJECT_SOURCE_DIR}/launcher/remote_command.cpp)
+add_executable(glstream_net_tests net_unit_test.cpp shared_memory_test.cpp remote_command_test.cpp ${PROJECT_SOURCE_DIR}/launcher/remote_command.cpp)
 target_include_directories(glstream_net_tests PRIVATE ${PROJECT_SOURCE_DIR}/launcher ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(glstream_net_tests PRIVATE glstream_server glstream_packer fmt::fmt GTest::gtest_main)
 if(GLS_SANITIZE)
@@ -63,6 +67,17 @@ if(TARGET glstream AND GLS_TEST_APPS)
               --pngdiff $<TARGET_FILE:pngdiff>
               -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
     set_tests_properties(net.send.${app} PROPERTIES LABELS "integration;net" TIMEOUT 180)
+  endforeach()
+  # Shared memory (send.shared_memory=auto; off by default, spu/send/README.md): the same
+  # pictures (the textures app's window-sized texture and the vertex arrays' buffers are
+  # blobs that then travel through the segment).
+  foreach(app textures vertex_arrays)
+    add_test(NAME net.send_with_shared_memory.${app}
+      COMMAND ${harness}/with-xvfb ${harness}/compare-native
+              --glstream $<TARGET_FILE:glstream> --config ${PROJECT_SOURCE_DIR}/configs/send.toml
+              --set send.shared_memory=auto --pngdiff $<TARGET_FILE:pngdiff>
+              -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
+    set_tests_properties(net.send_with_shared_memory.${app} PROPERTIES LABELS "integration;net" TIMEOUT 180)
   endforeach()
   find_program(GLXGEARS glxgears)
   find_program(GLMARK2 glmark2)

@@ -69,15 +69,25 @@ TEST(Handshake, RoundTripsAndChecksEveryField) {
     ASSERT_FALSE(bad) << rank << " of " << ranks;
     EXPECT_NE(bad.error().message.find("rank"), std::string::npos) << bad.error().message;
   }
-  // A peer of another protocol version is told the version, whatever its layout breaks.
-  auto older = net::encode_hello(net::local_hello("app", 1), false);
-  older[12] = 3;                    // version 3 ...
-  older.resize(older.size() - 8);   // ... whose Hello was 8 bytes shorter
-  older[4] = static_cast<uint8_t>(older.size());
-  auto refused = net::decode_hello(older, false);
-  ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().message.find("protocol version 3 (this is version 4)"), std::string::npos)
-      << refused.error().message;
+  // The job id (since version 5) travels whole.
+  h.rank = 1;
+  h.ranks = 2;
+  h.job = {0x0123456789abcdefu, 0xfedcba9876543210u};
+  auto of_job = net::decode_hello(net::encode_hello(h, false), false);
+  ASSERT_TRUE(of_job) << of_job.error().message;
+  EXPECT_EQ(of_job->job, h.job);
+  // A peer of another protocol version is told the version, whatever its layout breaks:
+  // version 4's Hello had no job id (16 bytes shorter), version 3's no ranks either.
+  for (auto [version, shorter] : {std::pair{4u, 16u}, std::pair{3u, 24u}}) {
+    auto older = net::encode_hello(net::local_hello("app", 1), false);
+    older[12] = static_cast<uint8_t>(version);
+    older.resize(older.size() - shorter);
+    older[4] = static_cast<uint8_t>(older.size());
+    auto refused = net::decode_hello(older, false);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find(fmt::format("protocol version {} (this is version 5)", version)), std::string::npos)
+        << refused.error().message;
+  }
 }
 
 TEST(Handshake, MismatchNamesBothSides) {
@@ -142,7 +152,7 @@ TEST(Handshake, ReplyCarriesTheServersConstants) {
   EXPECT_FALSE(none->constants.present);
   auto hello_bytes = net::encode_hello(h, false);
   EXPECT_TRUE(net::decode_hello(hello_bytes, false));
-  EXPECT_EQ(hello_bytes.size(), (96 + h.peer_name.size() + 7) / 8 * 8);
+  EXPECT_EQ(hello_bytes.size(), (112 + h.peer_name.size() + 7) / 8 * 8);  // 112 fixed bytes since version 5
 }
 
 TEST(Envelope, RecordsRoundTripAndRejectBadLengths) {
@@ -283,7 +293,9 @@ TEST(Connection, AcknowledgementsReleaseBackPressure) {
 // socket buffers hold, so an early return would be caught).
 TEST(Connection, BorrowedPartsAreOnTheSocketWhenSendReturns) {
   Pair p("ipc://" + temp_path("borrowed"));
-  auto c = p.connect(p.client_options());
+  auto options = p.client_options();
+  options.shared_memory = false;  // the socket path (shared_memory_test.cpp has the other)
+  auto c = p.connect(options);
   ASSERT_TRUE(c) << c.error().message;
   const size_t size = 8u << 20;
   std::vector<uint8_t> app(size), original(size);
@@ -528,7 +540,7 @@ struct SerializerTest : ::testing::Test {
     ASSERT_TRUE(s) << s.error().message;
     srv = std::move(s.value());
   }
-  Client& connect(uint64_t token, uint32_t rank = 0, uint32_t ranks = 0) {
+  Client& connect(uint64_t token, uint32_t rank = 0, uint32_t ranks = 0, net::JobId job = {}) {
     auto c = std::make_unique<Client>();
     net::ClientOptions o;
     o.address = srv->endpoint();
@@ -537,6 +549,7 @@ struct SerializerTest : ::testing::Test {
     o.process_token = token;
     o.rank = rank;
     o.ranks = ranks;
+    o.job = job;
     o.heartbeat.timeout = 1000ms;
     std::atomic<bool> done{false};
     std::thread serve([&] {
@@ -725,6 +738,93 @@ TEST_F(SerializerTest, ALateRankIsNotMistakenForADeadOne) {
   while (std::count(log.begin(), log.end(), "clear 1") == 0 && Clock::now() < deadline) srv->step(20ms);
   EXPECT_LT(index_of("clear 2"), index_of("clear 1")) << "rank 2's part before the barrier runs first";
   EXPECT_FALSE(logged("released from"));
+}
+
+// Serves until `call` was executed (or 5 s passed).
+void serve_until(SerializerTest& t, const std::string& call) {
+  auto deadline = Clock::now() + 5s;
+  while (std::count(t.log.begin(), t.log.end(), call) == 0 && Clock::now() < deadline) t.srv->step(20ms);
+}
+
+// Chromium's parallel_parts pattern for one frame of rank r of 2: a barrier, then the
+// ranks in order through semaphores 100 and 101, then the frame's end barrier.
+void one_ordered_frame(Client& c, uint32_t rank, GLbitfield tag) {
+  c.gl.glBarrierCreateCR(1, 2);
+  c.gl.glSemaphoreCreateCR(100 + rank, rank == 0 ? 1 : 0);
+  c.gl.glBarrierExecCR(1);
+  c.gl.glSemaphorePCR(100 + rank);
+  c.gl.glClear(tag);
+  c.gl.glSemaphoreVCR(100 + (rank + 1) % 2);
+  c.gl.glBarrierExecCR(1);
+  c.send();
+}
+
+// Two jobs of the same size on one server use the same barrier and semaphore names
+// (docs/network.md §7, decisions.md): each job's names are its own, so each is ordered
+// by itself, and a job waiting for its late rank does not hold the other up. With jobs
+// told apart by rank count alone, job B's rank 0 completed job A's barrier.
+TEST_F(SerializerTest, TwoJobsOfOneSizeKeepTheirBarriersAndSemaphoresApart) {
+  start(true);
+  const net::JobId job_a{1, 0xa}, job_b{2, 0xb};
+  Client& a0 = connect(100, 0, 2, job_a);
+  Client& b0 = connect(200, 0, 2, job_b);
+  Client& b1 = connect(201, 1, 2, job_b);
+  setup_window(a0, 1);
+  one_ordered_frame(a0, 0, 10);
+  serve_for(200ms);
+  setup_window(b0, 1);
+  one_ordered_frame(b0, 0, 20);
+  serve_for(200ms);
+  setup_window(b1, 1);
+  one_ordered_frame(b1, 1, 21);
+  serve_until(*this, "clear 21");
+  EXPECT_LT(index_of("clear 20"), index_of("clear 21")) << "job B in its own order";
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 10"), 0) << "job A still waits for its rank 1";
+  Client& a1 = connect(101, 1, 2, job_a);
+  setup_window(a1, 1);
+  one_ordered_frame(a1, 1, 11);
+  serve_until(*this, "clear 11");
+  EXPECT_LT(index_of("clear 10"), index_of("clear 11")) << "job A in its own order";
+  for (const char* call : {"clear 10", "clear 11", "clear 20", "clear 21"}) EXPECT_EQ(std::count(log.begin(), log.end(), call), 1) << call;
+  EXPECT_FALSE(logged("released from")) << "no job was taken for deadlocked";
+  EXPECT_FALSE(logged("taken for dead"));
+}
+
+// A rank that connects after the rank wait took it for dead is re-added (docs/network.md
+// §7): the barrier rounds released without it stay released, and from its first
+// glBarrierExecCR on the barrier counts it again, so the others wait for it.
+TEST_F(SerializerTest, ALateRankIsReAddedFromItsNextBarrierOn) {
+  start(true, 300ms);
+  const net::JobId job{7, 7};
+  Client& a = connect(100, 0, 2, job);
+  setup_window(a, 1);
+  a.gl.glBarrierCreateCR(7, 2);
+  a.gl.glBarrierExecCR(7);  // released once rank 1 is taken for dead
+  a.gl.glClear(1);
+  a.gl.glBarrierExecCR(7);  // a round of one
+  a.gl.glClear(2);
+  a.send();
+  serve_until(*this, "clear 2");
+  ASSERT_EQ(std::count(log.begin(), log.end(), "clear 2"), 1) << fmt::format("{}", fmt::join(server_log, "\n"));
+  EXPECT_TRUE(logged("rank 1 of a 2-rank job has not connected within 300 ms"));
+  Client& b = connect(200, 1, 2, job);
+  EXPECT_TRUE(logged("re-added")) << fmt::format("{}", fmt::join(server_log, "\n"));
+  a.use();                  // connect() made b's packer the current one
+  a.gl.glBarrierExecCR(7);  // waits for rank 1 again
+  a.gl.glClear(3);
+  a.send();
+  serve_for(300ms);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 3"), 0) << "the barrier counts the late rank again";
+  setup_window(b, 1);
+  b.gl.glBarrierCreateCR(7, 2);  // exists: kept
+  b.gl.glClear(4);
+  b.gl.glBarrierExecCR(7);  // its first round: the one rank 0 waits at
+  b.gl.glClear(5);
+  b.send();
+  serve_until(*this, "clear 5");
+  EXPECT_LT(index_of("clear 4"), index_of("clear 3")) << fmt::format("{}\n{}", fmt::join(log, "\n"), fmt::join(server_log, "\n"));
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 3"), 1);
+  EXPECT_EQ(std::count(log.begin(), log.end(), "clear 5"), 1);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // of state and constant queries (glGet* in every form, glGet*i_v, glIsEnabled,
 // glGetLight*, glGetTexParameter*, glGetTextureParameteriv, glIsTexture,
 // glGetBufferParameter*, glGetNamedBufferParameter*, glIsBuffer, the default vertex
-// array object's arrays (glGetVertexAttrib*, glGetVertexArrayIndexediv), glGetString,
+// array object's arrays (glGetVertexAttrib*, glGetVertexArrayIndexediv), the window's and a
+// framebuffer object's draw and read buffers, the attribute stacks' depths, glGetString,
 // glGetStringi), one line each. The oracle of
 // net.send_answers_queries_locally: through configs/send.toml the lines equal the native
 // run's and the send SPU reports 0 round trips. No glGetError, glFinish or readback: those
@@ -38,7 +39,7 @@ const Pname kPnames[] = {
     P(GL_UNPACK_ALIGNMENT, 1), P(GL_PACK_ROW_LENGTH, 1), P(GL_MATRIX_MODE, 1), P(GL_MODELVIEW_MATRIX, 16),
     P(GL_PROJECTION_MATRIX, 16), P(GL_MODELVIEW_STACK_DEPTH, 1), P(GL_CURRENT_COLOR, 4), P(GL_CURRENT_NORMAL, 3),
     P(GL_SHADE_MODEL, 1), P(GL_FOG_COLOR, 4), P(GL_FOG_DENSITY, 1), P(GL_LIGHT_MODEL_AMBIENT, 4),
-    P(GL_ACTIVE_TEXTURE, 1), P(GL_DEPTH_RANGE, 2),
+    P(GL_ACTIVE_TEXTURE, 1), P(GL_DEPTH_RANGE, 2), P(GL_ATTRIB_STACK_DEPTH, 1), P(GL_CLIENT_ATTRIB_STACK_DEPTH, 1),
     // constants
     P(GL_MAX_TEXTURE_SIZE, 1), P(GL_MAX_VIEWPORT_DIMS, 2), P(GL_ALIASED_LINE_WIDTH_RANGE, 2),
     P(GL_POINT_SIZE_RANGE, 2), P(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, 1), P(GL_MAX_LIGHTS, 1),
@@ -65,6 +66,8 @@ void set_state(int width, int height) {
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
   glEnable(GL_CULL_FACE);
+  glDrawBuffer(GL_BACK_LEFT);  // the window's draw and read buffers (print_framebuffer_queries)
+  glReadBuffer(GL_FRONT);
   glCullFace(GL_FRONT);
   glFrontFace(GL_CW);
   glLineWidth(2.5f);
@@ -107,6 +110,9 @@ void set_state(int width, int height) {
   glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 4.5f);
   const GLfloat border[4] = {0.5f, 0.25f, 1.0f, 0.75f};
   glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+  // Two level images (print_texture_queries asks their sizes).
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 32, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, 7);
   glDepthRange(0.1, 0.9);
@@ -134,6 +140,21 @@ void set_state(int width, int height) {
   apps::proc<BindVertexBuffer>("glBindVertexBuffer")(2, 12, 32, 24);
   apps::proc<UintUint>("glVertexBindingDivisor")(2, 3);
   apps::proc<BindBuffer>("glBindBuffer")(GL_ELEMENT_ARRAY_BUFFER, 12);
+  // Attribute stacks: groups changed after a push come back at the pop (the tracker
+  // follows both), and one push is left on each stack.
+  glPushAttrib(GL_ENABLE_BIT | GL_LIGHTING_BIT | GL_FOG_BIT | GL_POLYGON_BIT);
+  glDisable(GL_FOG);
+  glShadeModel(GL_SMOOTH);
+  glCullFace(GL_BACK);
+  glEnable(GL_NORMALIZE);
+  glFogf(GL_FOG_DENSITY, 0.75f);
+  glPopAttrib();
+  glPushAttrib(GL_LINE_BIT | GL_DEPTH_BUFFER_BIT);
+  glLineWidth(1.5f);
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+  glPopClientAttrib();
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
 }
 
 // Attributes 3 and 5 of the default VAO through glGetVertexAttrib{i,f}v and
@@ -170,6 +191,31 @@ void print_vertex_array_queries() {
               apps::proc<GLboolean (*)(GLuint)>("glIsVertexArray")(0));
 }
 
+// GL_DRAW_BUFFER(i) and GL_READ_BUFFER of the window, then of framebuffer object 21 (made
+// by its binding) after glDrawBuffers and glReadBuffer, through glGetIntegerv/Floatv.
+void print_framebuffer_queries() {
+  using BindFramebuffer = void (*)(GLenum, GLuint);
+  using DrawBuffers = void (*)(GLsizei, const GLenum*);
+  auto bind_framebuffer = apps::proc<BindFramebuffer>("glBindFramebuffer");
+  const auto print = [](const char* which) {
+    for (GLenum pname : {GLenum(GL_DRAW_BUFFER), GLenum(GL_DRAW_BUFFER1), GLenum(GL_DRAW_BUFFER2),
+                         GLenum(GL_READ_BUFFER)}) {
+      GLint i = -1;
+      GLfloat f = -1;
+      glGetIntegerv(pname, &i);
+      glGetFloatv(pname, &f);
+      std::printf("%s glGetIntegerv(%#x): %#x f %.9g\n", which, pname, i, f);
+    }
+  };
+  print("window");
+  bind_framebuffer(GL_FRAMEBUFFER, 21);
+  const GLenum buffers[3] = {GL_COLOR_ATTACHMENT1, GL_NONE, GL_COLOR_ATTACHMENT0};
+  apps::proc<DrawBuffers>("glDrawBuffers")(3, buffers);
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  print("framebuffer 21");
+  bind_framebuffer(GL_FRAMEBUFFER, 0);
+}
+
 // glGetBufferParameter{iv,i64v} of GL_ARRAY_BUFFER, glGetNamedBufferParameteriv of
 // buffer 12 (once it exists), glIsBuffer of 11, 12 and 13.
 void print_buffer_queries() {
@@ -198,7 +244,8 @@ void print_buffer_queries() {
 }
 
 // glGetTexParameter{iv,fv} of the active unit's 2D texture and glGetTextureParameteriv of
-// texture 7 (once it exists), glIsTexture of 7 and 8.
+// texture 7 (once it exists), glIsTexture of 7 and 8, glGetTexLevelParameter{iv,fv} of
+// the 2D texture's first levels.
 void print_texture_queries() {
   using GetTextureParameteriv = void (*)(GLuint, GLenum, GLint*);
   auto get_texture_parameteriv = apps::proc<GetTextureParameteriv>("glGetTextureParameteriv");
@@ -214,6 +261,14 @@ void print_texture_queries() {
     std::printf("glGetTexParameter(GL_TEXTURE_2D, %#x): i %d %d %d %d f %.9g %.9g %.9g %.9g texture 7: %d %d %d %d\n",
                 pname, i[0], i[1], i[2], i[3], f[0], f[1], f[2], f[3], dsa[0], dsa[1], dsa[2], dsa[3]);
   }
+  for (GLint level : {0, 1, 2})
+    for (GLenum pname : {GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_INTERNAL_FORMAT}) {
+      GLint i = -1;
+      GLfloat f = -1;
+      glGetTexLevelParameteriv(GL_TEXTURE_2D, level, pname, &i);
+      glGetTexLevelParameterfv(GL_TEXTURE_2D, level, pname, &f);
+      std::printf("glGetTexLevelParameter(GL_TEXTURE_2D, %d, %#x): i %d f %.9g\n", level, pname, i, f);
+    }
 }
 
 void print_queries() {
@@ -250,6 +305,7 @@ void print_queries() {
   print_texture_queries();
   print_buffer_queries();
   print_vertex_array_queries();
+  print_framebuffer_queries();
   GLfloat light[4] = {};
   glGetLightfv(GL_LIGHT1, GL_DIFFUSE, light);
   std::printf("glGetLightfv(GL_LIGHT1, GL_DIFFUSE): %.9g %.9g %.9g %.9g\n", light[0], light[1], light[2], light[3]);

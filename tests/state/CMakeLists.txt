@@ -3,6 +3,8 @@
 add_executable(glstream_state_tests
   osmesa_gl.cpp
   state_oracle.cpp
+  attrib_stack_oracle.cpp
+  attrib_stacks_test.cpp
   vertex_array_oracle.cpp
   framebuffer_oracle.cpp
   framebuffer_objects_test.cpp
@@ -15,7 +17,8 @@ add_executable(glstream_state_tests
   indexed_state_test.cpp
   material_test.cpp
   server_strings_test.cpp
-  texture_objects_test.cpp)
+  texture_objects_test.cpp
+  texture_levels_test.cpp)
 target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_glapi GTest::gtest_main ${CMAKE_DL_LIBS})
 gtest_discover_tests(glstream_state_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
 # The long randomized variant: ten times the sequences (about 140 s of CPU with the

@@ -45,6 +45,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     gl.glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
     clear_unbound_object_state(gl, real.pools);
     reset_default_vertex_array(&gl);  // object state Switch leaves alone
+    reset_window_buffers(gl);
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     if (i % 64 == 0) {
@@ -85,7 +86,14 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     }
     current_tracking() = {};
     if (std::getenv("GLS_STATE_TRACE")) std::printf("%s", replay_text(seed, r).c_str());
-    std::string diff = compare_state(gl, t);
+    // The stacks' depths, then both emptied (the pops are part of the sequence).
+    std::string diff = compare_attrib_stack_depths(gl, t);
+    pop_attrib_stacks(gl, t, r);
+    const GLenum pop_error = gl.glGetError(), mine_pop_error = t.get_error();
+    if (diff.empty() && pop_error != mine_pop_error)
+      diff = "glGetError after the pops: mesa " + std::to_string(pop_error) + ", tracker " + std::to_string(mine_pop_error) + "\n";
+    t.take_inexact_pop();
+    if (diff.empty()) diff = compare_state(gl, t);
     if (diff.empty()) diff = compare_texture_objects(gl, t, real.pools);
     if (diff.empty()) diff = compare_buffer_objects(gl, t, real.pools, &buffers);
     if (diff.empty()) diff = compare_vertex_arrays(gl, t, real.pools);

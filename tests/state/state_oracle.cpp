@@ -613,6 +613,8 @@ std::string compare_values(const Context& a, const Context& b) {
 
 void random_call(RandomArgs& r, const GlsDispatch* table) {
   constexpr int kinds = int(sizeof kRandomCalls / sizeof kRandomCalls[0]);
+  // (The attribute stacks, random_attrib_stack_call, are not mixed in yet: the random
+  // differential still finds pops that differ from Mesa's; see state_tracker/README.md.)
   kRandomCalls[r.below(kinds)](r, table);
 }
 

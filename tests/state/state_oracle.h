@@ -71,8 +71,14 @@ bool remake_pool_vertex_arrays(const GlsDispatch* table, NamePools& pools, std::
 // Framebuffer and renderbuffer objects (framebuffer_oracle.cpp): glIs{Framebuffer,
 // Renderbuffer} of 0 and every pool name, the default parameters through
 // glGetNamedFramebufferParameteriv of those and glGetFramebufferParameteriv of every
-// target (and one GL refuses), errors included; "" if all agree.
+// target (and one GL refuses), errors included; the draw and read buffers of the default
+// and every pool framebuffer object (bound in Mesa alone for the query) and glGet of
+// GL_DRAW_BUFFER(i)/GL_READ_BUFFER; glGet{,Named}RenderbufferParameteriv of the bound and
+// every pool renderbuffer; "" if all agree.
 std::string compare_framebuffer_objects(const GlsDispatch& gl, const Context& t, const NamePools& pools);
+// Mesa's default framebuffer's draw and read buffers back to its defaults (object state
+// Switch leaves alone; the default framebuffer bound).
+void reset_window_buffers(const GlsDispatch& gl);
 // They outlive a sequence in the real context: deleted through `table` (the tracking
 // dispatch), new names generated in `gl` (no objects yet) replace the pool's.
 bool remake_pool_framebuffers(const GlsDispatch& gl, const GlsDispatch* table, NamePools& pools, std::string& error);
@@ -81,7 +87,9 @@ std::string compare_values(const Context& a, const Context& b);
 
 // A tracker in the state a fresh real context has.
 inline Context fresh_context() {
-  Context c;
+  Limits limits;
+  limits.doublebuffer = 0;  // OSMesa's visual (StateFramebuffers.LimitsAreMesas checks GL_DOUBLEBUFFER)
+  Context c(Context::kDefaultDestinations, limits);
   c.set_initial_drawable(OsMesa::kWidth, OsMesa::kHeight);
   return c;
 }
@@ -111,6 +119,13 @@ void compare_answer(const GlsDispatch& gl, const Context& t, const std::string& 
 
 // One random setter call (random_calls.inc) into `table`.
 void random_call(RandomArgs& r, const GlsDispatch* table);
+// Attribute stacks (attrib_stack_oracle.cpp): a random push or pop (masks the tracker
+// restores exactly), the two stack depths compared, and every level popped (through the
+// tracking dispatch into `t` and `gl`) so that a sequence leaves both stacks empty.
+GLbitfield random_attrib_mask(RandomArgs& r);
+void random_attrib_stack_call(RandomArgs& r, const GlsDispatch* table);
+std::string compare_attrib_stack_depths(const GlsDispatch& gl, const Context& t);
+void pop_attrib_stacks(const GlsDispatch& gl, Context& t, RandomArgs& r);
 // A table whose setter slots feed current_tracking() (the others are null).
 const GlsDispatch* tracking_table();
 // Runs random_calls through the tracking dispatch into `t` (and `child` if not null).

@@ -60,38 +60,35 @@ TEST_F(StateTextures, GeneratedNamesSecondTargetsAndDeletionAsMesa) {
   expect_same("bound again after deletion", pools);
 }
 
-TEST_F(StateTextures, ImmutableStorageIsLeftToGl) {
-  const GLuint storage = 31, plain = 32, by_name = 33;
+// glTexStorage* of a listed format is tracked (immutable levels clamp later base and max
+// levels); one the tracker cannot validate (a format not listed) leaves the object to GL.
+TEST_F(StateTextures, ImmutableStorageTrackedOrLeftToGl) {
+  const GLuint storage = 31, plain = 32, by_name = 33, unlisted = 34;
   const NamePools pools = {{"texture", {{GL_TEXTURE_2D, {storage}}, {GL_TEXTURE_1D, {plain}}, {GL_TEXTURE_3D, {by_name}}}}};
   track->glBindTexture(GL_TEXTURE_2D, storage);
   track->glTexStorage2D(GL_TEXTURE_2D, 3, GL_RGBA8, 8, 8);
-  track->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 5);  // clamped to the 3 levels by GL
+  track->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 5);  // clamped to the 3 levels
   track->glBindTexture(GL_TEXTURE_1D, plain);
   track->glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_BASE_LEVEL, 5);
   track->glBindTexture(GL_TEXTURE_3D, by_name);
   track->glTextureStorage3D(by_name, 2, GL_RGBA8, 4, 4, 4);
+  track->glBindTexture(GL_TEXTURE_2D_ARRAY, unlisted);
+  track->glTexStorage3D(GL_TEXTURE_2D_ARRAY, 1, GL_RGB10_A2, 4, 4, 2);
   EXPECT_EQ(gl->glGetError(), GLenum(GL_NO_ERROR));
   GLint mine = -1;
-  EXPECT_FALSE(t.get_tex_parameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &mine)) << "immutable: asks GL";
-  EXPECT_FALSE(t.get_texture_parameteriv(by_name, GL_TEXTURE_IMMUTABLE_FORMAT, &mine)) << "immutable: asks GL";
-  EXPECT_TRUE(t.get_tex_parameteriv(GL_TEXTURE_1D, GL_TEXTURE_BASE_LEVEL, &mine)) << "other textures stay local";
+  EXPECT_TRUE(t.get_tex_parameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &mine)) << "tracked storage";
+  EXPECT_EQ(mine, 2) << "GL clamps the base level to the immutable levels";
+  EXPECT_FALSE(t.get_texture_parameteriv(unlisted, GL_TEXTURE_IMMUTABLE_FORMAT, &mine)) << "not listed: asks GL";
   // Through the local query entries the forwarded answers are GL's own.
   GlsDispatch local{};
   install_local_queries(&local);
-  GLint real_level = -1, answered = -2;
-  gl->glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &real_level);
-  local.glGetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, &answered);
-  EXPECT_EQ(answered, real_level);
-  EXPECT_EQ(answered, 2) << "GL clamps the base level to the immutable levels";
-  GLint real_immutable = -1;
-  gl->glGetTextureParameteriv(by_name, GL_TEXTURE_IMMUTABLE_FORMAT, &real_immutable);
-  local.glGetTextureParameteriv(by_name, GL_TEXTURE_IMMUTABLE_FORMAT, &answered);
-  EXPECT_EQ(answered, real_immutable);
+  GLint real = -1, answered = -2;
+  gl->glGetTextureParameteriv(unlisted, GL_TEXTURE_IMMUTABLE_FORMAT, &real);
+  local.glGetTextureParameteriv(unlisted, GL_TEXTURE_IMMUTABLE_FORMAT, &answered);
+  EXPECT_EQ(answered, real);
   EXPECT_EQ(gl->glGetError(), t.get_error());
-  // The plain texture is still compared pname by pname (opaque objects are skipped by
-  // the tracker, so the oracle asks only about the others).
-  const NamePools plain_only = {{"texture", {{GL_TEXTURE_1D, {plain}}}}};
-  EXPECT_EQ(compare_texture_objects(*gl, t, plain_only), "");
+  // The tracked objects are compared pname by pname (the opaque one is left out).
+  EXPECT_EQ(compare_texture_objects(*gl, t, pools), "");
 }
 
 TEST_F(StateTextures, LocalQueriesNeedNoChild) {

@@ -75,6 +75,59 @@ TEST_F(StateVertexArrays, NamesBindingAndDeletionAsMesa) {
   expect_same("glDeleteVertexArrays(-1)", pools);
 }
 
+// The multi-binds and glVertexArrayElementBuffer: a buffer name must be an object (no
+// object is made), each binding raises its own error and the others are bound.
+TEST_F(StateVertexArrays, MultiBindsAndElementBufferAsMesa) {
+  GLuint created[1] = {}, buffers_made[2] = {};
+  track->glCreateVertexArrays(1, created);
+  track->glCreateBuffers(2, buffers_made);
+  const GLuint generated = real.pools.at("buffer").at(0)[0];  // no object until bound
+  const NamePools pools = {{"vertex_array", {{0, {created[0]}}}}};
+  const GLuint buffers[4] = {buffers_made[0], generated, 0, buffers_made[1]};
+  const GLintptr offsets[4] = {16, 32, 48, -4}, good_offsets[4] = {8, 8, 8, 8};
+  const GLsizei strides[4] = {12, 20, 2049, 4}, good_strides[4] = {4, 4, 4, 4};
+  track->glBindVertexBuffers(2, 4, buffers, offsets, strides);
+  expect_same("a generated name, a stride past the limit, a negative offset: each skipped", pools);
+  track->glBindVertexBuffers(14, 3, buffers, good_offsets, good_strides);
+  expect_same("first + count past GL_MAX_VERTEX_ATTRIB_BINDINGS: GL_INVALID_OPERATION", pools);
+  track->glBindVertexBuffers(5, -1, buffers, good_offsets, good_strides);
+  expect_same("count -1 (Mesa adds it unsigned)", pools);
+  track->glBindVertexBuffers(0, -1, buffers, good_offsets, good_strides);
+  expect_same("count -1 from 0", pools);
+  track->glBindVertexBuffers(2, 2, nullptr, nullptr, nullptr);
+  expect_same("no buffers: reset to 0, offset 0, stride 16", pools);
+  track->glVertexArrayVertexBuffers(created[0], 0, 4, buffers, good_offsets, good_strides);
+  track->glVertexArrayVertexBuffers(generated, 0, 1, buffers, good_offsets, good_strides);
+  expect_same("the DSA form: a created VAO, a name that is none", pools);
+  track->glVertexArrayElementBuffer(created[0], buffers_made[1]);
+  track->glVertexArrayElementBuffer(0, buffers_made[0]);
+  expect_same("element buffers of a created and the default VAO", pools);
+  track->glVertexArrayElementBuffer(created[0], generated);
+  expect_same("a generated buffer name: GL_INVALID_OPERATION", pools);
+  // A name deleted since it was bound: Mesa keeps the binding's object (no lookup).
+  track->glBindVertexArray(created[0]);
+  track->glBindVertexArray(0);
+  track->glDeleteBuffers(1, &buffers_made[0]);
+  track->glVertexArrayVertexBuffers(created[0], 0, 1, buffers, good_offsets, good_strides);
+  expect_same("the deleted name a binding holds", pools);
+  track->glBindVertexBuffers(0, 1, buffers, good_offsets, good_strides);
+  expect_same("the deleted name elsewhere: GL_INVALID_OPERATION", pools);
+}
+
+// Buffer objects left to GL (a share group): which bindings a multi-bind takes is GL's.
+TEST_F(StateVertexArrays, MultiBindsInAShareGroupLeaveTheVertexArrayToGl) {
+  t.leave_objects_to_gl();
+  const GLuint buffers[1] = {77};
+  const GLintptr offsets[1] = {0};
+  const GLsizei strides[1] = {4};
+  track->glBindVertexBuffers(0, 1, buffers, offsets, strides);
+  GLint value = -1;
+  EXPECT_FALSE(t.get_integeri_v(GL_VERTEX_BINDING_BUFFER, 0, &value));
+  EXPECT_FALSE(t.get_integerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &value));
+  while (gl->glGetError() != GL_NO_ERROR) {
+  }
+}
+
 // The send SPU answers from the tracker alone: every query the oracle compares must
 // be answered without a child.
 TEST_F(StateVertexArrays, AnsweredWithoutChild) {

@@ -42,7 +42,7 @@ if(GLS_BUILD_FUZZERS)
     set(record_args --file-seeds ${GLS_FUZZ_RECORD_BUILD}/bin/glstream_wire_file_seeds
         --record ${GLS_FUZZ_RECORD_BUILD}/bin/glstream --config ${PROJECT_SOURCE_DIR}/configs/record.toml
         --with-xvfb ${PROJECT_SOURCE_DIR}/tests/harness/with-xvfb)
-    foreach(app textures vertex_arrays core33 display_lists)
+    foreach(app textures vertex_arrays core33 display_lists draw_id)
       list(APPEND record_args --app ${GLS_FUZZ_RECORD_BUILD}/tests/bin/${app})
     endforeach()
   endif()
@@ -58,7 +58,7 @@ endif()
 # uploads/readbacks under random pixel stores, client arrays drawn natively and through
 # the wire, map shadows. OSMesa is opened with dlopen (tests/state/osmesa_gl.cpp).
 add_executable(glstream_client_memory_tests client_pixels_test.cpp client_arrays_test.cpp client_gets_test.cpp
-               client_readbacks_test.cpp client_dsa_test.cpp
+               client_readbacks_test.cpp client_dsa_test.cpp client_multi_draw_test.cpp
                ${PROJECT_SOURCE_DIR}/tests/state/osmesa_gl.cpp)
 target_link_libraries(glstream_client_memory_tests PRIVATE glstream_client_memory glstream_client_memory_layer
                       glstream_unpacker GTest::gtest_main ${CMAKE_DL_LIBS})
@@ -66,8 +66,8 @@ gtest_discover_tests(glstream_client_memory_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
 # The test apps through configs/loopback.toml: no client-memory command may be reported
 # as "not packed" (the pictures are compared by integration.loopback.*).
-if(TARGET glstream AND TARGET vertex_arrays AND TARGET textures AND TARGET core33)
-  foreach(app vertex_arrays textures core33)
+if(TARGET glstream AND TARGET vertex_arrays AND TARGET textures AND TARGET core33 AND TARGET draw_id)
+  foreach(app vertex_arrays textures core33 draw_id)
     add_test(NAME wire.client_memory_on_the_wire.${app}
       COMMAND ${PROJECT_SOURCE_DIR}/tests/harness/with-xvfb ${Python3_EXECUTABLE}
               ${CMAKE_CURRENT_SOURCE_DIR}/client_memory_loopback_test.py

@@ -115,12 +115,10 @@ TEST_F(ClientDsa, TextureReadbacksUnderRandomPackStateEqualMesa) {
     const int h = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_CUBE_MAP ? w : 1 + int(rng() % 5);
     const int d = target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY ? 1 + int(rng() % 3) : 1;
     const int faces = target == GL_TEXTURE_CUBE_MAP ? 6 : d;
-    // Image height and image skips only where GL applies them (3D, 2D arrays) and for whole
-    // levels: glGetTextureSubImage of those under them, and 1D-array and cube-map reads
-    // under them, differ from Mesa still (not done: see docs/wire-protocol.md §5c).
-    const bool three_d = target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY;
     const int mode = int(rng() % 4);  // 0: whole level, 1: region, 2: glGetnTexImage, 3: glReadnPixels
-    const PixelStore store = three_d && mode != 1 ? random_store_3d(rng, w, h) : random_store(rng, w);
+    // Image height and image skips in every case: GL applies them where it reads the
+    // texture as three-dimensional, and must ignore them elsewhere the same way.
+    const PixelStore store = random_store_3d(rng, w, h);
     // A region inside the level: x, y, z and its size.
     const int rx = int(rng() % w), ry = int(rng() % h), rz = int(rng() % faces);
     const int rw = 1 + int(rng() % (w - rx)), rh = 1 + int(rng() % (h - ry)), rd = 1 + int(rng() % (faces - rz));
@@ -142,7 +140,16 @@ TEST_F(ClientDsa, TextureReadbacksUnderRandomPackStateEqualMesa) {
         PixelStore s = store;
         if (dims < 3) s.image_height = 0, s.skip_images = 0;
         auto l = pixel_layout(s, ew, eh, ed, c.format, c.type);
-        return GLsizei(l->extent) - (too_small ? GLsizei(std::max<uint64_t>(l->group_bytes, 1)) : 0);
+        const GLsizei b = GLsizei(l->extent) - (too_small ? GLsizei(std::max<uint64_t>(l->group_bytes, 1)) : 0);
+        // The buffer holds the region under the whole store (image height and skip images
+        // too) however GL reads it, a 1D array's layers as rows or as images: a region's
+        // layout can reach past the whole level's, and Mesa 22.3 writes a 1D array region's
+        // layers image_height rows apart, past a robust call's bufSize.
+        const auto as_rows = pixel_layout(store, ew, eh, ed, c.format, c.type);
+        const auto as_images = pixel_layout(store, ew, 1, eh * ed, c.format, c.type);
+        const size_t need = std::max({size_t(b), size_t(as_rows->extent), size_t(as_images->extent)}) + 64;
+        if (out.size() < need) out.resize(need, 0xA5);
+        return b;
       };
       if (mode == 0) {
         GLsizei b = exact(w, h, faces, target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY ? 3 : 2);
@@ -170,8 +177,8 @@ TEST_F(ClientDsa, TextureReadbacksUnderRandomPackStateEqualMesa) {
   }
 }
 
-// Compressed DSA uploads and readbacks: DXT1 (8-byte 4x4 blocks) into a 2D texture, and
-// a compressed 1D upload (no 1D format is
+// Compressed DSA uploads and readbacks: DXT1 (8-byte 4x4 blocks) into a 2D texture and a
+// 2D array, and a compressed 1D upload (no 1D format is
 // compressed: the same GL error either way); whole levels and regions read back, and a
 // robust read one byte too small.
 TEST_F(ClientDsa, CompressedTextureSubImageEqualsMesa) {
@@ -196,6 +203,19 @@ TEST_F(ClientDsa, CompressedTextureSubImageEqualsMesa) {
     t.glGetCompressedTextureSubImage(tex[0], 0, 4, 0, 0, 8, 8, 1, 31, img.data());  // too small
     EXPECT_EQ(gl->glGetError(), GLenum(GL_INVALID_OPERATION));
     out.insert(out.end(), img.begin(), img.end());
+    // 8x8x3 DXT1 2D array (2x2 blocks a layer, 32 bytes): glCompressedTextureSubImage3D
+    // of the 1x2 blocks at (4, 0) of layers 1 and 2, read back whole and as a region.
+    t.glBindTexture(GL_TEXTURE_2D_ARRAY, tex[1]);
+    const std::vector<uint8_t> zeros(96, 0);
+    t.glCompressedTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 8, 8, 3, 0, 96, zeros.data());
+    t.glCompressedTextureSubImage3D(tex[1], 0, 4, 0, 1, 4, 8, 2, GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 32, blocks.data());
+    img.assign(128, 0x77);
+    t.glGetCompressedTextureImage(tex[1], 0, GLsizei(img.size()), img.data());
+    out.insert(out.end(), img.begin(), img.end());
+    img.assign(128, 0x77);
+    t.glGetCompressedTextureSubImage(tex[1], 0, 0, 4, 1, 8, 4, 2, 32, img.data());
+    out.insert(out.end(), img.begin(), img.end());
+    t.glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     // 1D: an error, the same natively and through the wire (expect_same compares it).
     t.glBindTexture(GL_TEXTURE_1D, tex[2]);
     t.glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);

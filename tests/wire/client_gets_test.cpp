@@ -40,20 +40,7 @@ void main() {
 }
 )";
 
-GLuint build_program(const GlsDispatch& t) {
-  GLuint vs = t.glCreateShader(GL_VERTEX_SHADER), fs = t.glCreateShader(GL_FRAGMENT_SHADER);
-  t.glShaderSource(vs, 1, &kVertexShader, nullptr);
-  t.glShaderSource(fs, 1, &kFragmentShader, nullptr);
-  t.glCompileShader(vs);
-  t.glCompileShader(fs);
-  GLuint p = t.glCreateProgram();
-  t.glAttachShader(p, vs);
-  t.glAttachShader(p, fs);
-  t.glLinkProgram(p);
-  t.glDeleteShader(vs);
-  t.glDeleteShader(fs);
-  return p;
-}
+GLuint build_program(const GlsDispatch& t) { return link_program(t, kVertexShader, kFragmentShader); }
 
 void set_uniforms(const GlsDispatch& t, GLuint p) {
   t.glUseProgram(p);

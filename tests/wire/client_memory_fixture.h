@@ -20,6 +20,22 @@ void append(std::vector<uint8_t>& out, const T* p, size_t n) {
   out.insert(out.end(), b, b + n * sizeof(T));
 }
 
+// A program of one vertex and one fragment shader, linked on table `t`.
+inline GLuint link_program(const GlsDispatch& t, const char* vertex, const char* fragment) {
+  GLuint vs = t.glCreateShader(GL_VERTEX_SHADER), fs = t.glCreateShader(GL_FRAGMENT_SHADER);
+  t.glShaderSource(vs, 1, &vertex, nullptr);
+  t.glShaderSource(fs, 1, &fragment, nullptr);
+  t.glCompileShader(vs);
+  t.glCompileShader(fs);
+  GLuint p = t.glCreateProgram();
+  t.glAttachShader(p, vs);
+  t.glAttachShader(p, fs);
+  t.glLinkProgram(p);
+  t.glDeleteShader(vs);
+  t.glDeleteShader(fs);
+  return p;
+}
+
 class ClientMemoryTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -9,10 +9,12 @@
 #include <cstdint>
 #include <cstring>
 #include <mutex>
+#include <span>
 #include <vector>
 
 #include "glstream/array_layout.h"
 #include "glstream/gl_api_info.h"
+#include "glstream/multi_draw.h"
 #include "glstream/pixel_layout.h"
 #include "glstream/pixel_readbacks.h"
 #include "glstream/wire_model.h"
@@ -302,15 +304,13 @@ void GLAPIENTRY ClientArrayOffset(GLenum array, GLuint index, GLint size, GLenum
   set_pointer(array, index, size, type, normalized, stride, reinterpret_cast<const void*>(uintptr_t(offset)));
 }
 
-uint32_t index_size(GLenum type) {
-  return type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_INT ? 4 : 0;
-}
 
 // The index range of an element draw (restart indices excluded), checked against the
-// copies; indices in the element buffer are read back from it.
-bool elements_inside_copies(uint32_t opcode, GLsizei count, GLenum type, const void* indices, uint64_t offset,
-                            GLsizei instances, GLint base_vertex, GLuint base_instance) {
-  const uint32_t size = index_size(type);
+// copies; indices in the element buffer are read back from it. `record` names the
+// record in the reason of a refusal.
+bool elements_inside_copies(const char* record, uint32_t opcode, GLsizei count, GLenum type, const void* indices,
+                            uint64_t offset, GLsizei instances, GLint base_vertex, GLuint base_instance) {
+  const uint32_t size = index_type_bytes(type);
   const uint64_t bytes = uint64_t(count) * size;
   std::vector<uint8_t> fetched;
   const uint8_t* p = static_cast<const uint8_t*>(indices);
@@ -335,7 +335,7 @@ bool elements_inside_copies(uint32_t opcode, GLsizei count, GLenum type, const v
   int64_t first = int64_t(lo) + base_vertex, last = int64_t(hi) + base_vertex;
   if (last < 0) return true;
   first = std::max<int64_t>(first, 0);
-  const std::string draw = fmt::format("glsDrawElements({})", function_of(opcode));
+  const std::string draw = fmt::format("{}({})", record, function_of(opcode));
   return draw_inside_copies(draw.c_str(), uint64_t(first), uint64_t(last - first + 1), uint64_t(instances),
                             base_instance);
 }
@@ -345,7 +345,7 @@ void GLAPIENTRY DrawElements(GLuint opcode, GLenum mode, GLsizei count, GLenum t
                              GLsizeiptr bytes, const void* indices) {
   const void* p = indices;
   if (indices) {
-    uint64_t want = count > 0 ? uint64_t(count) * index_size(type) : 0;
+    uint64_t want = count > 0 ? uint64_t(count) * index_type_bytes(type) : 0;
     if (uint64_t(bytes) != want)
       return refuse(fmt::format("glsDrawElements({}): carries {} bytes of indices but {} x {} needs {}",
                                 function_of(opcode), bytes, count, enum_name(type, "DrawElementsType"), want));
@@ -354,8 +354,9 @@ void GLAPIENTRY DrawElements(GLuint opcode, GLenum mode, GLsizei count, GLenum t
       return;
     p = reinterpret_cast<const void*>(uintptr_t(offset));
   }
-  if (count > 0 && instances > 0 && index_size(type) != 0 && any_copy_live() &&
-      !elements_inside_copies(opcode, count, type, indices, offset, instances, base_vertex, base_instance))
+  if (count > 0 && instances > 0 && index_type_bytes(type) != 0 && any_copy_live() &&
+      !elements_inside_copies("glsDrawElements", opcode, count, type, indices, offset, instances, base_vertex,
+                              base_instance))
     return;
   switch (opcode) {
     case OP_glDrawElements: return next->glDrawElements(mode, count, type, p);
@@ -527,6 +528,127 @@ void GLAPIENTRY DrawIndirect(GLuint opcode, GLenum mode, GLenum type, GLuint64 i
   }
 }
 
+// ---------------------------------------------------------------- multi-draws
+
+bool is_indirect_arrays(uint32_t opcode) {
+  return opcode == OP_glDrawArraysIndirect || opcode == OP_glMultiDrawArraysIndirect ||
+         opcode == OP_glMultiDrawArraysIndirectCount;
+}
+bool is_indirect_elements(uint32_t opcode) {
+  return opcode == OP_glDrawElementsIndirect || opcode == OP_glMultiDrawElementsIndirect ||
+         opcode == OP_glMultiDrawElementsIndirectCount;
+}
+
+// Whether every command stays inside what the record carries and, where GL reads a
+// client-array copy, inside the copy; the reason of a refusal names the draw.
+bool multi_draw_checks(uint32_t opcode, GLenum type, std::span<const MultiDrawCommand> commands,
+                       const uint8_t* indices, uint64_t index_bytes) {
+  const char* draw = function_of(opcode);
+  const bool arrays = is_indirect_arrays(opcode), indirect = arrays || is_indirect_elements(opcode);
+  const uint32_t size = arrays ? 0 : index_type_bytes(type);
+  bool draws = false;
+  for (size_t i = 0; i < commands.size(); ++i) {
+    const MultiDrawCommand& c = commands[i];
+    if (c.count > uint32_t(INT32_MAX) || c.instance_count > uint32_t(INT32_MAX)) {
+      refuse(fmt::format("glsMultiDraw({}): draw {} has {} vertices and {} instances (at most {})", draw, i, c.count,
+                         c.instance_count, INT32_MAX));
+      return false;
+    }
+    // The non-indirect commands are one draw each, without instances.
+    if (!indirect && (c.instance_count != 1 || c.base_instance != 0 ||
+                      (opcode == OP_glMultiDrawElements && c.base_vertex != 0))) {
+      refuse(fmt::format("glsMultiDraw({}): draw {} has {} instances from {} and base vertex {}", draw, i,
+                         c.instance_count, c.base_instance, c.base_vertex));
+      return false;
+    }
+    const uint64_t end = (uint64_t(c.first) + c.count) * size;  // < 2^35: no overflow
+    if (indices && end > index_bytes) {
+      refuse(fmt::format("glsMultiDraw({}): draw {} reads index bytes [{}, {}) of the {} the record carries", draw, i,
+                         uint64_t(c.first) * size, end, index_bytes));
+      return false;
+    }
+    draws = draws || (c.count != 0 && c.instance_count != 0);
+  }
+  if (!draws) return true;
+  if (!arrays && !indices &&
+      !buffer_bound(GL_ELEMENT_ARRAY_BUFFER_BINDING, "glsMultiDraw", "GL_ELEMENT_ARRAY_BUFFER"))
+    return false;
+  if (!any_copy_live()) return true;
+  for (const MultiDrawCommand& c : commands) {
+    if (c.count == 0 || c.instance_count == 0) continue;
+    const bool inside =
+        arrays ? draw_inside_copies(draw, c.first, c.count, c.instance_count, c.base_instance)
+               : elements_inside_copies("glsMultiDraw", opcode, GLsizei(c.count), type,
+                                        indices ? indices + uint64_t(c.first) * size : nullptr,
+                                        uint64_t(c.first) * size, GLsizei(c.instance_count), c.base_vertex,
+                                        c.base_instance);
+    if (!inside) return false;
+  }
+  return true;
+}
+
+// The indirect commands as GL reads them from a scratch DRAW_INDIRECT_BUFFER, created
+// for the draw and deleted after it (no name of the stream's is taken for longer), with
+// the stream's binding restored.
+void draw_from_scratch(GLenum mode, GLenum type, bool arrays, std::span<const MultiDrawCommand> commands) {
+  std::vector<GLuint> words;
+  words.reserve(commands.size() * 5);
+  for (const MultiDrawCommand& c : commands) {
+    if (arrays) words.insert(words.end(), {c.count, c.instance_count, c.first, c.base_instance});
+    else words.insert(words.end(), {c.count, c.instance_count, c.first, GLuint(c.base_vertex), c.base_instance});
+  }
+  const GLint bound = query(GL_DRAW_INDIRECT_BUFFER_BINDING, 0);
+  GLuint scratch = 0;
+  next->glGenBuffers(1, &scratch);
+  next->glBindBuffer(GL_DRAW_INDIRECT_BUFFER, scratch);
+  next->glBufferData(GL_DRAW_INDIRECT_BUFFER, GLsizeiptr(words.size() * sizeof(GLuint)), words.data(), GL_STREAM_DRAW);
+  const GLsizei n = GLsizei(commands.size());
+  if (arrays) next->glMultiDrawArraysIndirect(mode, nullptr, n, 0);
+  else next->glMultiDrawElementsIndirect(mode, type, nullptr, n, 0);
+  next->glBindBuffer(GL_DRAW_INDIRECT_BUFFER, GLuint(bound));
+  next->glDeleteBuffers(1, &scratch);
+}
+
+// A multi-draw the client resolved (glsMultiDraw), made one multi-draw so that gl_DrawID
+// counts its draws: glMultiDrawElements(BaseVertex) with pointers into the record's
+// indices (or element-buffer offsets), the indirect draws from a scratch buffer.
+void GLAPIENTRY MultiDraw(GLuint opcode, GLenum mode, GLenum type, GLsizei drawcount, const GLuint* words,
+                          GLsizeiptr index_bytes, const void* index_data) {
+  const char* draw = function_of(opcode);
+  const bool arrays = is_indirect_arrays(opcode), indirect = arrays || is_indirect_elements(opcode);
+  if (!indirect && opcode != OP_glMultiDrawElements && opcode != OP_glMultiDrawElementsBaseVertex)
+    return refuse(fmt::format("glsMultiDraw: opcode {} ({}) is not a multi-draw", opcode, draw));
+  if (drawcount < 0 || drawcount > kMostMultiDraws || (drawcount > 0 && !words))
+    return refuse(fmt::format("glsMultiDraw({}): {} draws (at most {})", draw, drawcount, kMostMultiDraws));
+  const uint32_t size = index_type_bytes(type);
+  if (!arrays && size == 0)
+    return refuse(fmt::format("glsMultiDraw({}): index type {}", draw, enum_name(type, "DrawElementsType")));
+  // Client indices only for the non-indirect draws, whose indices GL reads from memory.
+  const auto* indices = index_bytes > 0 ? static_cast<const uint8_t*>(index_data) : nullptr;
+  if (index_bytes < 0 || (index_bytes > 0 && (indirect || !indices || uint64_t(index_bytes) % size != 0)))
+    return refuse(fmt::format("glsMultiDraw({}): {} bytes of {} indices", draw, index_bytes,
+                              enum_name(type, "DrawElementsType")));
+  std::vector<MultiDrawCommand> commands(static_cast<size_t>(drawcount));
+  if (drawcount > 0) std::memcpy(commands.data(), words, commands.size() * sizeof(MultiDrawCommand));
+  if (!multi_draw_checks(opcode, type, commands, indices, uint64_t(index_bytes))) return;
+  if (indirect) {
+    if (drawcount > 0) draw_from_scratch(mode, type, arrays, commands);
+    return;
+  }
+  std::vector<GLsizei> counts;
+  std::vector<const void*> pointers;
+  std::vector<GLint> base_vertices;
+  for (const MultiDrawCommand& c : commands) {
+    counts.push_back(GLsizei(c.count));
+    const uint64_t offset = uint64_t(c.first) * size;
+    pointers.push_back(indices ? static_cast<const void*>(indices + offset) : at_offset(offset));
+    base_vertices.push_back(c.base_vertex);
+  }
+  if (opcode == OP_glMultiDrawElements)
+    return next->glMultiDrawElements(mode, counts.data(), type, pointers.data(), drawcount);
+  next->glMultiDrawElementsBaseVertex(mode, counts.data(), type, pointers.data(), drawcount, base_vertices.data());
+}
+
 // glGetUniform*v / glGetnUniform*v: params is the reply's 128 bytes (the largest uniform).
 void GLAPIENTRY GetUniform(GLuint opcode, GLuint program, GLint location, GLsizei buf_size, GLsizei* written,
                            void* params) {
@@ -675,6 +797,7 @@ class Layer final : public ClientMemoryLayer {
     table_.glsPixelPackOffset = PixelPackOffset;
     table_.glsGetQueryObjectOffset = GetQueryObjectOffset;
     table_.glsDrawIndirect = DrawIndirect;
+    table_.glsMultiDraw = MultiDraw;
     table_.glsGetUniform = GetUniform;
     table_.glsPixelReadback = PixelReadback;
     table_.glsRenderBuffer = RenderBuffer;

@@ -8,10 +8,16 @@
 // (reply_timeout), so a slow server slows the app instead of growing memory. Every wait
 // is bounded and fails at once when the server goes away (socket monitor, heartbeats).
 // After the first failure every call returns the same error (sticky).
+//
+// On a local address (ipc://, tcp to 127.0.0.1) open() also offers the server a shared
+// memory segment (shared_memory.h); if it maps it, send() copies large blobs into the
+// segment instead of handing them to the socket, and returns at once. A refusal or any
+// failure leaves the socket path, with one log line saying why.
 #pragma once
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -28,6 +34,7 @@ namespace gls::net {
 
 class SocketMonitor;
 struct BorrowedParts;
+class SharedSegment;
 
 struct ClientOptions {
   std::string address;                 // tcp://HOST:PORT, ipc://PATH, inproc://NAME
@@ -35,12 +42,16 @@ struct ClientOptions {
   std::string client_name;             // sent in the Hello, shown in the server's logs
   uint64_t process_token = 0;          // groups a process's connections on the server
   uint32_t rank = 0, ranks = 0;        // a parallel job's rank and rank count (Hello); ranks 0: none
+  JobId job;                           // the job it belongs to (Hello; job_id.h)
   std::chrono::milliseconds connect_timeout{10000};
   std::chrono::milliseconds reply_timeout{60000};
   Heartbeat heartbeat;
   uint64_t max_bytes_in_flight = 64ull << 20;
   CurveClientKeys curve;
   zmq::context_t* context = nullptr;  // default: process_context()
+  // Offer shared memory (of max_bytes_in_flight) when the address is local; false: never.
+  bool shared_memory = true;
+  std::function<void(const std::string&)> log;  // one line on why shared memory is not used
 };
 
 struct ClientStats {
@@ -48,6 +59,8 @@ struct ClientStats {
   uint64_t replies = 0, reply_bytes = 0;   // received
   uint64_t flow_control_waits = 0;         // send() had to wait for acknowledgements
   uint64_t borrowed_parts = 0, borrowed_bytes = 0;  // sent without a copy, waited for
+  uint64_t shared_parts = 0, shared_bytes = 0;      // copied into shared memory
+  uint64_t shared_waits = 0;                        // a blob waited for room in it
 };
 
 class ClientConnection {
@@ -74,6 +87,9 @@ class ClientConnection {
   uint64_t bytes_in_flight() const { return bytes_in_flight_; }
   const Hello& server_hello() const { return server_hello_; }
   const ClientStats& stats() const { return stats_; }
+  // Whether blobs go through shared memory; if not, why (empty while it does).
+  bool shared_memory() const { return shared_ != nullptr; }
+  const std::string& shared_memory_refusal() const { return shared_refusal_; }
   // "server 'render' at ipc:///tmp/x"
   std::string describe_server() const;
 
@@ -86,6 +102,12 @@ class ClientConnection {
   void handle(std::vector<zmq::message_t>& parts);
   void fail(std::string reason);
   Result<void> wait_until(std::chrono::milliseconds timeout, const char* waiting_for, const auto& done);
+  // As wait_until, but running out of time is no failure: the result says whether `done`.
+  Result<bool> wait_for(std::chrono::milliseconds timeout, const auto& done);
+  void offer_shared_memory();
+  void no_shared_memory(std::string why);
+  // Copies large blobs into the segment; returns the parts that became references.
+  Result<std::vector<uint32_t>> place_in_shared_memory(OutgoingMessage& message);
 
   ClientOptions options_;
   zmq::socket_t socket_;
@@ -103,6 +125,9 @@ class ClientConnection {
   };
   std::deque<Reply> replies_;
   zmq::message_t current_reply_;
+  std::unique_ptr<SharedSegment> shared_;  // set while the server maps it
+  bool shared_answered_ = false;
+  std::string shared_refusal_;
   std::string failure_;  // sticky; empty while healthy
   bool closed_ = false;
   ClientStats stats_;

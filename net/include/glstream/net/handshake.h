@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "glstream/net/gl_constants.h"
+#include "glstream/net/job_id.h"
 #include "glstream/result.h"
 
 namespace gls::net {
@@ -20,7 +21,8 @@ constexpr uint32_t kHelloMagic = 0x534C4720;  // "GLS "
 // 2: the HelloReply carries the server's constant GL state (gl_constants.h).
 // 3: wire.Run (opcode 9) shares one header among consecutive scalar-only calls (wire-protocol §2a).
 // 4: the Hello carries the client's rank and rank count (a parallel job's GLSTREAM_RANK/_RANKS).
-constexpr uint32_t kProtocolVersion = 4;
+// 5: the Hello carries the client's job id (GLSTREAM_JOB, job_id.h).
+constexpr uint32_t kProtocolVersion = 5;
 constexpr uint32_t kMaxPeerNameBytes = 1024;
 constexpr uint32_t kMaxRanks = 1u << 20;  // ranks of one parallel job (a sanity bound on untrusted input)
 
@@ -47,6 +49,9 @@ struct Hello {
   // 0 in a HelloReply.
   uint32_t rank = 0;
   uint32_t ranks = 0;
+  // The job the client belongs to (job_id.h): the server keeps each job's barriers,
+  // semaphores and ranks apart. Empty in a HelloReply, and for ranks set by hand.
+  JobId job;
   std::string peer_name;  // "glxgears[1234]@host thread 2" / "server 'render' on host"
   // HelloReply only: the server's strings and implementation limits, after the name.
   GlConstants constants;

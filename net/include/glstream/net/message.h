@@ -31,6 +31,8 @@ struct OutgoingMessage {
   // Adds a part owning `bytes` (moved to the heap; freed when ZeroMQ is done).
   void add_owned(std::vector<uint8_t>&& bytes);
   void add_copy(const void* data, size_t size);
+  // Releases part `i` and puts `bytes` in its place (owned, not borrowed).
+  void replace_part(size_t i, std::vector<uint8_t>&& bytes);
 
  private:
   void release_all();

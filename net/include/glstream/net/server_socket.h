@@ -18,6 +18,7 @@
 #include <zmq.hpp>
 
 #include "glstream/net/curve_keys.h"
+#include "glstream/net/envelope.h"
 #include "glstream/net/gl_constants.h"
 #include "glstream/net/handshake.h"
 #include "glstream/net/heartbeat.h"
@@ -27,6 +28,7 @@ namespace gls::net {
 
 class SocketMonitor;
 class ZapHandler;
+class SharedMapping;
 
 struct ServerOptions {
   std::string address;                 // tcp://127.0.0.1:0 picks a free port; see endpoint()
@@ -36,6 +38,8 @@ struct ServerOptions {
   GlConstants constants;  // sent in every HelloReply (the server's GL, gl_constants.h)
   uint64_t max_part_bytes = 1ull << 30;  // a bigger part closes the connection (ZMQ_MAXMSGSIZE)
   size_t max_parts = 4096;               // parts per message
+  // Map the shared memory a local client offers (shared_memory.h); false: refuse it.
+  bool shared_memory = true;
   std::function<void(const std::string&)> log;  // one line per event worth logging
   zmq::context_t* context = nullptr;            // default: a context of its own
 };
@@ -82,6 +86,11 @@ class ServerSocket {
   void watch_monitor(std::vector<ServerEvent>& out);
   void forget(const PeerId& peer);
   void send_parts(const PeerId& peer, std::initializer_list<std::span<const uint8_t>> parts);
+  struct Peer;
+  void answer_shared_memory(const PeerId& peer, Peer& p, std::span<const uint8_t> offer);
+  // Turns the reference parts of a wire.SharedToken message (parts[3..] are its blobs)
+  // into spans of the peer's mapping; an error is the reason to drop the peer.
+  Result<TokenRecord> resolve_references(Peer& p, std::span<const uint8_t> envelope, std::vector<zmq::message_t>& parts);
 
   struct Peer {
     Hello hello;
@@ -91,6 +100,8 @@ class ServerSocket {
     uint64_t number = 0;
     uint64_t last_sequence = 0;
     bool connected = false;  // the Connected event was reported
+    bool offered = false;    // a shared-memory offer was answered
+    std::shared_ptr<SharedMapping> shared;  // its segment, when mapped
   };
   std::vector<ServerEvent>* events_ = nullptr;  // during poll()
   ServerOptions options_;

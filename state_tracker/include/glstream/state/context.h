@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "glstream/gl_api.h"
 #include "glstream/state/bits.h"
@@ -41,6 +42,11 @@ struct Limits {
   int max_patch_vertices = 32;
   int max_viewport_dims[2] = {16384, 16384};
   int stencil_bits = 8;
+  // The default framebuffer's visual: 1 double-buffered (GL_DRAW_BUFFER starts as
+  // GL_BACK), 0 single (GL_FRONT), -1 unknown: its draw/read buffers are left to GL.
+  int doublebuffer = -1;
+  int max_color_attachments = 8;  // GL_MAX_COLOR_ATTACHMENTS (glDrawBuffer(s)' valid attachments)
+  int max_renderbuffer_size = 16384;  // GL_MAX_RENDERBUFFER_SIZE
   float max_point_size = 255.0f;  // GL_POINT_SIZE_MAX starts here
   int material_faces = 2;         // front and back (not a GL limit: the material units)
   float max_shininess = 128.0f;   // GL_SHININESS is refused above it (Mesa's MaxShininess)
@@ -181,6 +187,20 @@ class Context {
   static int tex_parameter_component_count(GLenum pname);
   // glIsTexture: a name bound once (or made by a tracked call) and not deleted.
   bool is_texture(GLuint texture, GLboolean* out) const;
+  // glGetTexLevelParameter{iv,fv} for the texture bound to `target` on the active unit
+  // and glGetTextureLevelParameter{iv,fv} by name (texture_levels.cpp): false (the caller
+  // asks GL) for a pname not in kTexLevelPnames, a proxy or buffer target, a level past
+  // kKnownLevels and a level or object changed by a call the tracker did not follow; a
+  // bad target records GL_INVALID_ENUM, a bad level GL_INVALID_VALUE, a name that is no
+  // texture GL_INVALID_OPERATION.
+  bool get_tex_level_parameteriv(GLenum target, GLint level, GLenum pname, GLint* out) const;
+  bool get_tex_level_parameterfv(GLenum target, GLint level, GLenum pname, GLfloat* out) const;
+  bool get_texture_level_parameteriv(GLuint texture, GLint level, GLenum pname, GLint* out) const;
+  bool get_texture_level_parameterfv(GLuint texture, GLint level, GLenum pname, GLfloat* out) const;
+  // Texture calls whose effect and errors the tracker left to GL (level changes it does
+  // not apply, calls on opaque objects): the oracles compare GL's error with the
+  // tracker's only for the others.
+  uint64_t texture_calls_left_to_gl() const { return texture_calls_left_to_gl_; }
   // glGetBufferParameter{iv,i64v} for the buffer bound to `target`, and
   // glGetNamedBufferParameter{iv,i64v} by name, as Mesa (buffer_objects.cpp): false (the
   // caller asks GL) for a pname not covered, an opaque object and AMD_pinned_memory's
@@ -222,8 +242,39 @@ class Context {
   bool is_renderbuffer(GLuint renderbuffer, GLboolean* out) const;
   bool get_framebuffer_parameteriv(GLenum target, GLenum pname, GLint* out) const;
   bool get_named_framebuffer_parameteriv(GLuint framebuffer, GLenum pname, GLint* out) const;
+  // glGet{,Named}RenderbufferParameteriv of WIDTH, HEIGHT, INTERNAL_FORMAT, SAMPLES
+  // (renderbuffer_storage.cpp; an opaque renderbuffer's and the other pnames: false).
+  bool get_renderbuffer_parameteriv(GLenum target, GLenum pname, GLint* out) const;
+  bool get_named_renderbuffer_parameteriv(GLuint renderbuffer, GLenum pname, GLint* out) const;
+  // GL_DRAW_BUFFER, GL_DRAW_BUFFERi, GL_READ_BUFFER of the bound framebuffers (false:
+  // not this pname, or a value the tracker cannot know).
+  bool framebuffer_buffer_query(GLenum pname, double* value) const;
+  // A later MakeCurrent of this context, which Mesa does not skip (another context or
+  // drawable was current): the window's draw buffers become the context's
+  // (ctx->Color.DrawBuffer) and its read buffer is the drawable's. Both are left to GL
+  // until the application sets them again.
+  void made_current_again() { window_draw_buffers_known_ = window_read_buffer_known_ = false; }
+  // glPopAttrib of GL_COLOR_BUFFER_BIT / GL_PIXEL_MODE_BIT (attrib_stacks.cpp): the bound
+  // draw framebuffer's draw buffers / read framebuffer's read buffer are left to GL.
+  void forget_popped_framebuffer_buffers(GLbitfield mask);
+  // A framebuffer's draw and read buffers as kept (0: the default framebuffer; nullptr:
+  // left to GL, or no object).
+  const FramebufferBuffers* framebuffer_buffers(GLuint framebuffer) const {
+    return const_cast<Context*>(this)->buffers_of(framebuffer);
+  }
   const FramebufferObjects& framebuffer_objects() const { return framebuffer_objects_; }
   const VertexArrayObject& bound_vertex_array() const;
+  // glPushAttrib/glPopAttrib, glPushClientAttrib/glPopClientAttrib (attrib_stacks.cpp), as
+  // Mesa 22.3's attrib.c. True once after a pop that restored state the tracker does not
+  // hold (texture objects, vertex array objects, draw/read buffers): its answers may be
+  // wrong from then on (the send SPU stops answering locally).
+  bool take_inexact_pop() {
+    const bool was = inexact_pop_;
+    inexact_pop_ = false;
+    return was;
+  }
+  // GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH; false for other pnames.
+  bool attrib_stack_query(GLenum pname, double* value) const;
   static const GLfloat kIdentityMatrix[16];
   // The constant strings of the destination's GL (from its handshake). Until they are
   // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
@@ -344,10 +395,28 @@ class Context {
   bool bind_texture_object(GLenum target, GLuint texture);
   void gen_textures(GLsizei n, const GLuint* textures);  // after GL wrote the names
   void delete_textures(GLsizei n, const GLuint* textures);
-  // glTexStorage*/glTextureStorage*/glTextureView: the object becomes opaque (see
-  // TextureObject::opaque). By the bound target, or by name.
-  void texture_storage_bound(GLenum target);
+  // glTextureView: the object becomes opaque (see TextureObject::opaque).
   void texture_storage_named(GLuint texture);
+  // Level images (texture_levels.cpp): glTexImage{1,2,3}D (`dims`), glTexStorage* by
+  // the bound target or by name, and the calls that change levels the tracker does not
+  // follow (by the bound target, or by name).
+  void tex_image(int dims, GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                 GLsizei depth, GLint border, GLenum format, GLenum type);
+  void tex_storage_bound(int dims, GLenum target, GLsizei levels, GLenum internalformat, GLsizei width,
+                         GLsizei height, GLsizei depth);
+  void tex_storage_named(int dims, GLuint texture, GLsizei levels, GLenum internalformat, GLsizei width,
+                         GLsizei height, GLsizei depth);
+  void texture_levels_unknown_bound(GLenum target);
+  void texture_levels_unknown_named(GLuint texture);
+  TextureObject* level_object(GLenum target);  // the object of an image target (a face: the cube map)
+  void tex_storage(int dims, TextureObject* o, GLenum target, GLsizei levels, GLenum internalformat, GLsizei width,
+                   GLsizei height, GLsizei depth);
+  // One level pname of the object bound to `target` (`dsa`: of the object named
+  // `texture`): false for GL to answer; nothing written after an error (recorded);
+  // `*object_found`: the target and name were valid (the error, if any, is the level's).
+  bool tex_level_parameter(GLenum target, GLuint texture, bool dsa, GLint level, GLenum pname, GLint* out,
+                           bool* object_found) const;
+  bool read_tex_level_parameter(const TextureObject& o, GLenum target, GLint level, GLenum pname, GLint* out) const;
   enum class TexParamForm { f, fv, i, iv, Iiv, Iuiv };
   // The object glTexParameter* (target of the active unit) or glTextureParameter* (name)
   // changes; nullptr with the error recorded if GL refuses it.
@@ -402,6 +471,27 @@ class Context {
   void framebuffer_parameteri_target(GLenum target, GLenum pname, GLint param);
   void framebuffer_parameteri_named(GLuint framebuffer, GLenum pname, GLint param);
   bool read_framebuffer_parameter(const FramebufferObject* fb, GLenum pname, GLint* out) const;
+  // Draw and read buffers (framebuffer_buffers.cpp, as Mesa 22.3's buffers.c).
+  void init_window_buffers();
+  FramebufferBuffers* buffers_of(GLuint framebuffer);  // nullptr: not followed (unknown)
+  bool draw_buffer_single_buffered() const;
+  uint32_t supported_buffer_mask(GLuint framebuffer) const;
+  uint32_t draw_buffer_mask(GLenum buffer) const;
+  void set_draw_buffers(GLuint framebuffer, GLsizei n, const GLenum* buffers);
+  void draw_buffer(GLuint framebuffer, GLenum buffer);
+  void draw_buffers(GLuint framebuffer, GLsizei n, const GLenum* buffers);
+  void read_buffer(GLuint framebuffer, GLenum buffer);
+  bool named_framebuffer_for_buffers(GLuint framebuffer);
+  // Renderbuffer storage (renderbuffer_storage.cpp).
+  void renderbuffer_storage(RenderbufferObject* rb, GLenum internalformat, GLsizei samples, GLsizei width,
+                            GLsizei height);
+  void renderbuffer_storage_target(GLenum target, GLenum internalformat, GLsizei samples, GLsizei width,
+                                   GLsizei height);
+  void renderbuffer_storage_named(GLuint renderbuffer, GLenum internalformat, GLsizei samples, GLsizei width,
+                                  GLsizei height);
+  void renderbuffer_storage_plain(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
+  void named_renderbuffer_storage_plain(GLuint renderbuffer, GLenum internalformat, GLsizei width, GLsizei height);
+  bool read_renderbuffer_parameter(const RenderbufferObject& rb, GLenum pname, GLint* out) const;
   // Vertex array objects (vertex_arrays.cpp). DSA lookups record GL_INVALID_OPERATION
   // and return nullptr for a name GL refuses.
   enum class VertexAttribKind { floats, integer, doubles };
@@ -425,6 +515,11 @@ class Context {
   void bind_vertex_buffer(VertexArrayObject* o, GLuint binding, GLuint buffer, GLintptr offset, GLsizei stride);
   void bind_element_array_buffer(GLuint buffer);
   void unbind_buffer_from_vertex_array(GLuint buffer);  // glDeleteBuffers (buffer_objects.cpp)
+  // The multi-binds and glVertexArrayElementBuffer (vertex_array_multi_binds.cpp).
+  bool buffer_exists_for(VertexArrayObject* o, GLuint buffer);
+  void bind_vertex_buffers(VertexArrayObject* o, GLuint first, GLsizei count, const GLuint* buffers,
+                           const GLintptr* offsets, const GLsizei* strides);
+  void vertex_array_element_buffer(GLuint vaobj, GLuint buffer);
   bool vertex_attrib_array_value(const VertexArrayObject& o, GLuint index, GLenum pname, GLuint* value) const;
   // glGet*i_v(GL_VERTEX_BINDING_*, index) of the bound VAO: false if pname is not one;
   // `*refused`: an index past the bindings (GL_INVALID_VALUE recorded, nothing written).
@@ -470,6 +565,37 @@ class Context {
   VertexArrays vertex_arrays_;  // this context's own (container objects are not shared)
   FramebufferObjects framebuffer_objects_;  // Mesa shares them: left to GL in share groups
   bool objects_left_to_gl_ = false;
+  // Attribute stacks (attrib_stacks.cpp): each frame the values at its push (shared by
+  // copies of the context: they never change).
+  struct AttribFrame {
+    GLbitfield mask = 0;
+    GLbitfield old_pop_state = 0;  // Mesa's OldPopAttribStateMask
+    bool texture_objects_untracked = false;
+    std::shared_ptr<const Values> values;
+  };
+  std::vector<AttribFrame> attrib_stack_, client_attrib_stack_;
+  // Mesa's ctx->PopAttribState (the groups changed since the last push or pop), kept as
+  // the values at that event plus the bits known then.
+  std::shared_ptr<const Values> attrib_event_values_;
+  GLbitfield attrib_event_bits_ = 0;
+  bool inexact_pop_ = false;
+  bool blend_func_per_buffer_ = false, blend_equation_per_buffer_ = false;  // Mesa's _Blend*PerBuffer
+  void push_attrib(GLbitfield mask);
+  void pop_attrib();
+  void push_client_attrib(GLbitfield mask);
+  void pop_client_attrib();
+  GLbitfield attrib_bits_changed_since_event() const;
+  unsigned restore_units(unsigned item, bool fixed_function_units) const;
+  void restore_item(const Values& saved, unsigned item, unsigned unit);
+  void restore_blend(const Values& saved);
+  // Before a blend setter changes anything (buf -1: all buffers): Mesa's per-buffer flags.
+  void note_blend_func(int buf, GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
+  void note_blend_equation(int buf, GLenum rgb, GLenum alpha);
+  uint64_t texture_calls_left_to_gl_ = 0;  // see texture_calls_left_to_gl()
+  // The default framebuffer's draw and read buffers (Mesa's window-system framebuffer),
+  // each known until a make-current may have changed it (made_current_again()).
+  FramebufferBuffers window_buffers_;
+  bool window_draw_buffers_known_ = true, window_read_buffer_known_ = true;
   // Constant, shared by copies of the context (the same server).
   std::shared_ptr<const ServerStrings> strings_;
 

@@ -11,14 +11,24 @@
 
 #include "glstream/gl_api.h"
 #include "glstream/state/buffer_objects.h"
+#include "glstream/state/texture_levels.h"
 
 namespace gls::state {
 
 struct TextureObject {
   GLenum target = 0;  // 0: never bound (Mesa's Target 0); set by the first glBindTexture
-  // Changed by a call the tracker does not follow (glTexStorage*, glTextureView: the
-  // immutable levels clamp later base/max levels): its queries go to the real GL.
+  // Changed by a call the tracker does not follow (glTexStorage* it cannot validate,
+  // glTextureView): its parameter and level queries go to the real GL.
   bool opaque = false;
+  // Level images (texture_levels.cpp), by texture_level_key; a level absent has none.
+  std::map<uint16_t, TextureLevel> levels;
+  // Every level changed by a call the tracker does not follow (glGenerateMipmap, a
+  // compressed, copied or multisample image, GL_GENERATE_MIPMAP): level queries go to GL.
+  bool levels_unknown = false;
+  // Immutable storage the tracker applied (glTexStorage*): its level count and the view
+  // state Mesa's _mesa_set_texture_view_state gives it.
+  bool immutable = false;
+  GLint immutable_levels = 0, view_num_levels = 0, view_num_layers = 0;
   GLenum min_filter = GL_NEAREST_MIPMAP_LINEAR, mag_filter = GL_LINEAR;
   GLenum wrap_s = GL_REPEAT, wrap_t = GL_REPEAT, wrap_r = GL_REPEAT;
   GLfloat min_lod = -1000.0f, max_lod = 1000.0f, lod_bias = 0.0f;

@@ -50,6 +50,9 @@ struct VertexArrayObject {
   std::array<VertexAttribArray, kVertexAttribArrays> attribs;
   std::array<VertexBufferBinding, kVertexAttribArrays> bindings;
   GLuint element_array_buffer = 0;
+  // A multi-bind or glVertexArrayElementBuffer named buffers while buffer objects were
+  // left to GL (a share group): which bindings took them is GL's, and so are the queries.
+  bool opaque = false;
   VertexArrayObject() {
     for (unsigned i = 0; i < kVertexAttribArrays; ++i) attribs[i].binding = i;
   }

@@ -1,0 +1,83 @@
+// The attribute stacks in the random oracles: glPushAttrib/glPopAttrib and
+// glPushClientAttrib/glPopClientAttrib calls mixed into the random sequences, with masks
+// of the groups the tracker restores exactly (GL_TEXTURE_BIT and the vertex array bit
+// restore objects it does not hold, GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT the draw
+// and read buffers, GL_CURRENT_BIT and GL_LIGHTING_BIT's materials depend on Mesa's
+// flushes of current values:
+// StateAttribStacks.* checks that those pops are flagged, and the blend restore).
+#include "state_oracle.h"
+
+namespace gls::state::test {
+
+GLbitfield random_attrib_mask(RandomArgs& r) {
+  static const GLbitfield kBits[] = {GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT,
+                                     GL_POLYGON_STIPPLE_BIT, GL_FOG_BIT,
+                                     GL_DEPTH_BUFFER_BIT, GL_ACCUM_BUFFER_BIT, GL_STENCIL_BUFFER_BIT,
+                                     GL_VIEWPORT_BIT, GL_TRANSFORM_BIT, GL_ENABLE_BIT,
+                                     GL_HINT_BIT, GL_EVAL_BIT, GL_LIST_BIT, GL_SCISSOR_BIT, GL_MULTISAMPLE_BIT};
+  constexpr int n = int(sizeof kBits / sizeof kBits[0]);
+  if (r.below(6) == 0) {  // everything the tracker restores exactly
+    GLbitfield all = 0;
+    for (GLbitfield b : kBits) all |= b;
+    return all;
+  }
+  GLbitfield mask = 0;
+  for (int k = 1 + r.below(3); k > 0; --k) mask |= kBits[r.below(n)];
+  return mask;
+}
+
+void random_attrib_stack_call(RandomArgs& r, const GlsDispatch* table) {
+  switch (r.below(8)) {
+    case 0: case 1: case 2: {
+      const GLbitfield mask = random_attrib_mask(r);
+      r.log("glPushAttrib", {r.show(GLuint(mask))});
+      table->glPushAttrib(mask);
+      return;
+    }
+    case 3: case 4: case 5:
+      r.log("glPopAttrib", {});
+      table->glPopAttrib();
+      return;
+    case 6: {
+      const GLbitfield mask = r.below(2) ? GL_CLIENT_PIXEL_STORE_BIT : GLbitfield(0);
+      r.log("glPushClientAttrib", {r.show(GLuint(mask))});
+      table->glPushClientAttrib(mask);
+      return;
+    }
+    default:
+      r.log("glPopClientAttrib", {});
+      table->glPopClientAttrib();
+  }
+}
+
+std::string compare_attrib_stack_depths(const GlsDispatch& gl, const Context& t) {
+  std::string out;
+  for (GLenum pname : {GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH}) {
+    GLint real = -1, mine = -2;
+    gl.glGetIntegerv(pname, &real);
+    if (!t.get_integerv(pname, &mine) || real != mine)
+      out += std::string(pname == GL_ATTRIB_STACK_DEPTH ? "GL_ATTRIB_STACK_DEPTH" : "GL_CLIENT_ATTRIB_STACK_DEPTH") +
+             ": mesa " + std::to_string(real) + " tracker " + std::to_string(mine) + "\n";
+  }
+  return out;
+}
+
+void pop_attrib_stacks(const GlsDispatch& gl, Context& t, RandomArgs& r) {
+  Tracking& tr = current_tracking();
+  const Tracking before = tr;
+  tr = {&t, &gl};
+  GLint depth = 0;
+  gl.glGetIntegerv(GL_ATTRIB_STACK_DEPTH, &depth);
+  for (; depth > 0; --depth) {
+    r.log("glPopAttrib", {});
+    tracking_table()->glPopAttrib();
+  }
+  gl.glGetIntegerv(GL_CLIENT_ATTRIB_STACK_DEPTH, &depth);
+  for (; depth > 0; --depth) {
+    r.log("glPopClientAttrib", {});
+    tracking_table()->glPopClientAttrib();
+  }
+  tr = before;
+}
+
+}  // namespace gls::state::test
