@@ -9,7 +9,7 @@ pkg_check_modules(GLS_TEST_LIBGL REQUIRED IMPORTED_TARGET gl)
 set(GLS_TEST_BIN_DIR ${PROJECT_BINARY_DIR}/tests/bin)
 set(GLS_TEST_HARNESS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../harness)
 
-add_library(gls_test_app_common STATIC app_common.cpp)
+add_library(gls_test_app_common STATIC app_common.cpp gl_program.cpp)
 target_include_directories(gls_test_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gls_test_app_common PUBLIC PkgConfig::GLS_TEST_LIBGL X11::X11 PNG::PNG
                       Threads::Threads)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "app_common.h"
+#include "gl_program.h"
 
 namespace {
 
@@ -28,18 +29,6 @@ const char* kProgram = "core33";
   X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                                         \
   X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)                             \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)                     \
-  X(PFNGLCREATESHADERPROC, glCreateShader)                                           \
-  X(PFNGLSHADERSOURCEPROC, glShaderSource)                                           \
-  X(PFNGLCOMPILESHADERPROC, glCompileShader)                                         \
-  X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                             \
-  X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                                   \
-  X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                                         \
-  X(PFNGLATTACHSHADERPROC, glAttachShader)                                           \
-  X(PFNGLBINDATTRIBLOCATIONPROC, glBindAttribLocation)                               \
-  X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                             \
-  X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                                           \
-  X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                                 \
-  X(PFNGLDELETESHADERPROC, glDeleteShader)                                           \
   X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                                         \
   X(PFNGLUSEPROGRAMPROC, glUseProgram)                                               \
   X(PFNGLGETUNIFORMBLOCKINDEXPROC, glGetUniformBlockIndex)                           \
@@ -59,16 +48,7 @@ const char* kProgram = "core33";
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)                     \
   X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)
 
-struct Gl {
-#define DECLARE(type, name) type name = nullptr;
-  GL_FUNCTIONS(DECLARE)
-#undef DECLARE
-  void load() {
-#define LOAD(type, name) name = apps::proc<type>(#name);
-    GL_FUNCTIONS(LOAD)
-#undef LOAD
-  }
-};
+APPS_GL_TABLE(GL_FUNCTIONS);
 Gl gl;
 
 const char* kSceneVertex = R"(#version 330 core
@@ -157,44 +137,6 @@ Mat4 translate_rotate(float x, float y, float z, float yaw, float pitch) {
   return r;
 }
 
-bool compile(GLuint shader, const char* source, const char* what, std::string& error) {
-  gl.glShaderSource(shader, 1, &source, nullptr);
-  gl.glCompileShader(shader);
-  GLint ok = 0;
-  gl.glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok) return true;
-  char log[1024] = {};
-  gl.glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-  error = std::string("compiling the ") + what + " shader failed: " + log;
-  return false;
-}
-
-GLuint make_program(const char* vertex, const char* fragment, const char* what,
-                    bool bind_quad_attributes, std::string& error) {
-  GLuint vs = gl.glCreateShader(GL_VERTEX_SHADER);
-  GLuint fs = gl.glCreateShader(GL_FRAGMENT_SHADER);
-  if (!compile(vs, vertex, what, error) || !compile(fs, fragment, what, error)) return 0;
-  GLuint program = gl.glCreateProgram();
-  gl.glAttachShader(program, vs);
-  gl.glAttachShader(program, fs);
-  if (bind_quad_attributes) {  // the quad shader has no layout qualifiers
-    gl.glBindAttribLocation(program, 0, "position");
-    gl.glBindAttribLocation(program, 1, "uv");
-  }
-  gl.glLinkProgram(program);
-  gl.glDeleteShader(vs);
-  gl.glDeleteShader(fs);
-  GLint ok = 0;
-  gl.glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[1024] = {};
-    gl.glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    error = std::string("linking the ") + what + " program failed: " + log;
-    return 0;
-  }
-  return program;
-}
-
 struct Scene {
   GLuint scene_program = 0, quad_program = 0;
   GLuint cube_vao = 0, cube_vbo = 0, cube_ebo = 0, ubo = 0;
@@ -212,8 +154,9 @@ struct Transforms {  // std140 layout of the uniform block
 };
 
 bool create_scene(Scene& s, std::string& error) {
-  s.scene_program = make_program(kSceneVertex, kSceneFragment, "scene", false, error);
-  s.quad_program = make_program(kQuadVertex, kQuadFragment, "quad", true, error);
+  s.scene_program = apps::link_program(kSceneVertex, kSceneFragment, "scene", {}, error);
+  // The quad shader has no layout qualifiers.
+  s.quad_program = apps::link_program(kQuadVertex, kQuadFragment, "quad", {{0, "position"}, {1, "uv"}}, error);
   if (!s.scene_program || !s.quad_program) return false;
 
   GLuint block = gl.glGetUniformBlockIndex(s.scene_program, "Transforms");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app_common.h"
+#include "gl_program.h"
 
 namespace {
 
@@ -26,17 +27,6 @@ const char* kProgram = "draw_id";
   X(PFNGLVERTEXATTRIB2FPROC, glVertexAttrib2f)                                       \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)                     \
   X(PFNGLDISABLEVERTEXATTRIBARRAYPROC, glDisableVertexAttribArray)                   \
-  X(PFNGLCREATESHADERPROC, glCreateShader)                                           \
-  X(PFNGLSHADERSOURCEPROC, glShaderSource)                                           \
-  X(PFNGLCOMPILESHADERPROC, glCompileShader)                                         \
-  X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                             \
-  X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                                   \
-  X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                                         \
-  X(PFNGLATTACHSHADERPROC, glAttachShader)                                           \
-  X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                             \
-  X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                                           \
-  X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                                 \
-  X(PFNGLDELETESHADERPROC, glDeleteShader)                                           \
   X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                                         \
   X(PFNGLUSEPROGRAMPROC, glUseProgram)                                               \
   X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                               \
@@ -51,16 +41,7 @@ const char* kProgram = "draw_id";
   X(PFNGLMULTIDRAWARRAYSINDIRECTCOUNTPROC, glMultiDrawArraysIndirectCount)           \
   X(PFNGLMULTIDRAWELEMENTSINDIRECTCOUNTPROC, glMultiDrawElementsIndirectCount)
 
-struct Gl {
-#define DECLARE(type, name) type name = nullptr;
-  GL_FUNCTIONS(DECLARE)
-#undef DECLARE
-  void load() {
-#define LOAD(type, name) name = apps::proc<type>(#name);
-    GL_FUNCTIONS(LOAD)
-#undef LOAD
-  }
-};
+APPS_GL_TABLE(GL_FUNCTIONS);
 Gl gl;
 
 // The colour is the draw's index (rotated by the frame); the second instance is darker.
@@ -302,37 +283,6 @@ void draw_frame(const apps::Options& options, int frame, GLuint program, Geometr
   gl.glUseProgram(0);
 }
 
-GLuint make_program(std::string& error) {
-  auto compile = [&](GLenum kind, const char* source, const char* what) -> GLuint {
-    GLuint shader = gl.glCreateShader(kind);
-    gl.glShaderSource(shader, 1, &source, nullptr);
-    gl.glCompileShader(shader);
-    GLint ok = 0;
-    gl.glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (ok) return shader;
-    char log[1024] = {};
-    gl.glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string("compiling the ") + what + " shader failed: " + log;
-    return 0;
-  };
-  GLuint vs = compile(GL_VERTEX_SHADER, kVertex, "vertex");
-  GLuint fs = vs ? compile(GL_FRAGMENT_SHADER, kFragment, "fragment") : 0;
-  if (!vs || !fs) return 0;
-  GLuint program = gl.glCreateProgram();
-  gl.glAttachShader(program, vs);
-  gl.glAttachShader(program, fs);
-  gl.glLinkProgram(program);
-  gl.glDeleteShader(vs);
-  gl.glDeleteShader(fs);
-  GLint ok = 0;
-  gl.glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (ok) return program;
-  char log[1024] = {};
-  gl.glGetProgramInfoLog(program, sizeof log, nullptr, log);
-  error = std::string("linking the program failed: ") + log;
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -344,7 +294,7 @@ int main(int argc, char** argv) {
   if (!extensions || std::string(extensions).find("GL_ARB_shader_draw_parameters") == std::string::npos)
     return apps::fail(kProgram, "the GL lacks GL_ARB_shader_draw_parameters (gl_DrawIDARB)");
   gl.load();
-  GLuint program = make_program(error);
+  GLuint program = apps::link_program(kVertex, kFragment, "gl_DrawID", {}, error);
   if (!program) return apps::fail(kProgram, error);
   Geometry geometry = make_geometry();
   gl.glGenBuffers(1, &geometry.indirect_buffer);
