@@ -26,6 +26,17 @@ if(GLS_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                   OUTPUT_VARIABLE GLS_SANITIZER_PRELOAD OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
+# Line tables only (file:line in backtraces and sanitizer reports) unless asked for more:
+# full debug info made files compile 15-35 % slower. -g1 comes after
+# CMAKE_CXX_FLAGS_RELWITHDEBINFO's -g on the command line, so it wins.
+set(GLS_DEBUG_INFO lines CACHE STRING "Debug info of RelWithDebInfo builds: lines (-g1) or full (-g)")
+set_property(CACHE GLS_DEBUG_INFO PROPERTY STRINGS lines full)
+if(NOT GLS_DEBUG_INFO MATCHES "^(lines|full)$")
+  message(FATAL_ERROR "GLS_DEBUG_INFO is '${GLS_DEBUG_INFO}': use lines or full")
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo" AND GLS_DEBUG_INFO STREQUAL "lines" AND NOT GLS_SANITIZE)
+  add_compile_options(-g1)
+endif()
 # Designated initializers leave optional descriptor fields out on purpose.
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 

@@ -248,9 +248,11 @@
          command), and the indirect draws whose commands the client read (from client
          memory, or from the buffer because client arrays are enabled). `commands`:
          `drawcount` commands of five GLuints, (count, instanceCount, first or firstIndex,
-         baseVertex, baseInstance). `indices`: the client indices of every draw, firstIndex
-         counting in them; none (indexBytes 0): firstIndex counts in the bound element
-         buffer. The server draws the indirect ones from a scratch DRAW_INDIRECT_BUFFER. -->
+         baseVertex, baseInstance); for glMultiDrawElements(BaseVertex) `first` is the
+         draw's pointer as a byte offset (glstream/multi_draw.h). `indices`: the client
+         indices of every draw, the offsets counting in them; none (indexBytes 0): the
+         offsets (firstIndex) count in the bound element buffer. The server draws the
+         indirect ones from a scratch DRAW_INDIRECT_BUFFER. -->
     <command>
       <proto>void <name>glsMultiDraw</name></proto>
       <param><ptype>GLuint</ptype> <name>opcode</name></param>
@@ -324,6 +326,19 @@
       <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
       <param len="1"><ptype>GLsizei</ptype> *<name>length</name></param>
       <param len="bufSize"><ptype>GLchar</ptype> *<name>label</name></param>
+    </command>
+    <!-- A linked program's interface, for the send SPU's program cache
+         (spu/send/program_cache.cpp): the server serializes what the program queries
+         answer (packer/include/glstream/program_interface.h: link status, info log,
+         active attributes, uniforms and uniform blocks with their locations) into
+         `data`; `written` is the serialization's size, also when it exceeds `bufSize`
+         (nothing is written then: the client asks again with that size). -->
+    <command>
+      <proto>void <name>glsGetProgramInterface</name></proto>
+      <param class="program"><ptype>GLuint</ptype> <name>program</name></param>
+      <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
+      <param len="1"><ptype>GLsizei</ptype> *<name>written</name></param>
+      <param len="bufSize">void *<name>data</name></param>
     </command>
   </commands>
 </registry>

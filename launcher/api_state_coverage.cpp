@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "glstream/gl_api_info.h"
+#include "glstream/program_interface.h"
 #include "glstream/state/context.h"
 #include "gl_constants_probe.h"
 
@@ -163,10 +164,20 @@ void framebuffer_parameter_coverage() {
   add_unlisted(c, state::kFramebufferParameterPnames, state::kFramebufferParameterPnameCount,
                "GetFramebufferParameter");
   std::printf("\nframebuffer objects (glGet{,Named}FramebufferParameteriv; glIsFramebuffer, glIsRenderbuffer; "
-              "draw/read buffers through glGet; attachments are forwarded): %zu of %zu pnames of gl.xml group "
+              "draw/read buffers through glGet; attachments: below): %zu of %zu pnames of gl.xml group "
               "GetFramebufferParameter answered locally, %zu more\n",
               c.covered.size(), c.covered.size() + c.missing.size(), c.extra.size());
   print_lists(c, "GetFramebufferParameter");
+}
+
+// glGet{,Named}FramebufferAttachmentParameteriv: the object pnames answered per attachment
+// of a framebuffer object, against gl.xml's FramebufferAttachmentParameterName group.
+void framebuffer_attachment_coverage() {
+  table_coverage("FramebufferAttachmentParameterName", state::kFramebufferAttachmentPnames,
+                 state::kFramebufferAttachmentObjectPnameCount,
+                 "framebuffer attachments (glGet{,Named}FramebufferAttachmentParameteriv of a framebuffer object; "
+                 "the default framebuffer's attachments and the format pnames of an attached image are forwarded, "
+                 "their errors for a GL_NONE attachment answered; glCheck{,Named}FramebufferStatus forwarded)");
 }
 
 // glGet{,Named}RenderbufferParameteriv: renderbuffer storage (a followed format, no
@@ -176,6 +187,24 @@ void renderbuffer_parameter_coverage() {
                  state::kRenderbufferParameterPnameCount,
                  "renderbuffer storage (glGet{,Named}RenderbufferParameteriv; the *_SIZE pnames, multisample "
                  "storage and other formats are forwarded)");
+}
+
+// glGetProgramiv: the pnames of glsGetProgramInterface's reply, answered by the send SPU's
+// program cache (spu/send/program_cache.cpp), against gl.xml's ProgramPropertyARB group.
+void program_parameter_coverage() {
+  auto in = [](const auto& table, uint64_t value) {
+    return std::find(std::begin(table), std::end(table), value) != std::end(table);
+  };
+  const FamilyCoverage c = group_coverage({"ProgramPropertyARB"}, [&](uint64_t value) {
+    return in(wire::kProgramStatusPnames, value) || in(wire::kLinkedProgramPnames, value) ||
+           in(wire::kUniformBlockPnames, value);
+  });
+  std::printf("\nprograms (glGetProgramiv; not the tracker: the send SPU's program cache, one round trip per "
+              "program linked and queried, which also answers glGetProgramInfoLog, glGetActive{Attrib,Uniform}, "
+              "glGet{Attrib,Uniform}Location, glGetUniformBlockIndex, glGetActiveUniformBlockName; an unlinked "
+              "program's status and log only): %zu of %zu pnames of gl.xml group ProgramPropertyARB answered locally\n",
+              c.covered.size(), c.covered.size() + c.missing.size());
+  print_lists(c, nullptr);
 }
 
 }  // namespace
@@ -246,8 +275,10 @@ int state_coverage(bool summary_only) {
   texture_level_coverage();
   vertex_array_coverage();
   framebuffer_parameter_coverage();
+  framebuffer_attachment_coverage();
   renderbuffer_parameter_coverage();
   buffer_parameter_coverage();
+  program_parameter_coverage();
   return kExitOk;
 }
 

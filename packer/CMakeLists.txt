@@ -45,10 +45,12 @@ add_custom_target(update-opcodes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --update
   COMMENT "Appending new commands to glapi/annotations/opcodes.txt")
 
-add_library(glstream_wire_model STATIC names.cpp wire_run.cpp ${wire_gen_dir}/wire_model.cpp)
+add_library(glstream_wire_model STATIC names.cpp wire_run.cpp program_interface.cpp ${wire_gen_dir}/wire_model.cpp)
 add_dependencies(glstream_wire_model glstream_wire_generated)
 target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)
+# program_interface.cpp: glsGetProgramInterface's reply, encoded by the server, decoded by send.
+target_link_libraries(glstream_wire_model PUBLIC glstream_common PRIVATE fmt::fmt)
 
 add_library(glstream_packer STATIC writer.cpp part_pool.cpp ${wire_pack_sources})
 target_link_libraries(glstream_packer PUBLIC glstream_wire_model glstream_common)

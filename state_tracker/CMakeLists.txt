@@ -25,6 +25,7 @@ add_library(glstream_state STATIC
   texture_objects.cpp
   texture_levels.cpp
   framebuffer_objects.cpp
+  framebuffer_attachments.cpp
   framebuffer_buffers.cpp
   renderbuffer_storage.cpp
   attrib_stacks.cpp

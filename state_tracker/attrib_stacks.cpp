@@ -49,10 +49,13 @@ Rule rule_of(unsigned item) {
       return {E | GL_TRANSFORM_BIT};
     case kItem_enable_depth_test: return {E | GL_DEPTH_BUFFER_BIT};
     case kItem_enable_fog: return {E | GL_FOG_BIT};
-    case kItem_enable_lighting: case kItem_enable_color_material:
+    case kItem_enable_lighting: case kItem_enable_color_material: return {E | GL_LIGHTING_BIT};
+    // Mesa 22.3's pop_enable_group leaves the light enables alone (tested: a
+    // glEnable(GL_LIGHTi) under GL_ENABLE_BIT survives its pop); the lighting group's pop
+    // restores them.
     case kItem_enable_light0: case kItem_enable_light1: case kItem_enable_light2: case kItem_enable_light3:
     case kItem_enable_light4: case kItem_enable_light5: case kItem_enable_light6: case kItem_enable_light7:
-      return {E | GL_LIGHTING_BIT};
+      return {GL_LIGHTING_BIT};
     case kItem_enable_line_smooth: case kItem_enable_line_stipple: return {E | GL_LINE_BIT};
     case kItem_enable_point_smooth: case kItem_enable_point_sprite: return {E | GL_POINT_BIT};
     case kItem_enable_stencil_test: case kItem_enable_stencil_test_two_side_ext: return {E | GL_STENCIL_BUFFER_BIT};
@@ -136,6 +139,12 @@ Rule rule_of(unsigned item) {
 GLbitfield changed_only_bits(unsigned item) {
   switch (item) {
     case kItem_provoking_vertex: return GL_LIGHTING_BIT;  // ctx->Light.ProvokingVertex
+    case kItem_clamp_fragment_color: return GL_ENABLE_BIT;  // (tested, as glClampColor's others)
+    // glEnable(GL_LIGHTi) marks GL_ENABLE_BIT too (tested: it makes the enable group's pop
+    // restore another enable changed inside a nested push/pop).
+    case kItem_enable_light0: case kItem_enable_light1: case kItem_enable_light2: case kItem_enable_light3:
+    case kItem_enable_light4: case kItem_enable_light5: case kItem_enable_light6: case kItem_enable_light7:
+      return GL_ENABLE_BIT;
     case kItem_enable_color_sum: return GL_ENABLE_BIT | GL_FOG_BIT;
     case kItem_fog_coord_src: return GL_FOG_BIT;
     case kItem_generate_mipmap_hint: case kItem_fragment_shader_derivative_hint: return GL_HINT_BIT;

@@ -62,6 +62,7 @@ void Context::delete_renderbuffers(GLsizei n, const GLuint* renderbuffers) {
     const GLuint name = renderbuffers[i];
     if (!name || (!objects_left_to_gl_ && !framebuffer_objects_.renderbuffer(name))) continue;
     if (v.renderbuffer_binding[0] == name) set_renderbuffer_binding(0);
+    detach_deleted_object(GL_RENDERBUFFER, name);  // from the bound framebuffers (framebuffer_attachments.cpp)
     framebuffer_objects_.erase_renderbuffer(name);
   }
 }

@@ -44,6 +44,7 @@ void Context::renderbuffer_storage(RenderbufferObject* rb, GLenum internalformat
                                    GLsizei height) {
   if (!followed_format(internalformat)) {  // GL_INVALID_ENUM or not: GL's tables
     rb->opaque = true;
+    rb->format = RenderbufferObject::Format::unknown;
     return;
   }
   if (width < 0 || width > limits_.max_renderbuffer_size) return error(GL_INVALID_VALUE);
@@ -52,9 +53,15 @@ void Context::renderbuffer_storage(RenderbufferObject* rb, GLenum internalformat
   if (samples < 0) return error(GL_INVALID_VALUE);
   if (samples > 0 || uint64_t(width) * uint64_t(height) * 16u > kLargestFollowedStorage) {
     rb->opaque = true;  // the driver's sample counts per format; memory
+    rb->format = RenderbufferObject::Format::unknown;
     return;
   }
-  *rb = RenderbufferObject{width, height, 0, internalformat, false};
+  // Mesa returns early when nothing changes: a new object's GL_RGBA 0 x 0 keeps no format.
+  if (!rb->opaque && rb->internal_format == internalformat && rb->width == width && rb->height == height &&
+      rb->samples == 0)
+    return;
+  if (!rb->opaque) rb->format = RenderbufferObject::Format::chosen;  // (after opaque storage: Mesa's may be the same)
+  rb->width = width, rb->height = height, rb->samples = 0, rb->internal_format = internalformat, rb->opaque = false;
 }
 
 // glRenderbufferStorage(Multisample): the bound renderbuffer's.

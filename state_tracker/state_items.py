@@ -296,14 +296,16 @@ item('stencil_clear_value', 'clear', [F('GL_STENCIL_CLEAR_VALUE', 'int')], 'glCl
 item('accum_clear_value', 'clear', [F('GL_ACCUM_CLEAR_VALUE', 'float', 4, norm=True)], 'glClearAccum(*)')
 item('index_clear_value', 'clear', [F('GL_INDEX_CLEAR_VALUE', 'uint')], 'glClearIndex(*)')  # Mesa keeps a GLuint
 cmd('glClearColor', 'GLfloat r, GLfloat g, GLfloat b, GLfloat a',
-    'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_color_clear_value(r, g, b, a);')
-cmd('glClearDepth', 'GLdouble d', 'double:-1:2', 'set_depth_clear_value(clamp01(d));')
-cmd('glClearDepthf', 'GLfloat d', 'float:-1:2', 'set_depth_clear_value(clamp01(d));')
-cmd('glClearStencil', 'GLint s', 'int:-5:300', 'set_stencil_clear_value(s);')
+    'float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_color_clear_value(r, g, b, a); attrib_group_set(GL_COLOR_BUFFER_BIT);')
+# attrib_group_set: Mesa 22.3 setters that mark their group changed for glPopAttrib
+# (ctx->PopAttribState) even when the value stays (tested: StateAttribStacks.*).
+cmd('glClearDepth', 'GLdouble d', 'double:-1:2', 'set_depth_clear_value(clamp01(d)); attrib_group_set(GL_DEPTH_BUFFER_BIT);')
+cmd('glClearDepthf', 'GLfloat d', 'float:-1:2', 'set_depth_clear_value(clamp01(d)); attrib_group_set(GL_DEPTH_BUFFER_BIT);')
+cmd('glClearStencil', 'GLint s', 'int:-5:300', 'set_stencil_clear_value(s); attrib_group_set(GL_STENCIL_BUFFER_BIT);')
 cmd('glClearAccum', 'GLfloat r, GLfloat g, GLfloat b, GLfloat a',
     'float:-2:2 float:-2:2 float:-2:2 float:-2:2',
     'set_accum_clear_value(clampm11(r), clampm11(g), clampm11(b), clampm11(a));')
-cmd('glClearIndex', 'GLfloat c', 'float:0:300', 'set_index_clear_value(to_enum(c));')
+cmd('glClearIndex', 'GLfloat c', 'float:0:300', 'set_index_clear_value(to_enum(c)); attrib_group_set(GL_COLOR_BUFFER_BIT);')
 
 # Stencil masks start as Mesa has them for an 8-bit stencil buffer (all ones, 0xFF);
 # values set later are returned as given.
@@ -318,6 +320,7 @@ cmd('glStencilMask', 'GLuint mask', 'uint:0:4294967295',
     'set_stencil_writemask(mask); set_stencil_back_writemask(mask);')
 cmd('glStencilMaskSeparate', 'GLenum face, GLuint mask', 'enum:face uint:0:4294967295', '''
   if (!is_face(face)) return error(GL_INVALID_ENUM);
+  attrib_group_set(GL_STENCIL_BUFFER_BIT);
   if (face != GL_BACK) set_stencil_writemask(mask);
   if (face != GL_FRONT) set_stencil_back_writemask(mask);''')
 
@@ -422,6 +425,7 @@ cmd('glStencilFunc', 'GLenum func, GLint ref, GLuint mask', 'enum:compare_func i
 cmd('glStencilFuncSeparate', 'GLenum face, GLenum func, GLint ref, GLuint mask',
     'enum:face enum:compare_func int:-5:300 uint:0:4294967295', '''
   if (!is_face(face) || !is_compare_func(func)) return error(GL_INVALID_ENUM);
+  attrib_group_set(GL_STENCIL_BUFFER_BIT);
   if (face != GL_BACK) set_stencil_func_front(func, ref, mask);
   if (face != GL_FRONT) set_stencil_func_back(func, ref, mask);''')
 cmd('glStencilOp', 'GLenum fail, GLenum zfail, GLenum zpass', 'enum:stencil_op enum:stencil_op enum:stencil_op', '''
@@ -538,6 +542,9 @@ cmd('glLogicOp', 'GLenum opcode', 'enum:logic_op', '''
   set_logic_op_mode(opcode);''')
 cmd('glClampColor', 'GLenum target, GLenum clamp', 'enum:clamp_target enum:clamp_mode', '''
   if (!is_clamp_target(target) || !is_clamp_mode(clamp)) return error(GL_INVALID_ENUM);
+  // (the fragment color marks GL_COLOR_BUFFER_BIT | GL_ENABLE_BIT only when it changes)
+  if (target == GL_CLAMP_VERTEX_COLOR) attrib_group_set(GL_LIGHTING_BIT | GL_ENABLE_BIT);
+  else if (target == GL_CLAMP_READ_COLOR) attrib_group_set(GL_COLOR_BUFFER_BIT | GL_ENABLE_BIT);
   if (target == GL_CLAMP_VERTEX_COLOR) set_clamp_vertex_color(clamp);
   else if (target == GL_CLAMP_FRAGMENT_COLOR) set_clamp_fragment_color(clamp);
   else set_clamp_read_color(clamp);''')
@@ -624,10 +631,12 @@ item('map2_grid', 'evaluator', [F('GL_MAP2_GRID_DOMAIN', 'float', 4, [0, 1, 0, 1
      'v.map2_grid_segments[1], v.map2_grid_domain[2], v.map2_grid_domain[3])')
 cmd('glMapGrid1f', 'GLint un, GLfloat u1, GLfloat u2', 'int:-1:20 float:-2:2 float:-2:2', '''
   if (un < 1) return error(GL_INVALID_VALUE);
+  attrib_group_set(GL_EVAL_BIT);
   set_map1_grid(u1, u2, un);''')
 cmd('glMapGrid2f', 'GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2',
     'int:-1:20 float:-2:2 float:-2:2 int:-1:20 float:-2:2 float:-2:2', '''
   if (un < 1 || vn < 1) return error(GL_INVALID_VALUE);
+  attrib_group_set(GL_EVAL_BIT);
   set_map2_grid(u1, u2, v1, v2, un, vn);''')
 
 # --- Fog ------------------------------------------------------------------------------
@@ -959,6 +968,7 @@ item('clip_control', 'transform', [F('GL_CLIP_ORIGIN', 'enum', 1, 'GL_LOWER_LEFT
 cmd('glMatrixMode', 'GLenum mode', 'enum:matrix_mode', '''
   if (mode >= GL_TEXTURE0 && mode < GL_TEXTURE0 + GLenum(limits_.max_texture_units)) return;
   if (!is_matrix_mode(mode)) return error(GL_INVALID_ENUM);
+  if (mode == GL_TEXTURE) attrib_group_set(GL_TRANSFORM_BIT);  // Mesa's early return spares only it
   set_matrix_mode(mode);''')
 cmd('glClipControl', 'GLenum origin, GLenum depth', 'enum:clip_origin enum:clip_depth', '''
   if (!is_clip_origin(origin) || !is_clip_depth(depth)) return error(GL_INVALID_ENUM);
@@ -1034,7 +1044,7 @@ cmd('glMultiTexCoord4fv', 'GLenum target, const GLfloat * v_', 'texture_unit fv:
     'set_current_texture_coords(target & 7u, v_[0], v_[1], v_[2], v_[3]);')
 
 item('list_base', 'lists', [F('GL_LIST_BASE', 'int')], 'glListBase(*)')  # Mesa reads it as a signed int
-cmd('glListBase', 'GLuint base', 'uint:0:4294967295', 'set_list_base(GLint(base));')
+cmd('glListBase', 'GLuint base', 'uint:0:4294967295', 'set_list_base(GLint(base)); attrib_group_set(GL_LIST_BIT);')
 item('client_active_texture', 'client', [F('GL_CLIENT_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')],
      'glClientActiveTexture(*)')
 cmd('glClientActiveTexture', 'GLenum texture', 'texture_unit', '''
@@ -1431,6 +1441,47 @@ cmd('glNamedFramebufferDrawBuffers', 'GLuint framebuffer, GLsizei n, const GLenu
   if (named_framebuffer_for_buffers(framebuffer)) draw_buffers(framebuffer, n, bufs);''')
 cmd('glNamedFramebufferReadBuffer', 'GLuint framebuffer, GLenum src', FB_NAME_GEN + ' enum:color_buffer', '''
   if (named_framebuffer_for_buffers(framebuffer)) read_buffer(framebuffer, src);''')
+
+# Attachments per framebuffer object (framebuffer_attachments.cpp, as Mesa 22.3's
+# fbobject.c); glGet{,Named}FramebufferAttachmentParameteriv answer them. Object state:
+# Diff/Switch leave it to the stream. StateFramebuffers.RandomAttachmentSequencesMatchMesa
+# mixes them with binds, storage and deletes.
+ENUM_LISTS['attachment_point'] = ['GL_' + n for n in '''COLOR_ATTACHMENT0 COLOR_ATTACHMENT1 COLOR_ATTACHMENT2
+  COLOR_ATTACHMENT7 COLOR_ATTACHMENT8 COLOR_ATTACHMENT15 COLOR_ATTACHMENT16 DEPTH_ATTACHMENT STENCIL_ATTACHMENT
+  DEPTH_STENCIL_ATTACHMENT BACK_LEFT DEPTH'''.split()]
+ENUM_LISTS['attachment_textarget'] = ENUM_LISTS['texture_target'] + [
+    'GL_TEXTURE_CUBE_MAP_POSITIVE_X', 'GL_TEXTURE_CUBE_MAP_NEGATIVE_Y', 'GL_TEXTURE_CUBE_MAP_NEGATIVE_Z']
+ATTACH_LEVEL_GEN = 'int:-1:3|int:10:16'
+ATTACH_LAYER_GEN = 'int:-1:7|int:2046:2049'
+ATTACH_FB_GEN = 'enum:framebuffer_target enum:attachment_point'
+ATTACH_NAMED_GEN = FB_NAME_GEN + ' enum:attachment_point'
+cmd('glFramebufferTexture', 'GLenum target, GLenum attachment, GLuint texture, GLint level',
+    ATTACH_FB_GEN + ' any_name:texture ' + ATTACH_LEVEL_GEN,
+    'framebuffer_texture_target(target, attachment, texture, level, 0, true);')
+cmd('glFramebufferTextureLayer', 'GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer',
+    ATTACH_FB_GEN + ' any_name:texture ' + ATTACH_LEVEL_GEN + ' ' + ATTACH_LAYER_GEN,
+    'framebuffer_texture_target(target, attachment, texture, level, layer, false);')
+for dims in (1, 2):
+    cmd('glFramebufferTexture%dD' % dims, 'GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level',
+        ATTACH_FB_GEN + ' enum:attachment_textarget any_name:texture ' + ATTACH_LEVEL_GEN,
+        'framebuffer_texture_dims(%d, target, attachment, textarget, texture, level, 0);' % dims)
+cmd('glFramebufferTexture3D',
+    'GLenum target, GLenum attachment, GLenum textarget, GLuint texture, GLint level, GLint zoffset',
+    ATTACH_FB_GEN + ' enum:attachment_textarget any_name:texture ' + ATTACH_LEVEL_GEN + ' ' + ATTACH_LAYER_GEN,
+    'framebuffer_texture_dims(3, target, attachment, textarget, texture, level, zoffset);')
+cmd('glFramebufferRenderbuffer', 'GLenum target, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer',
+    ATTACH_FB_GEN + ' enum:renderbuffer_target name:renderbuffer',
+    'framebuffer_renderbuffer_target(target, attachment, renderbuffertarget, renderbuffer);')
+cmd('glNamedFramebufferTexture', 'GLuint framebuffer, GLenum attachment, GLuint texture, GLint level',
+    ATTACH_NAMED_GEN + ' any_name:texture ' + ATTACH_LEVEL_GEN,
+    'framebuffer_texture_named(framebuffer, attachment, texture, level, 0, true);')
+cmd('glNamedFramebufferTextureLayer', 'GLuint framebuffer, GLenum attachment, GLuint texture, GLint level, GLint layer',
+    ATTACH_NAMED_GEN + ' any_name:texture ' + ATTACH_LEVEL_GEN + ' ' + ATTACH_LAYER_GEN,
+    'framebuffer_texture_named(framebuffer, attachment, texture, level, layer, false);')
+cmd('glNamedFramebufferRenderbuffer',
+    'GLuint framebuffer, GLenum attachment, GLenum renderbuffertarget, GLuint renderbuffer',
+    ATTACH_NAMED_GEN + ' enum:renderbuffer_target name:renderbuffer',
+    'framebuffer_renderbuffer_named(framebuffer, attachment, renderbuffertarget, renderbuffer);')
 
 # --- Vertex array objects (vertex_arrays.cpp, as Mesa 22.3's arrayobj.c/varray.c) ------
 # Per VAO (the default one too): the generic attribute arrays (enable, format, stride,

@@ -42,11 +42,6 @@ bool is_proxy(GLenum target) {
   }
 }
 
-bool is_cube_face(GLenum target) {
-  return target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
-}
-int face_of(GLenum target) { return is_cube_face(target) ? int(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X) : 0; }
-
 // Mesa's legal_teximage_target (proxies included) and legal_texobj_target (glTexStorage).
 bool is_image_target(int dims, GLenum target) {
   switch (dims) {

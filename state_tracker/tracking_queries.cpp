@@ -120,6 +120,10 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_framebuffer_parameteriv, &GlsDispatch::glGetFramebufferParameteriv>(table);
   answer_locally<&Context::get_named_framebuffer_parameteriv, &GlsDispatch::glGetNamedFramebufferParameteriv>(table);
   answer_locally<&Context::is_framebuffer, &GlsDispatch::glIsFramebuffer>(table);
+  answer_locally<&Context::get_framebuffer_attachment_parameteriv,
+                 &GlsDispatch::glGetFramebufferAttachmentParameteriv>(table);
+  answer_locally<&Context::get_named_framebuffer_attachment_parameteriv,
+                 &GlsDispatch::glGetNamedFramebufferAttachmentParameteriv>(table);
   answer_locally<&Context::is_renderbuffer, &GlsDispatch::glIsRenderbuffer>(table);
   answer_locally<&Context::get_renderbuffer_parameteriv, &GlsDispatch::glGetRenderbufferParameteriv>(table);
   answer_locally<&Context::get_named_renderbuffer_parameteriv, &GlsDispatch::glGetNamedRenderbufferParameteriv>(table);

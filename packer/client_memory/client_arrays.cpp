@@ -262,8 +262,8 @@ void GLAPIENTRY DrawElementsInstancedBaseVertexBaseInstance(GLenum mode, GLsizei
 }
 // Multi-element-draws travel as one glsMultiDraw (client_multi_draw.cpp), which the
 // server makes one multi-draw, so that gl_DrawID counts the draws. Arguments GL refuses
-// go to the fallback; element-buffer offsets that are not whole indices travel as one
-// draw each (gl_DrawID is then 0 in each).
+// go to the fallback; element-buffer offsets that Mesa would not draw as one multi-draw
+// (not whole indices apart, multi_draw.h) travel as one draw each.
 void multi_draw_elements(GlsFunctionId fn, GLenum mode, const GLsizei* count, GLenum type,
                          const void* const* indices, GLsizei drawcount, const GLint* bv) {
   switch (send_multi_draw_elements(bv ? OP_glMultiDrawElementsBaseVertex : OP_glMultiDrawElements, mode, count,

@@ -20,18 +20,23 @@ constexpr uint64_t kMostIndexBytes = 64ull << 20;
 
 // Sends the client arrays the commands reference: the union of their vertex ranges, and
 // of their instance ranges for arrays with a divisor. Indices in the element buffer are
-// read back once, the span every command covers. False when that span is too large.
+// read back once, the span every command covers (commands GL skips, at offsets that are
+// not whole indices, read none). False when that span is too large.
 bool send_referenced_arrays(ContextState& s, GLenum type, std::span<const MultiDrawCommand> commands,
-                            const uint8_t* indices) {
+                            const uint8_t* indices, bool first_in_bytes) {
   const uint32_t size = type ? index_type_bytes(type) : 0;
+  const auto drawn = [&](const MultiDrawCommand& c) {
+    return c.count != 0 && c.instance_count != 0 &&
+           (size == 0 || indices || element_offset_drawn(first_index_byte(c, size, first_in_bytes), size));
+  };
   std::vector<uint8_t> fetched;
   uint64_t fetched_from = 0;
   if (size != 0 && !indices) {
     uint64_t lo = kNone, hi = 0;
     for (const MultiDrawCommand& c : commands) {
-      if (c.count == 0 || c.instance_count == 0) continue;
-      lo = std::min(lo, uint64_t(c.first) * size);
-      hi = std::max(hi, (uint64_t(c.first) + c.count) * size);
+      if (!drawn(c)) continue;
+      lo = std::min(lo, first_index_byte(c, size, first_in_bytes));
+      hi = std::max(hi, first_index_byte(c, size, first_in_bytes) + uint64_t(c.count) * size);
     }
     if (lo == kNone) return true;  // nothing is drawn
     if (hi - lo > kMostIndexBytes) return false;
@@ -43,10 +48,11 @@ bool send_referenced_arrays(ContextState& s, GLenum type, std::span<const MultiD
   std::vector<InstanceRange> instances;
   uint64_t lo = kNone, hi = 0;
   for (const MultiDrawCommand& c : commands) {
-    if (c.count == 0 || c.instance_count == 0) continue;
+    if (!drawn(c)) continue;
     uint64_t first = c.first, vertices = c.count;
-    if (size != 0 && !indexed_vertex_range(s, type, indices + uint64_t(c.first) * size - fetched_from, c.count,
-                                           c.base_vertex, &first, &vertices))
+    if (size != 0 &&
+        !indexed_vertex_range(s, type, indices + first_index_byte(c, size, first_in_bytes) - fetched_from, c.count,
+                              c.base_vertex, &first, &vertices))
       continue;
     lo = std::min(lo, first);
     hi = std::max(hi, first + vertices);
@@ -62,7 +68,9 @@ bool send_multi_draw(uint32_t opcode, GLenum mode, GLenum type, std::span<const 
                      const uint8_t* indices, uint64_t index_bytes) {
   ContextState& s = current_state();
   if (commands.size() > size_t(kMostMultiDraws)) return false;
-  if (has_client_arrays(s) && !send_referenced_arrays(s, type, commands, indices)) return false;
+  const bool first_in_bytes =
+      opcode == wire::OP_glMultiDrawElements || opcode == wire::OP_glMultiDrawElementsBaseVertex;
+  if (has_client_arrays(s) && !send_referenced_arrays(s, type, commands, indices, first_in_bytes)) return false;
   packed.glsMultiDraw(opcode, mode, type, GLsizei(commands.size()), reinterpret_cast<const GLuint*>(commands.data()),
                       GLsizeiptr(index_bytes), indices);
   return true;
@@ -80,21 +88,21 @@ MultiDrawRoute send_multi_draw_elements(uint32_t opcode, GLenum mode, const GLsi
   for (GLsizei i = 0; i < drawcount; ++i) {
     if (count[i] < 0) return MultiDrawRoute::kFallback;  // GL_INVALID_VALUE: nothing is drawn
     const uint64_t bytes = uint64_t(count[i]) * size;
-    uint64_t first;
+    uint64_t first;  // the draw's pointer as a byte offset (multi_draw.h)
     if (in_buffer) {
-      const uint64_t offset = uint64_t(reinterpret_cast<uintptr_t>(indices[i]));
-      if (offset % size != 0 || offset / size > UINT32_MAX) return MultiDrawRoute::kSplit;
-      first = offset / size;
+      first = uint64_t(reinterpret_cast<uintptr_t>(indices[i]));
+      if (first > UINT32_MAX) return MultiDrawRoute::kSplit;
     } else {
       // Address 0 is the application's bug: the split path reports it and skips that draw.
       if (bytes > 0 && !indices[i]) return MultiDrawRoute::kSplit;
       if (client.size() + bytes > kMostIndexBytes) return MultiDrawRoute::kFallback;
-      first = client.size() / size;
+      first = client.size();
       const auto* p = static_cast<const uint8_t*>(indices[i]);
       client.insert(client.end(), p, p + bytes);
     }
     commands[i] = {GLuint(count[i]), 1, GLuint(first), base_vertex ? base_vertex[i] : 0, 0};
   }
+  if (in_buffer && !element_offsets_one_multi_draw(commands, size)) return MultiDrawRoute::kSplit;
   const bool sent = in_buffer ? send_multi_draw(opcode, mode, type, commands, nullptr, 0)
                               : send_multi_draw(opcode, mode, type, commands, client.data(), client.size());
   return sent ? MultiDrawRoute::kSent : MultiDrawRoute::kFallback;

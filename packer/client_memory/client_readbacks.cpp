@@ -103,12 +103,14 @@ void read_pixels(PixelRead r, GlsFunctionId fn, void* pixels) {
   const PixelStore app = pack_store(shape);
   auto to = pixel_layout(app, shape.width, shape.height, shape.depth, r.format, r.type);
   auto from = pixel_layout(kNormalStore, shape.width, shape.height, shape.depth, r.format, r.type);
-  // Mesa checks a robust call's bufSize against GL's own arguments under the store (a 1D
-  // array's layers as rows, where the image height does not count), and then writes
-  // with the image height, as the client does.
-  auto checked = shape.depth == r.depth ? to
-                                        : pixel_layout(for_dimensions(st().pack, 2), r.width, r.height, r.depth,
-                                                       r.format, r.type);
+  // Mesa checks a robust call's bufSize against GL's own arguments under the store, with
+  // image skips for GL_TEXTURE_3D only (texgetimage.c pbo_error_check: two dimensions for
+  // every other target, where _mesa_image_offset drops the skips but keeps the image
+  // height): a 1D array's layers are rows, a 2D or cube-map array's skipped images are
+  // left out. It then writes with the skips and the image height, as the client does.
+  PixelStore bound = st().pack;
+  if (r.target != GL_TEXTURE_3D) bound.skip_images = 0;
+  auto checked = pixel_layout(bound, r.width, r.height, r.depth, r.format, r.type);
   if (!from || !to || !checked) return unpacked(fn, r, pixels);
   if (!pixels) return;  // nothing to write (GL reads nothing either)
   const bool ok = fits(r, int64_t(checked->extent));

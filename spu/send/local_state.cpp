@@ -11,6 +11,7 @@
 
 #include "glstream/gl_api_info.h"
 #include "glstream/state/context.h"
+#include "program_cache.h"
 
 namespace gls::send {
 namespace {
@@ -28,6 +29,7 @@ struct AppContext {
   // In a share group: its objects change where its tracker cannot see. Set by the thread
   // creating a sharing context; the owning thread then leaves the objects to GL.
   std::atomic<bool> shares_objects{false};
+  ProgramCache programs;  // its programs' interfaces (program_cache.h), unless it shares objects
 };
 
 const GlsHost* host = nullptr;
@@ -104,6 +106,17 @@ state::Limits limits_from(const net::GlConstants& c, int stencil_bits, int doubl
   l.max_framebuffer_samples = limit_int(c, GL_MAX_FRAMEBUFFER_SAMPLES, l.max_framebuffer_samples);
   l.max_color_attachments = limit_int(c, GL_MAX_COLOR_ATTACHMENTS, l.max_color_attachments);
   l.max_renderbuffer_size = limit_int(c, GL_MAX_RENDERBUFFER_SIZE, l.max_renderbuffer_size);
+  // Mesa's level counts: ffs(util_next_power_of_two(size)).
+  const auto levels = [&](GLenum pname, int fallback) {
+    const int size = limit_int(c, pname, 1 << (fallback - 1));
+    int n = 1;
+    while (n < 31 && (1 << (n - 1)) < size) ++n;
+    return n;
+  };
+  l.max_texture_levels = levels(GL_MAX_TEXTURE_SIZE, l.max_texture_levels);
+  l.max_3d_texture_levels = levels(GL_MAX_3D_TEXTURE_SIZE, l.max_3d_texture_levels);
+  l.max_cube_texture_levels = levels(GL_MAX_CUBE_MAP_TEXTURE_SIZE, l.max_cube_texture_levels);
+  l.max_array_texture_layers = limit_int(c, GL_MAX_ARRAY_TEXTURE_LAYERS, l.max_array_texture_layers);
   if (stencil_bits >= 0) l.stencil_bits = stencil_bits;
   if (doublebuffer >= 0) l.doublebuffer = doublebuffer != 0;
   return l;
@@ -316,6 +329,8 @@ GLS_QUERY(GetVertexArrayIndexed64iv, (GLuint a, GLuint i, GLenum p, GLint64* o),
 GLS_QUERY_RETURNING(GLboolean, IsVertexArray, (GLuint a), (a))
 GLS_QUERY(GetFramebufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetNamedFramebufferParameteriv, (GLuint f, GLenum p, GLint* o), (f, p, o))
+GLS_QUERY(GetFramebufferAttachmentParameteriv, (GLenum t, GLenum a, GLenum p, GLint* o), (t, a, p, o))
+GLS_QUERY(GetNamedFramebufferAttachmentParameteriv, (GLuint f, GLenum a, GLenum p, GLint* o), (f, a, p, o))
 GLS_QUERY_RETURNING(GLboolean, IsFramebuffer, (GLuint f), (f))
 GLS_QUERY_RETURNING(GLboolean, IsRenderbuffer, (GLuint rb), (rb))
 GLS_QUERY(GetRenderbufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
@@ -516,6 +531,8 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glIsVertexArray = query_IsVertexArray;
   self->glGetFramebufferParameteriv = query_GetFramebufferParameteriv;
   self->glGetNamedFramebufferParameteriv = query_GetNamedFramebufferParameteriv;
+  self->glGetFramebufferAttachmentParameteriv = query_GetFramebufferAttachmentParameteriv;
+  self->glGetNamedFramebufferAttachmentParameteriv = query_GetNamedFramebufferAttachmentParameteriv;
   self->glIsFramebuffer = query_IsFramebuffer;
   self->glIsRenderbuffer = query_IsRenderbuffer;
   self->glGetRenderbufferParameteriv = query_GetRenderbufferParameteriv;
@@ -532,11 +549,17 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glsWindowCreate = window_create;
   self->glsWindowSize = window_size;
   self->glsWindowDestroy = window_destroy;
+  // Program queries (over every entry above: glDeleteProgram's loss of sync included).
+  install_program_cache(self, [] {
+    AppContext* a = current;
+    return a && !a->shares_objects.load() ? &a->programs : nullptr;
+  });
   return {};
 }
 
 LocalStats local_stats() {
-  return {local_answers.load(), untracked.load(), lost_sync.load(), first_lost_sync.load()};
+  return {local_answers.load() + program_cache_local_answers(), untracked.load(), lost_sync.load(),
+          first_lost_sync.load()};
 }
 
 }  // namespace gls::send

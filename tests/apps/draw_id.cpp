@@ -2,10 +2,11 @@
 // client resolves itself: glMultiDrawElements(BaseVertex) with client indices or client
 // arrays, and gl(Multi)Draw*Indirect(Count) with the commands in client memory or with
 // client arrays enabled. A compatibility context (client arrays, client-memory indirect
-// commands); each cell of a 4x3 grid is one multi-draw of four quads whose colour the
+// commands); each cell of a 4x4 grid is one multi-draw of four quads whose colour the
 // vertex shader picks by gl_DrawIDARB, so a draw that reaches GL as four single draws
 // (gl_DrawID 0 in each) paints four quads of one colour. The indirect cells draw two
-// instances per command from varying base instances (an instanced client array).
+// instances per command from varying base instances (an instanced client array). The
+// last cell's element-buffer offsets are not all whole numbers of indices.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -165,7 +166,7 @@ void draw_frame(const apps::Options& options, int frame, GLuint program, Geometr
   auto cell = [&] {
     const int column = next_cell % 4, row = next_cell / 4;
     ++next_cell;
-    gl.glUniform3f(cell_location, -0.75f + 0.5f * float(column), 0.6f - 0.62f * float(row), 0.22f);
+    gl.glUniform3f(cell_location, -0.75f + 0.5f * float(column), 0.7f - 0.5f * float(row), 0.22f);
   };
 
   // Commands: draw k covers quad k; indirect ones draw two instances from base k % 3.
@@ -277,6 +278,16 @@ void draw_frame(const apps::Options& options, int frame, GLuint program, Geometr
   shifts(g, Shifts::kOff);
   const ElementsCommand single = {6, 1, 0, 0, 0};
   gl.glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, &single);
+
+  // 12. glMultiDrawElements from the element buffer with an empty draw at byte 2, not a
+  //     whole number of indices: Mesa makes it one multi-draw all the same (it skips
+  //     unaligned draws, counting their gl_DrawID), quads 0, 2, 3 in draws 0, 2, 3's
+  //     colours.
+  cell();
+  positions(g, false, false);
+  const GLsizei gapped_counts[kDraws] = {6, 0, 6, 6};
+  const void* gapped[kDraws] = {offsets[0], reinterpret_cast<const void*>(uintptr_t(2)), offsets[2], offsets[3]};
+  gl.glMultiDrawElements(GL_TRIANGLES, gapped_counts, GL_UNSIGNED_INT, gapped, kDraws);
 
   gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
   gl.glDisableVertexAttribArray(0);

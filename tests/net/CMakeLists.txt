@@ -8,6 +8,9 @@ if(TARGET gls_test_app_common)
   add_executable(state_queries state_queries.cpp)
   target_link_libraries(state_queries PRIVATE gls_test_app_common)
   set_target_properties(state_queries PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  add_executable(program_queries program_queries.cpp)
+  target_link_libraries(program_queries PRIVATE gls_test_app_common)
+  set_target_properties(program_queries PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
   add_executable(buffer_errors buffer_errors.cpp)
   target_link_libraries(buffer_errors PRIVATE gls_test_app_common)
   set_target_properties(buffer_errors PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
@@ -20,7 +23,7 @@ set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # Integration scenarios (net-scenario documents each). They need the launcher, the
 # interposer, the send and render SPUs and pngdiff.
 if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts
-   AND TARGET state_queries AND TARGET buffer_errors)
+   AND TARGET state_queries AND TARGET buffer_errors AND TARGET program_queries)
   set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
                --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
   add_test(NAME net.send_equals_native
@@ -35,6 +38,7 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
     COMMAND ${harness}/with-xvfb ${scenario} frames parallel-4.toml --app-args "--sync barriers --frames 5"
             --reference-args "--all-ranks --ranks 4 --sync barriers --frames 5")
   add_test(NAME net.send_answers_queries_locally COMMAND ${harness}/with-xvfb ${scenario} local-queries)
+  add_test(NAME net.send_answers_program_queries_locally COMMAND ${harness}/with-xvfb ${scenario} program-queries)
   add_test(NAME net.send_buffer_errors_as_native COMMAND ${harness}/with-xvfb ${scenario} buffer-errors)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
   add_test(NAME net.remote_server_through_ssh

@@ -3,7 +3,8 @@
 // glGetLight*, glGetTexParameter*, glGetTextureParameteriv, glIsTexture,
 // glGetBufferParameter*, glGetNamedBufferParameter*, glIsBuffer, the default vertex
 // array object's arrays (glGetVertexAttrib*, glGetVertexArrayIndexediv), the window's and a
-// framebuffer object's draw and read buffers, the attribute stacks' depths, glGetString,
+// framebuffer object's draw and read buffers and its attachments, the attribute stacks'
+// depths, glGetString,
 // glGetStringi), one line each. The oracle of
 // net.send_answers_queries_locally: through configs/send.toml the lines equal the native
 // run's and the send SPU reports 0 round trips. No glGetError, glFinish or readback: those
@@ -213,6 +214,35 @@ void print_framebuffer_queries() {
   apps::proc<DrawBuffers>("glDrawBuffers")(3, buffers);
   glReadBuffer(GL_COLOR_ATTACHMENT2);
   print("framebuffer 21");
+  // Its attachments: texture 7's level 1 (once it exists) at GL_COLOR_ATTACHMENT1, none at
+  // GL_DEPTH_ATTACHMENT (the object pnames; other pnames of GL_NONE raise errors).
+  using FramebufferTexture2D = void (*)(GLenum, GLenum, GLenum, GLuint, GLint);
+  using GetAttachment = void (*)(GLenum, GLenum, GLenum, GLint*);
+  using GetNamedAttachment = void (*)(GLuint, GLenum, GLenum, GLint*);
+  // (Before, the texture pnames of GL_NONE would raise errors: a forwarded query's reply
+  // then writes 0 where GL writes nothing.)
+  const bool attached = glIsTexture(7);
+  if (attached)
+    apps::proc<FramebufferTexture2D>("glFramebufferTexture2D")(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, 7,
+                                                               1);
+  for (GLenum pname : {GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                       GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE,
+                       GL_FRAMEBUFFER_ATTACHMENT_LAYERED}) {
+    if (!attached && pname != GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE && pname != GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME)
+      continue;
+    GLint color = -1, named = -1;
+    apps::proc<GetAttachment>("glGetFramebufferAttachmentParameteriv")(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, pname,
+                                                                       &color);
+    apps::proc<GetNamedAttachment>("glGetNamedFramebufferAttachmentParameteriv")(21, GL_COLOR_ATTACHMENT1, pname,
+                                                                                 &named);
+    std::printf("framebuffer 21 GL_COLOR_ATTACHMENT1 %#x: %d named %d\n", pname, color, named);
+  }
+  for (GLenum pname : {GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME}) {
+    GLint depth = -1;
+    apps::proc<GetAttachment>("glGetFramebufferAttachmentParameteriv")(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, pname,
+                                                                       &depth);
+    std::printf("framebuffer 21 GL_DEPTH_ATTACHMENT %#x: %d\n", pname, depth);
+  }
   bind_framebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -1,13 +1,19 @@
 # State tracker oracles (label quick): differential against real Mesa through OSMesa
 # (dlopen, never linked), Diff and Switch applied to real contexts, and dirty bits.
+# Real Mesa through OSMesa, for these oracles and tests/wire's client-memory tests.
+add_library(glstream_osmesa_gl STATIC osmesa_gl.cpp)
+target_link_libraries(glstream_osmesa_gl PUBLIC glstream_glapi ${CMAKE_DL_LIBS})
+target_include_directories(glstream_osmesa_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 add_executable(glstream_state_tests
-  osmesa_gl.cpp
   state_oracle.cpp
   attrib_stack_oracle.cpp
   attrib_stacks_test.cpp
   vertex_array_oracle.cpp
   framebuffer_oracle.cpp
   framebuffer_objects_test.cpp
+  attachment_oracle.cpp
+  framebuffer_attachments_test.cpp
   vertex_arrays_test.cpp
   buffer_oracle.cpp
   buffer_objects_test.cpp
@@ -19,13 +25,15 @@ add_executable(glstream_state_tests
   server_strings_test.cpp
   texture_objects_test.cpp
   texture_levels_test.cpp)
-target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_glapi GTest::gtest_main ${CMAKE_DL_LIBS})
+target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_osmesa_gl GTest::gtest_main)
 gtest_discover_tests(glstream_state_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
 # The long randomized variant: ten times the sequences (about 140 s of CPU with the
 # texture object comparisons; several minutes on a loaded 2-core VM). Not in sanitizer builds, where it takes over 5 minutes and exercises no code the
 # quick variant misses.
 if(NOT GLS_SANITIZE)
   add_test(NAME state_differential_long COMMAND glstream_state_tests --gtest_filter=StateDifferential.*)
+  # The suite's longest test: started first, so the others fill the other core meanwhile.
+  set_tests_properties(state_differential_long PROPERTIES COST 10000)
   set_tests_properties(state_differential_long PROPERTIES LABELS integration ENVIRONMENT GLS_STATE_SEQUENCES=300000
     TIMEOUT 900)
 endif()

@@ -1,22 +1,25 @@
 // The attribute stacks in the random oracles: glPushAttrib/glPopAttrib and
-// glPushClientAttrib/glPopClientAttrib calls mixed into the random sequences, with masks
-// of the groups the tracker restores exactly (GL_TEXTURE_BIT and the vertex array bit
-// restore objects it does not hold, GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT the draw
-// and read buffers, GL_CURRENT_BIT and GL_LIGHTING_BIT's materials depend on Mesa's
-// flushes of current values:
-// StateAttribStacks.* checks that those pops are flagged, and the blend restore).
+// glPushClientAttrib/glPopClientAttrib calls mixed into the random sequences (one call
+// in 12, random_call), with masks of every group but those whose every pop is flagged
+// inexact (take_inexact_pop: the send SPU stops answering locally there): GL_TEXTURE_BIT
+// and the vertex array bit restore objects the tracker does not hold, GL_COLOR_BUFFER_BIT
+// and GL_PIXEL_MODE_BIT the draw and read buffers (StateAttribStacks.* checks that those
+// pops are flagged, and the blend restore). GL_CURRENT_BIT and GL_LIGHTING_BIT are in:
+// their pops are flagged only when current values or materials changed since the push
+// (whether Mesa restores those depends on its flushes); the differential leaves exactly
+// those sequences uncompared and counts them.
 #include "state_oracle.h"
 
 namespace gls::state::test {
 
 GLbitfield random_attrib_mask(RandomArgs& r) {
-  static const GLbitfield kBits[] = {GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT,
+  static const GLbitfield kBits[] = {GL_CURRENT_BIT, GL_LIGHTING_BIT, GL_POINT_BIT, GL_LINE_BIT, GL_POLYGON_BIT,
                                      GL_POLYGON_STIPPLE_BIT, GL_FOG_BIT,
                                      GL_DEPTH_BUFFER_BIT, GL_ACCUM_BUFFER_BIT, GL_STENCIL_BUFFER_BIT,
                                      GL_VIEWPORT_BIT, GL_TRANSFORM_BIT, GL_ENABLE_BIT,
                                      GL_HINT_BIT, GL_EVAL_BIT, GL_LIST_BIT, GL_SCISSOR_BIT, GL_MULTISAMPLE_BIT};
   constexpr int n = int(sizeof kBits / sizeof kBits[0]);
-  if (r.below(6) == 0) {  // everything the tracker restores exactly
+  if (r.below(6) == 0) {  // every group of kBits
     GLbitfield all = 0;
     for (GLbitfield b : kBits) all |= b;
     return all;

@@ -123,6 +123,9 @@ std::string compare_framebuffer_objects(const GlsDispatch& gl, const Context& t,
                         [&](GLint* v) { gl.glGetFramebufferParameteriv(target, p, v); },
                         [&](GLint* v) { return t.get_framebuffer_parameteriv(target, p, v); }, out);
     }
+  // The attachments: the object pnames of the points random calls attach to most
+  // (StateAttachments.RandomAttachmentSequencesMatchMesa asks every point and pname).
+  if (out.empty()) out = compare_framebuffer_attachments(gl, t, pools, false);
   return out;
 }
 

@@ -2,6 +2,8 @@
 
 #include <dlfcn.h>
 
+#include "glstream/gl_api_info.h"
+
 namespace gls::state::test {
 
 std::unique_ptr<OsMesa> OsMesa::open(std::string& error) {
@@ -21,10 +23,10 @@ std::unique_ptr<OsMesa> OsMesa::open(std::string& error) {
             "OSMesaDestroyContext";
     return nullptr;
   }
-#define GLS_FUNCTION(ret, name, params, args) \
-  m->table_.name = reinterpret_cast<gls_pfn_##name>(m->get_proc_(#name));
-#include "glstream/gl_functions.inc"
-#undef GLS_FUNCTION
+  // A loop over the dispatch table's slots (in function-id order) rather than one
+  // statement per function: ~3000 statements made this file a minute's compile under ASan.
+  void** slots = reinterpret_cast<void**>(&m->table_);
+  for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn) slots[fn] = m->get_proc_(gls_function_table[fn].name);
   return m;
 }
 

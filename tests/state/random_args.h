@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <initializer_list>
 #include <iterator>
@@ -251,5 +252,18 @@ class RandomArgs {
   std::mt19937_64 rng_;
   const NamePools& pools_;
 };
+
+// A count from the environment (GLS_STATE_SEQUENCES...), or the fallback.
+inline long env_or(const char* name, long fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::strtol(v, nullptr, 10) : fallback;
+}
+
+// A failed sequence: its seed, how to replay it alone, and its calls.
+inline std::string replay_text(uint64_t seed, const RandomArgs& r, const char* seed_variable) {
+  std::string s = "seed " + std::to_string(seed) + " (replay: " + seed_variable + "=" + std::to_string(seed) + "), calls:\n";
+  for (const auto& c : r.calls) s += "  " + c + "\n";
+  return s;
+}
 
 }  // namespace gls::state::test

@@ -613,8 +613,8 @@ std::string compare_values(const Context& a, const Context& b) {
 
 void random_call(RandomArgs& r, const GlsDispatch* table) {
   constexpr int kinds = int(sizeof kRandomCalls / sizeof kRandomCalls[0]);
-  // (The attribute stacks, random_attrib_stack_call, are not mixed in yet: the random
-  // differential still finds pops that differ from Mesa's; see state_tracker/README.md.)
+  // One call in 12 pushes or pops an attribute stack (attrib_stack_oracle.cpp).
+  if (r.below(12) == 0) return random_attrib_stack_call(r, table);
   kRandomCalls[r.below(kinds)](r, table);
 }
 

@@ -82,6 +82,15 @@ void reset_window_buffers(const GlsDispatch& gl);
 // They outlive a sequence in the real context: deleted through `table` (the tracking
 // dispatch), new names generated in `gl` (no objects yet) replace the pool's.
 bool remake_pool_framebuffers(const GlsDispatch& gl, const GlsDispatch* table, NamePools& pools, std::string& error);
+// Framebuffer attachments (attachment_oracle.cpp): glGetNamedFramebufferAttachmentParameteriv
+// of 0, every pool framebuffer and one name that is none, and
+// glGetFramebufferAttachmentParameteriv of every target (and one GL refuses), for the
+// attachment points and pnames the tracker answers (`all`: every point and pname, else
+// a few), values and errors; "" if all agree. The format-dependent pnames of an attached
+// image, the default framebuffer's visual and framebuffers the tracker left to GL are
+// counted in `*forwarded`, the others in `*compared`.
+std::string compare_framebuffer_attachments(const GlsDispatch& gl, const Context& t, const NamePools& pools, bool all,
+                                            long* compared = nullptr, long* forwarded = nullptr);
 // The tracked values of two contexts, field by field (all units); "" if equal.
 std::string compare_values(const Context& a, const Context& b);
 

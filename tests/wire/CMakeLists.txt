@@ -3,10 +3,17 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # and blobs included), messages, names, the
 # decoder on hostile input, the opcode table's append-only rule; the libFuzzer target
 # when GLS_BUILD_FUZZERS is on (clang only, see docs/wire-protocol.md §8).
-add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp run_test.cpp)
-target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker GTest::gtest_main)
-# The generated recorder/random-call code for ~2000 commands: -O1 keeps its build short.
-target_compile_options(glstream_wire_tests PRIVATE -O1 -g1)
+# The generated recorder/random-call code for ~2000 commands, compiled once for the three
+# programs below (it was compiled into six files); -O1 keeps its build short.
+add_library(glstream_wire_test_cases STATIC wire_test_cases.cpp)
+target_link_libraries(glstream_wire_test_cases PUBLIC glstream_wire_model)
+add_dependencies(glstream_wire_test_cases glstream_wire_generated)
+target_compile_options(glstream_wire_test_cases PRIVATE -O1 -g1)
+
+add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp run_test.cpp
+               program_interface_test.cpp)
+target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker glstream_wire_test_cases
+                      GTest::gtest_main)
 gtest_discover_tests(glstream_wire_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)
 
 add_test(NAME wire.opcode_table_is_append_only
@@ -16,8 +23,7 @@ add_test(NAME wire.opcode_table_is_append_only
 set_tests_properties(wire.opcode_table_is_append_only PROPERTIES LABELS quick TIMEOUT 120)
 
 add_executable(glstream_wire_make_seeds make_seeds.cpp)
-target_link_libraries(glstream_wire_make_seeds PRIVATE glstream_packer)
-target_compile_options(glstream_wire_make_seeds PRIVATE -O1 -g1)
+target_link_libraries(glstream_wire_make_seeds PRIVATE glstream_packer glstream_wire_test_cases)
 
 # .glst recordings -> fuzz seeds (tests/wire/fuzz-session records the test apps).
 add_executable(glstream_wire_file_seeds file_seeds.cpp)
@@ -25,7 +31,7 @@ target_link_libraries(glstream_wire_file_seeds PRIVATE glstream_wire_file)
 
 if(GLS_BUILD_FUZZERS)
   add_executable(fuzz_unpacker fuzz_unpacker.cpp)
-  target_link_libraries(fuzz_unpacker PRIVATE glstream_unpacker)
+  target_link_libraries(fuzz_unpacker PRIVATE glstream_unpacker glstream_wire_test_cases)
   target_compile_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_unpacker PRIVATE -fsanitize=fuzzer)
   # The session's seeds also come from streams recorded from the test apps when
@@ -58,10 +64,9 @@ endif()
 # uploads/readbacks under random pixel stores, client arrays drawn natively and through
 # the wire, map shadows. OSMesa is opened with dlopen (tests/state/osmesa_gl.cpp).
 add_executable(glstream_client_memory_tests client_pixels_test.cpp client_arrays_test.cpp client_gets_test.cpp
-               client_readbacks_test.cpp client_dsa_test.cpp client_multi_draw_test.cpp
-               ${PROJECT_SOURCE_DIR}/tests/state/osmesa_gl.cpp)
+               client_readbacks_test.cpp client_dsa_test.cpp client_multi_draw_test.cpp)
 target_link_libraries(glstream_client_memory_tests PRIVATE glstream_client_memory glstream_client_memory_layer
-                      glstream_unpacker GTest::gtest_main ${CMAKE_DL_LIBS})
+                      glstream_unpacker glstream_osmesa_gl GTest::gtest_main)
 gtest_discover_tests(glstream_client_memory_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
 # The test apps through configs/loopback.toml: no client-memory command may be reported

@@ -103,12 +103,14 @@ GLuint make_texture(const GlsDispatch& t, GLenum target, const Case& c, int w, i
 // glGetTextureImage of every kind of texture, glGetTextureSubImage of a region,
 // glGetnTexImage and glReadnPixels, under random pack stores (image height and image
 // skips included: GL applies them to the 3D-like textures only), with bufSize exact and
-// a pixel too small (GL_INVALID_OPERATION, nothing written).
+// a pixel too small (GL_INVALID_OPERATION, nothing written) by the whole store or by the
+// store without image skips (Mesa's bound for a 2D array). 576 iterations: 288 were the
+// fewest that caught the client refusing 2D array reads Mesa accepts.
 TEST_F(ClientDsa, TextureReadbacksUnderRandomPackStateEqualMesa) {
   std::mt19937 rng(77);
   const GLenum targets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_1D_ARRAY, GL_TEXTURE_2D_ARRAY,
                             GL_TEXTURE_CUBE_MAP};
-  for (int iteration = 0; iteration < 72; ++iteration) {
+  for (int iteration = 0; iteration < 576; ++iteration) {
     const GLenum target = targets[iteration % std::size(targets)];
     const Case& c = kCases[rng() % std::size(kCases)];
     const int w = 1 + int(rng() % 7);
@@ -123,6 +125,10 @@ TEST_F(ClientDsa, TextureReadbacksUnderRandomPackStateEqualMesa) {
     const int rx = int(rng() % w), ry = int(rng() % h), rz = int(rng() % faces);
     const int rw = 1 + int(rng() % (w - rx)), rh = 1 + int(rng() % (h - ry)), rd = 1 + int(rng() % (faces - rz));
     const bool too_small = rng() % 4 == 0;
+    // A 3D-like read's size too small by the whole store, or (bound_without_skips) by the
+    // store less its image skips: Mesa leaves them out of a 2D array's bound (it counts
+    // them for 3D textures only), so it takes the first and refuses the second.
+    const bool bound_without_skips = rng() % 2 == 0;
     // glReadnPixels reads the level's first image drawn into the framebuffer.
     const auto frame_texels = random_bytes(rng, size_t(normal_size(w, h, 1, GL_RGBA, GL_UNSIGNED_BYTE)));
     SCOPED_TRACE(testing::Message() << "iteration " << iteration << " target 0x" << std::hex << target << " format 0x"
@@ -139,6 +145,7 @@ TEST_F(ClientDsa, TextureReadbacksUnderRandomPackStateEqualMesa) {
       const auto exact = [&](int ew, int eh, int ed, int dims) {
         PixelStore s = store;
         if (dims < 3) s.image_height = 0, s.skip_images = 0;
+        if (bound_without_skips) s.skip_images = 0;
         auto l = pixel_layout(s, ew, eh, ed, c.format, c.type);
         const GLsizei b = GLsizei(l->extent) - (too_small ? GLsizei(std::max<uint64_t>(l->group_bytes, 1)) : 0);
         // The buffer holds the region under the whole store (image height and skip images

@@ -124,13 +124,24 @@ TEST_F(ClientMultiDraw, EveryResolvedMultiDrawCountsGlDrawIdLikeMesa) {
     t.glMultiDrawArraysIndirect(GL_TRIANGLES, arrays_commands, 4, 0);
     t.glDisableVertexAttribArray(1);
     t.glVertexAttribDivisor(1, 0);
+    // Element-buffer offsets that are not whole indices, client arrays: GL skips those
+    // draws and counts their gl_DrawID. An empty draw at byte 2 among whole ones (one
+    // multi-draw natively: quads 0, 2, 3 in draws 0, 2, 3's colours), then every draw at
+    // byte 2 (nothing drawn).
+    t.glVertexAttrib2f(1, 0, -1.05f);
+    const GLsizei gapped_counts[4] = {6, 0, 6, 6};
+    const void* byte_two = reinterpret_cast<const void*>(uintptr_t(2));
+    const void* gapped[4] = {nullptr, byte_two, nullptr, nullptr};
+    t.glMultiDrawElementsBaseVertex(GL_TRIANGLES, gapped_counts, GL_UNSIGNED_INT, gapped, 4, base_vertices);
+    const void* unaligned[4] = {byte_two, byte_two, byte_two, byte_two};
+    t.glMultiDrawElementsBaseVertex(GL_TRIANGLES, counts, GL_UNSIGNED_INT, unaligned, 4, base_vertices);
     t.glDisableVertexAttribArray(0);
     t.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
     t.glUseProgram(0);
   });
   gl->glDeleteProgram(program);
   gl->glDeleteBuffers(2, buffers);
-  EXPECT_EQ(multi_draws, 4) << "each multi-draw travels as one glsMultiDraw";
+  EXPECT_EQ(multi_draws, 6) << "each multi-draw travels as one glsMultiDraw";
 }
 
 // The layer takes records from the network: commands past the indices the record
@@ -159,6 +170,23 @@ TEST_F(ClientMultiDraw, LayerRefusesMultiDrawsPastTheirData) {
   server.glsMultiDraw(OP_glMultiDrawElementsBaseVertex, GL_TRIANGLES, GL_UNSIGNED_SHORT, 1,
                       reinterpret_cast<const GLuint*>(&instanced), sizeof two, two);
   EXPECT_NE(layer->take_error().find("draw 0 has 2 instances"), std::string::npos);
+  // `first` is a byte offset: client indices starting inside an index, and element-buffer
+  // offsets Mesa would draw one at a time (not whole indices apart), are refused.
+  const GLushort four[4] = {0, 1, 2, 0};
+  const MultiDrawCommand odd = {1, 1, 1, 0, 0};
+  server.glsMultiDraw(OP_glMultiDrawElements, GL_TRIANGLES, GL_UNSIGNED_SHORT, 1,
+                      reinterpret_cast<const GLuint*>(&odd), sizeof four, four);
+  EXPECT_NE(layer->take_error().find("draw 0 reads index bytes [1, 3) of the 8"), std::string::npos);
+  GLuint element_buffer = 0;
+  gl->glGenBuffers(1, &element_buffer);
+  gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, element_buffer);
+  gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, sizeof four, four, GL_STATIC_DRAW);
+  const MultiDrawCommand apart[2] = {{3, 1, 0, 0, 0}, {1, 1, 3, 0, 0}};
+  server.glsMultiDraw(OP_glMultiDrawElements, GL_TRIANGLES, GL_UNSIGNED_SHORT, 2,
+                      reinterpret_cast<const GLuint*>(apart), 0, nullptr);
+  EXPECT_NE(layer->take_error().find("offsets that are not whole indices apart"), std::string::npos);
+  gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+  gl->glDeleteBuffers(1, &element_buffer);
   // A copy of three vertices: an indirect command past them is refused, one inside drawn.
   const float vertices[6] = {0, 0, 1, 0, 0, 1};
   gl->glEnableVertexAttribArray(0);

@@ -160,6 +160,10 @@ class Rng {
   std::mt19937_64 gen_;
 };
 
-#include "wire_test_cases.inc"
+// Generated (wire_test_cases.inc, compiled once in wire_test_cases.cpp): a recording entry
+// for every packable command, and a call of command `fn` with random arguments into a and
+// b alike (false when the command has no generated case).
+void fill_recorder(GlsDispatch* d);
+bool random_call(int fn, Rng& rng, const GlsDispatch& a, const GlsDispatch& b);
 
 }  // namespace gls::wire::test

@@ -18,6 +18,7 @@
 #include "glstream/pixel_layout.h"
 #include "glstream/pixel_readbacks.h"
 #include "glstream/wire_model.h"
+#include "program_interface_reply.h"
 
 namespace gls::client_memory {
 
@@ -546,6 +547,8 @@ bool multi_draw_checks(uint32_t opcode, GLenum type, std::span<const MultiDrawCo
   const char* draw = function_of(opcode);
   const bool arrays = is_indirect_arrays(opcode), indirect = arrays || is_indirect_elements(opcode);
   const uint32_t size = arrays ? 0 : index_type_bytes(type);
+  // glMultiDrawElements(BaseVertex): `first` is the application's pointer as a byte offset.
+  const auto start = [&](const MultiDrawCommand& c) { return first_index_byte(c, size, !indirect); };
   bool draws = false;
   for (size_t i = 0; i < commands.size(); ++i) {
     const MultiDrawCommand& c = commands[i];
@@ -561,10 +564,10 @@ bool multi_draw_checks(uint32_t opcode, GLenum type, std::span<const MultiDrawCo
                          c.instance_count, c.base_instance, c.base_vertex));
       return false;
     }
-    const uint64_t end = (uint64_t(c.first) + c.count) * size;  // < 2^35: no overflow
-    if (indices && end > index_bytes) {
+    const uint64_t end = start(c) + uint64_t(c.count) * size;  // < 2^36: no overflow
+    if (indices && (end > index_bytes || start(c) % size != 0)) {
       refuse(fmt::format("glsMultiDraw({}): draw {} reads index bytes [{}, {}) of the {} the record carries", draw, i,
-                         uint64_t(c.first) * size, end, index_bytes));
+                         start(c), end, index_bytes));
       return false;
     }
     draws = draws || (c.count != 0 && c.instance_count != 0);
@@ -573,15 +576,21 @@ bool multi_draw_checks(uint32_t opcode, GLenum type, std::span<const MultiDrawCo
   if (!arrays && !indices &&
       !buffer_bound(GL_ELEMENT_ARRAY_BUFFER_BINDING, "glsMultiDraw", "GL_ELEMENT_ARRAY_BUFFER"))
     return false;
+  if (!indirect && !indices && !element_offsets_one_multi_draw(commands, size)) {
+    refuse(fmt::format("glsMultiDraw({}): element-buffer offsets that are not whole indices apart (GL would draw "
+                       "them one at a time from the offset as a buffer)",
+                       draw));
+    return false;
+  }
   if (!any_copy_live()) return true;
   for (const MultiDrawCommand& c : commands) {
     if (c.count == 0 || c.instance_count == 0) continue;
+    if (!arrays && !indices && !element_offset_drawn(start(c), size)) continue;  // GL skips it: reads nothing
     const bool inside =
         arrays ? draw_inside_copies(draw, c.first, c.count, c.instance_count, c.base_instance)
                : elements_inside_copies("glsMultiDraw", opcode, GLsizei(c.count), type,
-                                        indices ? indices + uint64_t(c.first) * size : nullptr,
-                                        uint64_t(c.first) * size, GLsizei(c.instance_count), c.base_vertex,
-                                        c.base_instance);
+                                        indices ? indices + start(c) : nullptr, start(c),
+                                        GLsizei(c.instance_count), c.base_vertex, c.base_instance);
     if (!inside) return false;
   }
   return true;
@@ -640,7 +649,7 @@ void GLAPIENTRY MultiDraw(GLuint opcode, GLenum mode, GLenum type, GLsizei drawc
   std::vector<GLint> base_vertices;
   for (const MultiDrawCommand& c : commands) {
     counts.push_back(GLsizei(c.count));
-    const uint64_t offset = uint64_t(c.first) * size;
+    const uint64_t offset = c.first;  // the application's pointer as a byte offset
     pointers.push_back(indices ? static_cast<const void*>(indices + offset) : at_offset(offset));
     base_vertices.push_back(c.base_vertex);
   }
@@ -808,6 +817,9 @@ class Layer final : public ClientMemoryLayer {
     };
     table_.glsGetObjectPtrLabel = [](GLsync sync, GLsizei buf_size, GLsizei* length, GLchar* label) {
       next->glGetObjectPtrLabel(sync, buf_size, length, label);
+    };
+    table_.glsGetProgramInterface = [](GLuint program, GLsizei buf_size, GLsizei* written, void* data) {
+      answer_program_interface(*next, program, buf_size, written, data);
     };
     // Array draws that reach the arrays as the application left them: checked against
     // the copies before GL reads them.

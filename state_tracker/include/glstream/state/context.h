@@ -47,6 +47,11 @@ struct Limits {
   int doublebuffer = -1;
   int max_color_attachments = 8;  // GL_MAX_COLOR_ATTACHMENTS (glDrawBuffer(s)' valid attachments)
   int max_renderbuffer_size = 16384;  // GL_MAX_RENDERBUFFER_SIZE
+  // Mesa's MaxTextureLevels, Max3DTextureLevels, MaxCubeTextureLevels (log2 of
+  // GL_MAX_TEXTURE_SIZE, GL_MAX_3D_TEXTURE_SIZE, GL_MAX_CUBE_MAP_TEXTURE_SIZE, plus 1) and
+  // GL_MAX_ARRAY_TEXTURE_LAYERS: glFramebufferTexture*'s level and layer bounds.
+  int max_texture_levels = 15, max_3d_texture_levels = 12, max_cube_texture_levels = 15;
+  int max_array_texture_layers = 2048;
   float max_point_size = 255.0f;  // GL_POINT_SIZE_MAX starts here
   int material_faces = 2;         // front and back (not a GL limit: the material units)
   float max_shininess = 128.0f;   // GL_SHININESS is refused above it (Mesa's MaxShininess)
@@ -263,6 +268,16 @@ class Context {
     return const_cast<Context*>(this)->buffers_of(framebuffer);
   }
   const FramebufferObjects& framebuffer_objects() const { return framebuffer_objects_; }
+  // glGet{,Named}FramebufferAttachmentParameteriv (framebuffer_attachments.cpp), as Mesa:
+  // false (GL answers) for the default framebuffer's attachments (but for the errors its
+  // visual does not decide), the format-dependent pnames of an attachment that is not
+  // GL_NONE, and framebuffers whose attachments the tracker could not follow.
+  bool get_framebuffer_attachment_parameteriv(GLenum target, GLenum attachment, GLenum pname, GLint* out) const;
+  bool get_named_framebuffer_attachment_parameteriv(GLuint framebuffer, GLenum attachment, GLenum pname,
+                                                    GLint* out) const;
+  // Attachment calls whose effect and errors the tracker left to GL (a level of an opaque
+  // texture, a renderbuffer of unknown format at GL_DEPTH_STENCIL_ATTACHMENT).
+  uint64_t attachment_calls_left_to_gl() const { return attachment_calls_left_to_gl_; }
   const VertexArrayObject& bound_vertex_array() const;
   // glPushAttrib/glPopAttrib, glPushClientAttrib/glPopClientAttrib (attrib_stacks.cpp), as
   // Mesa 22.3's attrib.c. True once after a pop that restored state the tracker does not
@@ -492,6 +507,29 @@ class Context {
   void renderbuffer_storage_plain(GLenum target, GLenum internalformat, GLsizei width, GLsizei height);
   void named_renderbuffer_storage_plain(GLuint renderbuffer, GLenum internalformat, GLsizei width, GLsizei height);
   bool read_renderbuffer_parameter(const RenderbufferObject& rb, GLenum pname, GLint* out) const;
+  // Attachments (framebuffer_attachments.cpp, as Mesa 22.3's fbobject.c).
+  FramebufferAttachment* attachment_point(FramebufferObject* fb, GLenum attachment);
+  bool attachment_framebuffer_of_target(GLenum target, FramebufferObject** fb);
+  int texture_level_check(const TextureObject& tex, GLenum target, GLint level);
+  bool texture_layer_ok(GLenum target, GLint layer);
+  void attach_texture(FramebufferObject* fb, GLenum attachment, FramebufferAttachment* att, GLuint texture,
+                      const TextureObject* tex, GLenum textarget, GLint level, GLint layer, GLboolean layered);
+  void framebuffer_texture_dims(int dims, GLenum target, GLenum attachment, GLenum textarget, GLuint texture,
+                                GLint level, GLint layer);
+  void framebuffer_texture(FramebufferObject* fb, GLenum attachment, GLuint texture, GLint level, GLint layer,
+                           bool layered_call);
+  void framebuffer_texture_target(GLenum target, GLenum attachment, GLuint texture, GLint level, GLint layer,
+                                  bool layered_call);
+  void framebuffer_texture_named(GLuint framebuffer, GLenum attachment, GLuint texture, GLint level, GLint layer,
+                                 bool layered_call);
+  void framebuffer_renderbuffer(FramebufferObject* fb, GLenum attachment, GLenum renderbuffertarget,
+                                GLuint renderbuffer);
+  void framebuffer_renderbuffer_target(GLenum target, GLenum attachment, GLenum renderbuffertarget,
+                                       GLuint renderbuffer);
+  void framebuffer_renderbuffer_named(GLuint framebuffer, GLenum attachment, GLenum renderbuffertarget,
+                                      GLuint renderbuffer);
+  void detach_deleted_object(GLenum type, GLuint name);  // GL_TEXTURE or GL_RENDERBUFFER, before it is erased
+  bool read_attachment_parameter(const FramebufferObject* fb, GLenum attachment, GLenum pname, GLint* out) const;
   // Vertex array objects (vertex_arrays.cpp). DSA lookups record GL_INVALID_OPERATION
   // and return nullptr for a name GL refuses.
   enum class VertexAttribKind { floats, integer, doubles };
@@ -563,6 +601,7 @@ class Context {
   std::map<GLuint, uint32_t> stale_feedback_slots_;
   SharedObjects objects_;  // texture objects, per share group
   VertexArrays vertex_arrays_;  // this context's own (container objects are not shared)
+  uint64_t attachment_calls_left_to_gl_ = 0;
   FramebufferObjects framebuffer_objects_;  // Mesa shares them: left to GL in share groups
   bool objects_left_to_gl_ = false;
   // Attribute stacks (attrib_stacks.cpp): each frame the values at its push (shared by
@@ -585,6 +624,10 @@ class Context {
   void push_client_attrib(GLbitfield mask);
   void pop_client_attrib();
   GLbitfield attrib_bits_changed_since_event() const;
+  // A setter Mesa 22.3 lets mark its group changed for the next pop even when it stores
+  // the same value (glClearDepth, glListBase...: the others mark only a change, which
+  // attrib_bits_changed_since_event finds by comparing values).
+  void attrib_group_set(GLbitfield bits) { attrib_event_bits_ |= bits; }
   unsigned restore_units(unsigned item, bool fixed_function_units) const;
   void restore_item(const Values& saved, unsigned item, unsigned unit);
   void restore_blend(const Values& saved);

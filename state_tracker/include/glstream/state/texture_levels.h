@@ -44,6 +44,13 @@ constexpr int kKnownLevels = 9;
 // GL_MAX_ARRAY_TEXTURE_LAYERS (256), so no limit decides whether GL accepts them.
 constexpr GLint kKnownSize = 256;
 
+// GL_TEXTURE_CUBE_MAP_POSITIVE_X..NEGATIVE_Z, and a target's face index (Mesa's
+// _mesa_tex_target_to_face: 0 for the other targets).
+constexpr bool is_cube_face(GLenum target) {
+  return target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+}
+constexpr int face_of(GLenum target) { return is_cube_face(target) ? int(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X) : 0; }
+
 // The key of a level image in TextureObject::levels (face: 0 but for cube map faces).
 constexpr uint16_t texture_level_key(int face, int level) { return uint16_t(face * 64 + level); }
 

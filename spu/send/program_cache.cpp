@@ -1,0 +1,301 @@
+#include "program_cache.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cstdio>
+#include <string>
+
+namespace gls::send {
+namespace {
+
+constexpr GLsizei kFirstAsk = 4096;  // most programs' interfaces fit: one round trip
+
+GlsDispatch server{};  // the SPU's table before this layer (the program calls as sent)
+std::function<ProgramCache*()> cache_of_thread;
+std::atomic<uint64_t> local_answers{0};
+
+// Mesa's _mesa_copy_string: at most bufSize - 1 characters and a NUL; `length` gets the
+// characters written.
+void copy_string(const std::string& s, GLsizei buf_size, GLsizei* length, GLchar* out) {
+  GLsizei n = 0;
+  for (; n + 1 < buf_size && size_t(n) < s.size(); ++n) out[n] = s[size_t(n)];
+  if (buf_size > 0) out[n] = '\0';
+  if (length) *length = n;
+}
+
+// Identifiers with member selections and array indices (no leading zeros, no blanks):
+// the only names answered without GL; anything else may parse differently there.
+bool plain_name(std::string_view name) {
+  size_t i = 0;
+  auto identifier = [&] {
+    if (i >= name.size() || !(std::isalpha(uint8_t(name[i])) || name[i] == '_')) return false;
+    while (i < name.size() && (std::isalnum(uint8_t(name[i])) || name[i] == '_')) ++i;
+    return true;
+  };
+  if (!identifier()) return false;
+  while (i < name.size()) {
+    if (name[i] == '.') {
+      ++i;
+      if (!identifier()) return false;
+    } else if (name[i] == '[') {
+      const size_t digits = ++i;
+      while (i < name.size() && std::isdigit(uint8_t(name[i]))) ++i;
+      if (i == digits || i >= name.size() || name[i] != ']' || (name[digits] == '0' && i - digits > 1)) return false;
+      ++i;
+    } else {
+      return false;
+    }
+  }
+  return true;
+}
+
+const wire::ProgramInterface* interface_of(GLuint program) {
+  ProgramCache* c = cache_of_thread ? cache_of_thread() : nullptr;
+  return c ? c->find(program, server) : nullptr;
+}
+const wire::ProgramInterface* linked_interface_of(GLuint program) {
+  const wire::ProgramInterface* p = interface_of(program);
+  return p && p->linked ? p : nullptr;
+}
+ProgramCache* cache() { return cache_of_thread ? cache_of_thread() : nullptr; }
+
+// --- the setters that make a program's cached answers stale ---
+GLuint GLAPIENTRY CreateProgram() {
+  GLuint p = server.glCreateProgram();
+  if (ProgramCache* c = cache()) c->created(p);
+  return p;
+}
+GLuint GLAPIENTRY CreateShaderProgramv(GLenum type, GLsizei count, const GLchar* const* strings) {
+  GLuint p = server.glCreateShaderProgramv(type, count, strings);
+  if (ProgramCache* c = cache()) c->created(p);
+  return p;
+}
+#define GLS_CHANGES(Name, Params, Args, program, effect)  \
+  void GLAPIENTRY Name Params {                           \
+    server.gl##Name Args;                                 \
+    if (ProgramCache* c = cache()) c->effect(program);    \
+  }
+GLS_CHANGES(LinkProgram, (GLuint p), (p), p, changed)
+GLS_CHANGES(LinkProgramARB, (GLhandleARB p), (p), p, changed)
+GLS_CHANGES(ValidateProgram, (GLuint p), (p), p, changed)  // may rewrite the info log
+GLS_CHANGES(ValidateProgramARB, (GLhandleARB p), (p), p, changed)
+GLS_CHANGES(ProgramBinary, (GLuint p, GLenum f, const void* b, GLsizei n), (p, f, b, n), p, changed)
+GLS_CHANGES(ProgramParameteri, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
+GLS_CHANGES(ProgramParameteriARB, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
+GLS_CHANGES(ProgramParameteriEXT, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
+GLS_CHANGES(DeleteProgram, (GLuint p), (p), p, deleted)
+GLS_CHANGES(DeleteObjectARB, (GLhandleARB p), (p), p, deleted)
+#undef GLS_CHANGES
+
+// --- the queries ---
+void GLAPIENTRY GetProgramiv(GLuint program, GLenum pname, GLint* params) {
+  if (const wire::ProgramInterface* p = params ? interface_of(program) : nullptr)
+    if (const int32_t* v = p->parameter(pname)) {
+      *params = *v;
+      local_answers++;
+      return;
+    }
+  server.glGetProgramiv(program, pname, params);
+}
+
+void GLAPIENTRY GetProgramInfoLog(GLuint program, GLsizei buf_size, GLsizei* length, GLchar* log) {
+  if (const wire::ProgramInterface* p = log && buf_size >= 0 ? interface_of(program) : nullptr) {
+    copy_string(p->info_log, buf_size, length, log);
+    local_answers++;
+    return;
+  }
+  server.glGetProgramInfoLog(program, buf_size, length, log);
+}
+
+// glGetUniformLocation / glGetAttribLocation of `variables` (the uniforms or attributes):
+// the cached location, or nullopt where GL must answer.
+std::optional<GLint> cached_location(GLuint program, const GLchar* name,
+                                     std::vector<wire::ProgramVariable> wire::ProgramInterface::*variables) {
+  const wire::ProgramInterface* p = name ? linked_interface_of(program) : nullptr;
+  std::optional<GLint> l = p ? variable_location(p->*variables, name) : std::nullopt;
+  if (l) local_answers++;
+  return l;
+}
+GLint GLAPIENTRY GetUniformLocation(GLuint program, const GLchar* name) {
+  std::optional<GLint> l = cached_location(program, name, &wire::ProgramInterface::uniforms);
+  return l ? *l : server.glGetUniformLocation(program, name);
+}
+GLint GLAPIENTRY GetAttribLocation(GLuint program, const GLchar* name) {
+  std::optional<GLint> l = cached_location(program, name, &wire::ProgramInterface::attributes);
+  return l ? *l : server.glGetAttribLocation(program, name);
+}
+
+// glGetActiveUniform / glGetActiveAttrib: GL's errors (a negative bufSize, an index out
+// of range) and a NULL name are GL's to answer.
+bool active_variable(const std::vector<wire::ProgramVariable>* variables, GLuint index, GLsizei buf_size,
+                     GLsizei* length, GLint* size, GLenum* type, GLchar* name) {
+  // (bufSize 0 too: Mesa may still write the NUL of an array's "[0]" there, untested.)
+  if (!variables || !name || buf_size <= 0 || index >= variables->size()) return false;
+  const wire::ProgramVariable& v = (*variables)[index];
+  copy_string(v.name, buf_size, length, name);
+  if (size) *size = v.size;
+  if (type) *type = v.type;
+  local_answers++;
+  return true;
+}
+void GLAPIENTRY GetActiveUniform(GLuint program, GLuint index, GLsizei buf_size, GLsizei* length, GLint* size,
+                                 GLenum* type, GLchar* name) {
+  const wire::ProgramInterface* p = linked_interface_of(program);
+  if (!active_variable(p ? &p->uniforms : nullptr, index, buf_size, length, size, type, name))
+    server.glGetActiveUniform(program, index, buf_size, length, size, type, name);
+}
+void GLAPIENTRY GetActiveAttrib(GLuint program, GLuint index, GLsizei buf_size, GLsizei* length, GLint* size,
+                                GLenum* type, GLchar* name) {
+  const wire::ProgramInterface* p = linked_interface_of(program);
+  if (!active_variable(p ? &p->attributes : nullptr, index, buf_size, length, size, type, name))
+    server.glGetActiveAttrib(program, index, buf_size, length, size, type, name);
+}
+
+// Uniform blocks: only where the server fetched them (its GL has them).
+const wire::ProgramInterface* blocks_of(GLuint program) {
+  const wire::ProgramInterface* p = linked_interface_of(program);
+  return p && p->parameter(GL_ACTIVE_UNIFORM_BLOCKS) ? p : nullptr;
+}
+GLuint GLAPIENTRY GetUniformBlockIndex(GLuint program, const GLchar* name) {
+  if (const wire::ProgramInterface* p = name ? blocks_of(program) : nullptr) {
+    const std::string_view n(name);
+    bool decided = plain_name(n) && n.find('[') == n.npos && n.rfind("gl_", 0) != 0;
+    for (size_t i = 0; i < p->uniform_blocks.size(); ++i) {
+      const std::string& b = p->uniform_blocks[i];
+      if (b == n) {
+        local_answers++;
+        return GLuint(i);
+      }
+      // An instance array's blocks ("B[1]") or a name GL might find by a prefix.
+      if (b.size() > n.size() && b.compare(0, n.size(), n) == 0 && (b[n.size()] == '[' || b[n.size()] == '.'))
+        decided = false;
+    }
+    if (decided) {
+      local_answers++;
+      return GL_INVALID_INDEX;
+    }
+  }
+  return server.glGetUniformBlockIndex(program, name);
+}
+void GLAPIENTRY GetActiveUniformBlockName(GLuint program, GLuint index, GLsizei buf_size, GLsizei* length,
+                                          GLchar* name) {
+  const wire::ProgramInterface* p = name && buf_size > 0 ? blocks_of(program) : nullptr;
+  if (p && index < p->uniform_blocks.size()) {
+    copy_string(p->uniform_blocks[index], buf_size, length, name);
+    local_answers++;
+    return;
+  }
+  server.glGetActiveUniformBlockName(program, index, buf_size, length, name);
+}
+
+// The interface from the server: one round trip, two for one over kFirstAsk bytes.
+std::optional<wire::ProgramInterface> fetch(GLuint program, const GlsDispatch& gl) {
+  std::vector<uint8_t> reply(static_cast<size_t>(kFirstAsk), 0);
+  GLsizei written = 0;
+  gl.glsGetProgramInterface(program, GLsizei(reply.size()), &written, reply.data());
+  if (written > kFirstAsk && uint32_t(written) <= wire::kMaxProgramInterfaceBytes) {
+    reply.assign(size_t(written), 0);
+    gl.glsGetProgramInterface(program, written, &written, reply.data());
+  }
+  Result<wire::ProgramInterface> p =
+      written >= 0 && size_t(written) <= reply.size()
+          ? wire::decode_program_interface(std::span<const uint8_t>(reply.data(), size_t(written)))
+          : Result<wire::ProgramInterface>(Error{"glsGetProgramInterface reply: an interface of " +
+                                                 std::to_string(written) + " bytes did not fit the reply"});
+  if (!p) {
+    // A failed transport has ended the application already; this is a server whose
+    // answer is wrong: its program queries go to it, and it is named once.
+    static std::atomic<bool> said{false};
+    if (!said.exchange(true))
+      std::fprintf(stderr, "glstream send: warning: %s; program queries of this program go to the server\n",
+                   p.error().message.c_str());
+    return std::nullopt;
+  }
+  return std::move(*p);
+}
+
+}  // namespace
+
+void ProgramCache::created(GLuint program) {
+  if (program) programs_[program] = Entry{};
+}
+void ProgramCache::changed(GLuint program) {
+  if (auto it = programs_.find(program); it != programs_.end()) it->second = Entry{};
+}
+void ProgramCache::deleted(GLuint program) { programs_.erase(program); }
+
+const wire::ProgramInterface* ProgramCache::find(GLuint program, const GlsDispatch& gl) {
+  auto it = programs_.find(program);
+  if (it == programs_.end()) return nullptr;
+  Entry& e = it->second;
+  if (!e.fetched) {
+    e.fetched = true;
+    e.interface = fetch(program, gl);
+  }
+  // A name the server does not know as a program (its creation failed there) is GL's.
+  return e.interface && e.interface->is_program ? &*e.interface : nullptr;
+}
+
+// Mesa 22.3 (tested: tests/net/program_queries.cpp) finds an array's element k < size as
+// "B[k]" whether the variable is listed as "B[0]" (uniforms) or as "B" (attributes, and
+// non-arrays as their element 0); and it matches names by prefix at '.' and '['
+// ("mvp.x" finds "mvp"), so a name with either is -1 only where GL says so.
+std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>& variables, std::string_view name) {
+  for (const wire::ProgramVariable& v : variables)
+    if (v.name == name) return v.location;
+  if (!plain_name(name) || name.rfind("gl_", 0) == 0) return std::nullopt;
+  std::string_view base = name;
+  uint64_t k = 0;
+  const bool indexed = name.back() == ']';
+  if (indexed) {
+    const size_t open = name.rfind('[');
+    base = name.substr(0, open);
+    for (char ch : name.substr(open + 1, name.size() - open - 2)) k = std::min<uint64_t>(k * 10 + uint64_t(ch - '0'), 1u << 31);
+  }
+  auto element = [&](const wire::ProgramVariable& v) -> std::optional<GLint> {
+    if (k >= uint64_t(std::max(v.size, 1))) return std::nullopt;  // past its end: GL's to say
+    return v.location < 0 ? -1 : GLint(v.location + int64_t(k));
+  };
+  for (const wire::ProgramVariable& v : variables) {
+    const bool listed_with_index = v.name.size() == base.size() + 3 && v.name.compare(0, base.size(), base) == 0 &&
+                                   v.name.compare(base.size(), 3, "[0]") == 0;
+    if (listed_with_index || (indexed && v.name == base && v.name.back() != ']')) return element(v);
+  }
+  if (name.find_first_of(".[") != name.npos) return std::nullopt;
+  // An identifier no active variable has, nor begins (a struct, an array of arrays): -1.
+  for (const wire::ProgramVariable& v : variables)
+    if (v.name.size() > name.size() && v.name.compare(0, name.size(), name) == 0 &&
+        (v.name[name.size()] == '[' || v.name[name.size()] == '.'))
+      return std::nullopt;
+  return -1;
+}
+
+void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cache) {
+  server = *self;
+  cache_of_thread = std::move(cache);
+  self->glCreateProgram = CreateProgram;
+  self->glCreateShaderProgramv = CreateShaderProgramv;
+  self->glLinkProgram = LinkProgram;
+  self->glLinkProgramARB = LinkProgramARB;
+  self->glValidateProgram = ValidateProgram;
+  self->glValidateProgramARB = ValidateProgramARB;
+  self->glProgramBinary = ProgramBinary;
+  self->glProgramParameteri = ProgramParameteri;
+  self->glProgramParameteriARB = ProgramParameteriARB;
+  self->glProgramParameteriEXT = ProgramParameteriEXT;
+  self->glDeleteProgram = DeleteProgram;
+  self->glDeleteObjectARB = DeleteObjectARB;
+  self->glGetProgramiv = GetProgramiv;
+  self->glGetProgramInfoLog = GetProgramInfoLog;
+  self->glGetUniformLocation = GetUniformLocation;
+  self->glGetAttribLocation = GetAttribLocation;
+  self->glGetActiveUniform = GetActiveUniform;
+  self->glGetActiveAttrib = GetActiveAttrib;
+  self->glGetUniformBlockIndex = GetUniformBlockIndex;
+  self->glGetActiveUniformBlockName = GetActiveUniformBlockName;
+}
+
+uint64_t program_cache_local_answers() { return local_answers.load(); }
+
+}  // namespace gls::send

@@ -1,0 +1,52 @@
+// Program queries answered from a per-context cache of each program's interface
+// (README.md "Local answers"; docs/decisions.md): at the first program query after a
+// link, one glsGetProgramInterface round trip fetches what glGetProgramiv,
+// glGetProgramInfoLog, glGet{Uniform,Attrib}Location, glGetActive{Uniform,Attrib},
+// glGetUniformBlockIndex and glGetActiveUniformBlockName answer; the answers are the
+// server's GL's until the program is linked, validated, given a parameter or deleted.
+// Only what is exact is answered: calls GL would answer with an error, names the
+// fetched lists cannot decide, unlinked programs' interfaces, and programs this context
+// did not create go to the server.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "glstream/gl_api.h"
+#include "glstream/program_interface.h"
+
+namespace gls::send {
+
+// One application context's programs (used by the thread it is current on).
+class ProgramCache {
+ public:
+  void created(GLuint program);  // made by this context: its queries may be cached
+  void changed(GLuint program);  // linked, validated or given a parameter: fetch anew
+  void deleted(GLuint program);  // its queries go to GL (it may live on while in use)
+  // `program`'s interface, fetched through `server` at the first ask since it changed;
+  // nullptr when GL must answer (not created here, or the fetch failed).
+  const wire::ProgramInterface* find(GLuint program, const GlsDispatch& server);
+
+ private:
+  struct Entry {
+    bool fetched = false;
+    std::optional<wire::ProgramInterface> interface;  // empty after a failed fetch
+  };
+  std::map<GLuint, Entry> programs_;
+};
+
+// The location glGetUniformLocation / glGetAttribLocation answers for `name`, derived
+// from the active variables' names and locations (GL 4.6 §7.3.1), or nullopt where the
+// list cannot decide it exactly (the server is asked then).
+std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>& variables, std::string_view name);
+
+// Wraps the program setters and queries of `self` (the SPU's table with local state
+// answers installed): `cache` gives the calling thread's current context's cache, or
+// nullptr where every program query must go to the server (no context, shared objects).
+void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cache);
+uint64_t program_cache_local_answers();
+
+}  // namespace gls::send

@@ -1,0 +1,333 @@
+// program_queries: links programs with attribute arrays, matrices, uniform arrays,
+// structs, arrays of arrays, named, anonymous and instanced uniform blocks, a failed link,
+// a program never linked, a relinked, a validated and a separable program, and prints
+// what the program queries answer (glGetProgramiv, glGetProgramInfoLog,
+// glGetActive{Attrib,Uniform}, glGet{Attrib,Uniform}Location, glGetUniformBlockIndex,
+// glGetActiveUniformBlockName), one line each. The oracle of
+// net.send_answers_program_queries_locally (tests/net/net-scenario program-queries):
+// - `--local` asks only what the send SPU's program cache answers: through
+//   configs/send.toml the lines equal native ones and the SPU made exactly one round trip
+//   per program queried after a link (the last line says how many);
+// - without it every query, with names the cache leaves to GL (bad, out of range,
+//   unusual), non-programs, shaders, deleted programs and glGetError after each group:
+//   equal to native line for line.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "app_common.h"
+#include "gl_program.h"
+
+namespace {
+
+#define FUNCTIONS(X)                                                    \
+  X(PFNGLCREATESHADERPROC, glCreateShader)                              \
+  X(PFNGLSHADERSOURCEPROC, glShaderSource)                              \
+  X(PFNGLCOMPILESHADERPROC, glCompileShader)                            \
+  X(PFNGLDELETESHADERPROC, glDeleteShader)                              \
+  X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                            \
+  X(PFNGLCREATESHADERPROGRAMVPROC, glCreateShaderProgramv)              \
+  X(PFNGLATTACHSHADERPROC, glAttachShader)                              \
+  X(PFNGLBINDATTRIBLOCATIONPROC, glBindAttribLocation)                  \
+  X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                \
+  X(PFNGLVALIDATEPROGRAMPROC, glValidateProgram)                        \
+  X(PFNGLUSEPROGRAMPROC, glUseProgram)                                  \
+  X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                            \
+  X(PFNGLPROGRAMPARAMETERIPROC, glProgramParameteri)                    \
+  X(PFNGLISPROGRAMPROC, glIsProgram)                                    \
+  X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                              \
+  X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                    \
+  X(PFNGLGETACTIVEATTRIBPROC, glGetActiveAttrib)                        \
+  X(PFNGLGETACTIVEUNIFORMPROC, glGetActiveUniform)                      \
+  X(PFNGLGETATTRIBLOCATIONPROC, glGetAttribLocation)                    \
+  X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                  \
+  X(PFNGLGETUNIFORMBLOCKINDEXPROC, glGetUniformBlockIndex)              \
+  X(PFNGLGETACTIVEUNIFORMBLOCKNAMEPROC, glGetActiveUniformBlockName)
+APPS_GL_TABLE(FUNCTIONS);
+#undef FUNCTIONS
+Gl gl;
+bool local_only = false;  // --local: only what the program cache answers
+int programs_queried = 0;  // programs queried after a link (one fetch each)
+
+const char* kVertex = R"(#version 430
+in vec4 position;
+in vec3 normal;
+in vec2 uv[2];
+in mat3 basis;
+uniform mat4 mvp;
+uniform float weights[4];
+struct Light { vec3 position; float intensity[2]; };
+uniform Light lights[2];
+uniform vec4 aa[2][3];
+layout(std140) uniform Block { vec4 color; float scales[3]; } block;
+layout(std140) uniform Plain { vec4 tint; };
+layout(std140) uniform Inst { vec4 v; } inst[2];
+out vec4 c;
+void main() {
+  vec4 sum = vec4(normal, 1.0) + vec4(uv[0], uv[1]) + vec4(basis[2], 0.0) + aa[1][2] + aa[0][1];
+  for (int i = 0; i < 4; ++i) sum += vec4(weights[i]);
+  for (int i = 0; i < 2; ++i) sum += vec4(lights[i].position, lights[i].intensity[0] + lights[i].intensity[1]);
+  sum += block.color + vec4(block.scales[2]) + tint + inst[1].v + inst[0].v;
+  c = sum;
+  gl_Position = mvp * position;
+})";
+const char* kFragment = R"(#version 430
+in vec4 c;
+uniform sampler2D tex[2];
+uniform vec3 unused_uniform;
+out vec4 color;
+void main() { color = c * texture(tex[0], vec2(0.0)) + texture(tex[1], vec2(1.0)); })";
+// Links (both compile) but fails: the fragment shader reads an input nothing writes.
+const char* kBadFragment = R"(#version 430
+in vec4 c;
+in vec4 never_written;
+out vec4 color;
+void main() { color = c + never_written; })";
+const char* kSeparable = R"(#version 430
+uniform vec4 offsets[3];
+out vec4 color;
+void main() { color = offsets[2] + offsets[0]; })";
+
+void print_error(const char* what) {
+  if (!local_only) std::printf("  glGetError after %s: 0x%x\n", what, glGetError());
+}
+
+GLuint shader(GLenum kind, const char* source) {
+  GLuint s = gl.glCreateShader(kind);
+  gl.glShaderSource(s, 1, &source, nullptr);
+  gl.glCompileShader(s);
+  return s;
+}
+
+GLuint program(const char* vertex, const char* fragment) {
+  GLuint p = gl.glCreateProgram();
+  GLuint vs = shader(GL_VERTEX_SHADER, vertex), fs = shader(GL_FRAGMENT_SHADER, fragment);
+  gl.glAttachShader(p, vs);
+  gl.glAttachShader(p, fs);
+  gl.glBindAttribLocation(p, 3, "uv");
+  gl.glLinkProgram(p);
+  return p;
+}
+
+void print_parameters(GLuint p) {
+  struct Pname { GLenum pname; const char* name; bool cached; };
+#define P(pname, cached) {pname, #pname, cached}
+  const Pname pnames[] = {P(GL_LINK_STATUS, true), P(GL_INFO_LOG_LENGTH, true), P(GL_ACTIVE_ATTRIBUTES, true),
+                          P(GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, true), P(GL_ACTIVE_UNIFORMS, true),
+                          P(GL_ACTIVE_UNIFORM_MAX_LENGTH, true), P(GL_ACTIVE_UNIFORM_BLOCKS, true),
+                          P(GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH, true), P(GL_ATTACHED_SHADERS, false),
+                          P(GL_DELETE_STATUS, false), P(GL_PROGRAM_SEPARABLE, false), P(GL_VALIDATE_STATUS, false)};
+#undef P
+  GLint linked = 0;
+  gl.glGetProgramiv(p, GL_LINK_STATUS, &linked);
+  for (const Pname& n : pnames) {
+    // An unlinked program's interface is GL's (the cache keeps its status and log only).
+    if (local_only && (!n.cached || (!linked && n.pname != GL_INFO_LOG_LENGTH && n.pname != GL_LINK_STATUS))) continue;
+    GLint v = -12345;
+    gl.glGetProgramiv(p, n.pname, &v);
+    std::printf("  glGetProgramiv %s: %d\n", n.name, v);
+  }
+  print_error("glGetProgramiv");
+  char log[4096];
+  std::memset(log, '#', sizeof log);
+  GLsizei length = -7;
+  gl.glGetProgramInfoLog(p, sizeof log, &length, log);
+  std::printf("  info log (%d): %.*s|\n", length, int(std::min<GLsizei>(std::max(length, 0), 200)), log);
+  std::memset(log, '#', 8);
+  gl.glGetProgramInfoLog(p, 4, &length, log);
+  std::printf("  info log in 4 (%d): %.8s|\n", length, log);
+  gl.glGetProgramInfoLog(p, 0, &length, log);
+  std::printf("  info log in 0 (%d): %.8s|\n", length, log);
+  gl.glGetProgramInfoLog(p, 1, nullptr, log);
+  std::printf("  info log in 1 without length: %.8s|\n", log);
+  print_error("glGetProgramInfoLog");
+}
+
+void print_variables(GLuint p, bool uniforms) {
+  GLint count = 0;
+  gl.glGetProgramiv(p, uniforms ? GL_ACTIVE_UNIFORMS : GL_ACTIVE_ATTRIBUTES, &count);
+  const char* what = uniforms ? "uniform" : "attribute";
+  for (GLint i = 0; i < count + (local_only ? 0 : 1); ++i) {
+    char name[256];
+    std::memset(name, '#', sizeof name);
+    GLsizei length = -7;
+    GLint size = -7;
+    GLenum type = 0;
+    (uniforms ? gl.glGetActiveUniform : gl.glGetActiveAttrib)(p, GLuint(i), sizeof name, &length, &size, &type, name);
+    const std::string n(name, size_t(std::clamp<GLsizei>(length, 0, 200)));
+    const GLint location = (uniforms ? gl.glGetUniformLocation : gl.glGetAttribLocation)(p, n.c_str());
+    std::printf("  active %s %d: %s (%d) size %d type 0x%x location %d\n", what, i, n.c_str(), length, size, type,
+                location);
+    std::memset(name, '#', 8);
+    (uniforms ? gl.glGetActiveUniform : gl.glGetActiveAttrib)(p, GLuint(i), 3, &length, nullptr, nullptr, name);
+    std::printf("  active %s %d in 3: %.8s (%d)\n", what, i, name, length);
+  }
+  print_error(uniforms ? "glGetActiveUniform" : "glGetActiveAttrib");
+}
+
+void print_locations(GLuint p, bool uniforms, const std::vector<const char*>& names) {
+  for (const char* name : names) {
+    const GLint l = (uniforms ? gl.glGetUniformLocation : gl.glGetAttribLocation)(p, name);
+    std::printf("  %s location \"%s\": %d\n", uniforms ? "uniform" : "attribute", name, l);
+  }
+  print_error(uniforms ? "glGetUniformLocation" : "glGetAttribLocation");
+}
+
+void print_blocks(GLuint p, const std::vector<const char*>& names) {
+  GLint count = 0;
+  gl.glGetProgramiv(p, GL_ACTIVE_UNIFORM_BLOCKS, &count);
+  for (GLint i = 0; i < count + (local_only ? 0 : 1); ++i) {
+    char name[64];
+    std::memset(name, '#', sizeof name);
+    GLsizei length = -7;
+    gl.glGetActiveUniformBlockName(p, GLuint(i), sizeof name, &length, name);
+    std::printf("  uniform block %d: %.*s (%d)\n", i, int(std::clamp<GLsizei>(length, 0, 60)), name, length);
+    gl.glGetActiveUniformBlockName(p, GLuint(i), 2, &length, name);
+    std::printf("  uniform block %d in 2: %.4s (%d)\n", i, name, length);
+  }
+  for (const char* name : names) std::printf("  uniform block index \"%s\": %u\n", name, gl.glGetUniformBlockIndex(p, name));
+  print_error("the uniform block queries");
+}
+
+// Names the cache answers, and (without --local) names it leaves to GL.
+const std::vector<const char*> kUniformNames = {"mvp", "weights", "weights[0]", "weights[3]", "lights[1].position",
+                                                "lights[1].intensity[1]", "lights[0].intensity", "aa[1][2]",
+                                                "aa[0][0]", "Block.color", "Block.scales[2]", "Block.scales", "mvp[0]", "lights[0].position[0]",
+                                                "tint", "Inst.v", "tex", "tex[1]", "nothere", "unused_uniform"};
+const std::vector<const char*> kUniformNamesForGl = {
+    "weights[4]", "lights", "lights[0]", "lights[2].position", "aa", "aa[1]", "aa[1][3]", "", "weights[01]", " mvp",
+    "weights[ 1]", "weights[]", "mvp[1]", "mvp.x", "gl_ModelViewMatrix", "block.color", "tex[2]", "Inst[1].v",
+    "weights[0][0]", "weights[0][1]", "tex[0][1]", "lights[1].position.x", "nothere.x", "nothere[0]"};
+const std::vector<const char*> kAttributeNames = {"position", "normal", "uv", "uv[0]", "uv[1]", "basis", "nothere",
+                                                  "basis[0]", "position[0]"};
+const std::vector<const char*> kAttributeNamesForGl = {"uv[2]", "gl_Vertex", "", "normal ", "uv[0][0]", "position.x"};
+const std::vector<const char*> kBlockNames = {"Block", "Plain", "Inst[0]", "Inst[1]", "Nope"};
+const std::vector<const char*> kBlockNamesForGl = {"Inst", "Inst[2]", "block", "Block[0]", ""};
+
+std::vector<const char*> names(const std::vector<const char*>& cached, const std::vector<const char*>& for_gl) {
+  std::vector<const char*> all = cached;
+  if (!local_only) all.insert(all.end(), for_gl.begin(), for_gl.end());
+  return all;
+}
+
+struct Names {
+  const std::vector<const char*>& attributes;
+  const std::vector<const char*>& uniforms;
+  const std::vector<const char*>& blocks;
+};
+const Names kFullNames{kAttributeNames, kUniformNames, kBlockNames};
+// The separable program's own names; the full program's have '.' or '[' and are not
+// its variables: GL's to decide (Mesa matches names by prefix).
+const std::vector<const char*> kSeparableUniformNames = {"offsets", "offsets[0]", "offsets[2]", "nothere", "mvp"};
+const std::vector<const char*> kSeparableAttributeNames = {"position", "nothere"};
+const std::vector<const char*> kSeparableBlockNames = {"Block", "Nope"};
+const Names kSeparableNames{kSeparableAttributeNames, kSeparableUniformNames, kSeparableBlockNames};
+
+void print_program(const char* what, GLuint p, const Names& cached = kFullNames) {
+  std::printf("program %s:\n", what);
+  ++programs_queried;
+  print_parameters(p);
+  GLint linked = 0;
+  gl.glGetProgramiv(p, GL_LINK_STATUS, &linked);
+  if (!linked && local_only) return;
+  print_variables(p, false);
+  print_variables(p, true);
+  print_locations(p, false, names(cached.attributes, kAttributeNamesForGl));
+  print_locations(p, true, names(cached.uniforms, kUniformNamesForGl));
+  print_blocks(p, names(cached.blocks, kBlockNamesForGl));
+  if (&cached != &kFullNames && !local_only) {  // the full program's names, all GL's here
+    print_locations(p, false, kAttributeNames);
+    print_locations(p, true, kUniformNames);
+    print_blocks(p, kBlockNames);
+  }
+}
+
+// Queries of names that are not linked programs: all GL's (errors included).
+void print_not_programs(GLuint unlinked, GLuint shader_name) {
+  const GLuint not_names[] = {unlinked, shader_name, 4711, 0};
+  for (GLuint p : not_names) {
+    std::printf("name %u:\n", p);
+    GLint v = -12345;
+    gl.glGetProgramiv(p, GL_LINK_STATUS, &v);
+    std::printf("  glGetProgramiv GL_LINK_STATUS: %d\n", v);
+    print_error("glGetProgramiv");
+    std::printf("  glIsProgram: %d\n", gl.glIsProgram(p));
+    std::printf("  uniform location \"mvp\": %d\n", gl.glGetUniformLocation(p, "mvp"));
+    print_error("glGetUniformLocation");
+    std::printf("  attribute location \"position\": %d\n", gl.glGetAttribLocation(p, "position"));
+    print_error("glGetAttribLocation");
+    char name[16] = "untouched";
+    GLsizei length = -7;
+    gl.glGetActiveUniform(p, 0, sizeof name, &length, nullptr, nullptr, name);
+    std::printf("  active uniform 0: %s (%d)\n", name, length);
+    print_error("glGetActiveUniform");
+    std::printf("  uniform block index \"Block\": %u\n", gl.glGetUniformBlockIndex(p, "Block"));
+    print_error("glGetUniformBlockIndex");
+  }
+}
+
+// Calls GL refuses on a linked program.
+void print_errors(GLuint p) {
+  std::printf("errors of a linked program:\n");
+  GLint v = -12345;
+  gl.glGetProgramiv(p, GL_TEXTURE_2D, &v);
+  std::printf("  glGetProgramiv GL_TEXTURE_2D: %d\n", v);
+  print_error("glGetProgramiv(GL_TEXTURE_2D)");
+  char name[16] = "untouched";
+  GLsizei length = -7;
+  gl.glGetActiveUniform(p, 0, -1, &length, nullptr, nullptr, name);
+  std::printf("  glGetActiveUniform bufSize -1: %s (%d)\n", name, length);
+  print_error("glGetActiveUniform(bufSize -1)");
+  gl.glGetProgramInfoLog(p, -1, &length, name);
+  std::printf("  glGetProgramInfoLog bufSize -1: %s (%d)\n", name, length);
+  print_error("glGetProgramInfoLog(bufSize -1)");
+  gl.glGetActiveUniformBlockName(p, 99, sizeof name, &length, name);
+  std::printf("  glGetActiveUniformBlockName 99: %s (%d)\n", name, length);
+  print_error("glGetActiveUniformBlockName(99)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--local") == 0) local_only = true;
+    else args.push_back(argv[i]);
+  }
+  apps::Options options = apps::parse_options(int(args.size()), args.data(), "program_queries");
+  apps::Window window;
+  std::string error;
+  if (!apps::create_legacy_window(options, "program_queries", window, error)) {
+    std::fprintf(stderr, "program_queries: %s\n", error.c_str());
+    return 1;
+  }
+  gl.load();
+  const GLuint full = program(kVertex, kFragment);
+  print_program("full", full);
+  // Linked again with another attribute binding: the cache must fetch anew.
+  gl.glBindAttribLocation(full, 5, "normal");
+  gl.glLinkProgram(full);
+  print_program("full, relinked with normal at 5", full);
+  gl.glValidateProgram(full);
+  print_program("full, validated", full);
+  print_program("failed link", program(kVertex, kBadFragment));
+  const GLuint never_linked = gl.glCreateProgram();
+  print_program("never linked", never_linked);
+  print_program("separable", gl.glCreateShaderProgramv(GL_FRAGMENT_SHADER, 1, &kSeparable), kSeparableNames);
+  if (!local_only) {
+    print_errors(full);
+    print_not_programs(never_linked, shader(GL_VERTEX_SHADER, kVertex));
+    // A program deleted while in use stays a program until it is no longer used.
+    gl.glUseProgram(full);
+    gl.glDeleteProgram(full);
+    print_program("deleted while in use", full);
+    gl.glUseProgram(0);
+    print_program("deleted, no longer in use", full);
+  }
+  std::printf("programs queried after a link: %d\n", programs_queried);
+  std::fflush(stdout);
+  apps::destroy_window(window);
+  return 0;
+}

@@ -1,0 +1,19 @@
+// glsGetProgramInterface on the server (glapi/glstream.xml): a program's interface read
+// from the server's GL and serialized (glstream/program_interface.h) for the send SPU's
+// program cache.
+#pragma once
+#include "glstream/gl_api.h"
+#include "glstream/program_interface.h"
+
+namespace gls::client_memory {
+
+// What `program`'s queries answer, read with GL calls that raise no error (so the
+// application's pending error stays GL's): nothing but its link status and info log
+// unless it is linked; uniform blocks only where the GL has them (3.1, ES 3.0).
+wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint program);
+
+// The record's entry: `data` gets the serialization if it fits in `buf_size` bytes;
+// `*written` is its size either way (the client asks again when it did not fit).
+void answer_program_interface(const GlsDispatch& gl, GLuint program, GLsizei buf_size, GLsizei* written, void* data);
+
+}  // namespace gls::client_memory
