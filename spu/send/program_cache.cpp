@@ -50,15 +50,15 @@ bool plain_name(std::string_view name) {
   return true;
 }
 
+ProgramCache* cache() { return cache_of_thread ? cache_of_thread() : nullptr; }
 const wire::ProgramInterface* interface_of(GLuint program) {
-  ProgramCache* c = cache_of_thread ? cache_of_thread() : nullptr;
+  ProgramCache* c = cache();
   return c ? c->find(program, server) : nullptr;
 }
 const wire::ProgramInterface* linked_interface_of(GLuint program) {
   const wire::ProgramInterface* p = interface_of(program);
   return p && p->linked ? p : nullptr;
 }
-ProgramCache* cache() { return cache_of_thread ? cache_of_thread() : nullptr; }
 
 // --- the setters that make a program's cached answers stale ---
 GLuint GLAPIENTRY CreateProgram() {
