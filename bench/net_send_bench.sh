@@ -4,8 +4,8 @@
 #      connection, on the transport glstream run uses for local servers;
 #   2. net_upload natively: Mesa's own cost for the same uploads and glFinish;
 #   3. net_upload through configs/send.toml: the real send SPU, server and render SPU
-#      with send.shared_memory=auto (arrays through shared memory; off by default);
-#   4. the same with send.shared_memory=off (the default): arrays through the socket,
+#      with send.shared_memory=auto (arrays through shared memory, the default);
+#   4. the same with send.shared_memory=off: arrays through the socket,
 #      large ones sent from the app's memory (zero-copy);
 #   5. the same with send.zero_copy_bytes=0 too: every array copied into the message
 #      (the send SPU before zero-copy sends), for the ratios in the same run.

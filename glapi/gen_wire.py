@@ -212,10 +212,48 @@ def base_kind(p):
 # Queries that return a string the client must keep (docs §5): the reply is the string.
 RETURNED_STRINGS = {"glGetString", "glGetStringi"}
 QUERY_CLASSES = ("get", "sync")
+# Probed queries (docs §3a, glstream/wire_written.h): the server runs them into outputs
+# pre-filled with a pattern (twice when needed) and the reply says which units GL wrote,
+# so a query GL refuses leaves the application's memory as it was. Every `get` with an
+# output is probed: glGet*/glIs*/glAre* have no effect but the error GL raises, which a
+# second run raises again while GL still holds the first. Not probed, run once, every
+# output copied whole: `sync` commands (they act: glRenderMode, glDeletePerfMonitorsAMD),
+# glstream's own queries that say what they wrote themselves (a `written` output), and
+# the queries below.
+PROBE_EXCLUDED = {
+    # They remove the messages they return from the log: a second run would lose them.
+    "glGetDebugMessageLog", "glGetDebugMessageLogARB", "glGetDebugMessageLogAMD",
+}
+# Probed with each output one unit (GL writes all of it or nothing; these may be
+# megabytes, whose one bit per byte would cost a second run whenever any byte is 0xAA).
+PROBE_WHOLE = {"glGetBufferSubData", "glGetBufferSubDataARB", "glGetNamedBufferSubData"}
+# A glstream query that is an application's query with a translated argument.
+PROBE_OWN = {"glsGetObjectPtrLabel"}
 
 
 def is_output(p):
     return p.pointer and not p.const
+
+
+def probed(w):
+    """Whether the query's reply carries a written map (PROBE_* above)."""
+    c = w.cmd
+    if w.cls not in QUERY_CLASSES or c.name in RETURNED_STRINGS or not any(is_output(p) for p in c.params):
+        return False
+    return (w.cls == "get" and c.name not in PROBE_EXCLUDED) or c.name in PROBE_OWN
+
+
+def unsized_output(w, p):
+    """A probed query's output sized by a table's answer for an enum (a glGet pname): an
+    enum the table lacks travels as kUnsizedMark rather than being refused, and GL's
+    answer, up to kUnsizedOutputBytes, comes back with the written map (docs §3a), so GL
+    decides what an unknown pname means (its error, or its values)."""
+    return probed(w) and wire_out(w, p) and w.sizes[p.name].kind == "table"
+
+
+def probe_unit_expr(w, p):
+    """The bytes of one unit of output p in the written map (0: the whole output)."""
+    return "0" if w.cmd.name in PROBE_WHOLE else elem_size_expr(p)
 
 
 def find_size(cmd, p, ann, tables):
@@ -545,7 +583,11 @@ def emit_pack_function(w, o):
         if blob_param(idx, p):
             o.append(f"  bool gls_blob_{p.name} = false;")
         o.append(f"  if ({p.name}) {{")
-        if s.kind in COUNTED:
+        if unsized_output(w, p):
+            o += [f"    {{ int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});",
+                  f"      if (gls_n < 0) gls_bytes_{p.name} = kUnsizedMark;  // GL decides (§3a)",
+                  f"      else if (!checked_bytes(gls_n, {elem_size_expr(p)}, &gls_bytes_{p.name}) || gls_bytes_{p.name} >= kUnsizedMark) return false; }}"]
+        elif s.kind in COUNTED:
             o += counted_bytes(w, p, f"gls_bytes_{p.name}", "return false;", "    ")
         elif s.kind == "strlen":
             o.append(f"    gls_bytes_{p.name} = std::strlen(reinterpret_cast<const char*>({p.name})) + 1;")
@@ -608,15 +650,38 @@ def emit_reply_functions(w, o):
     for p in outs:
         o.append(f"  uint64_t gls_off_{p.name} = 0, gls_bytes_{p.name} = 0;")
         o.append(f"  if ({p.name}) {{")
-        o += counted_bytes(w, p, f"gls_bytes_{p.name}", "return false;", "    ")
+        if unsized_output(w, p):
+            o += [f"    {{ int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});",
+                  f"      if (gls_n < 0) gls_bytes_{p.name} = kUnsizedOutputBytes;",
+                  f"      else if (!checked_bytes(gls_n, {elem_size_expr(p)}, &gls_bytes_{p.name})) return false; }}"]
+        else:
+            o += counted_bytes(w, p, f"gls_bytes_{p.name}", "return false;", "    ")
         o.append(f"    gls_off_{p.name} = gls_at = align8(gls_at);")
         o.append(f"    gls_at += gls_bytes_{p.name};")
         o.append("  }")
-    o.append("  if (gls_at != gls_rep.size()) return false;")
+    if probed(w):
+        # The written map (wire_written.h) follows the outputs, 8-aligned; it is checked
+        # whole before anything is copied.
+        o.append("  uint64_t gls_map_bytes = 0;")
+        for p in outs:
+            o.append(f"  if ({p.name}) gls_map_bytes += written_map_bytes(gls_bytes_{p.name}, {probe_unit_expr(w, p)});")
+        o.append("  uint64_t gls_map = gls_map_bytes ? align8(gls_at) : gls_at;")
+        o.append("  if (gls_map + gls_map_bytes != gls_rep.size()) return false;")
+        for p in outs:
+            o.append(f"  const uint8_t* gls_map_{p.name} = gls_rep.data() + gls_map;")
+            o.append(f"  if ({p.name}) {{")
+            o.append(f"    if (!written_map_valid(gls_map_{p.name}, gls_bytes_{p.name}, {probe_unit_expr(w, p)})) return false;")
+            o.append(f"    gls_map += written_map_bytes(gls_bytes_{p.name}, {probe_unit_expr(w, p)});")
+            o.append("  }")
+    else:
+        o.append("  if (gls_at != gls_rep.size()) return false;")
     if ri:
         o.append(f"  std::memcpy(gls_ret, gls_rep.data(), {ri[1]});")
     for p in outs:
-        o.append(f"  if ({p.name}) std::memcpy({p.name}, gls_rep.data() + gls_off_{p.name}, gls_bytes_{p.name});")
+        if probed(w):
+            o.append(f"  if ({p.name}) copy_written({p.name}, gls_rep.data() + gls_off_{p.name}, gls_bytes_{p.name}, {probe_unit_expr(w, p)}, gls_map_{p.name});")
+        else:
+            o.append(f"  if ({p.name}) std::memcpy({p.name}, gls_rep.data() + gls_off_{p.name}, gls_bytes_{p.name});")
     o.append("  return true;")
     o.append("}")
     o.append(f"void zero_{c.name}({', '.join(f'{p.ctype} {p.name}' for p in c.params) or 'void'}) {{")
@@ -780,7 +845,7 @@ def emit_pack(wires, parts):
              f" * Part {k} of {parts} of the packer: pack functions and packing dispatch entries. */",
              '#include "glstream/wire_names.h"', '#include "glstream/wire_pack_records.h"',
              '#include "glstream/wire_sizes.h"', "#include <cstring>", "#include <span>", "#include <string>",
-             '#include "glstream/wire_run.h"', "", "namespace gls::wire {", ""]
+             '#include "glstream/wire_run.h"', '#include "glstream/wire_written.h"', "", "namespace gls::wire {", ""]
         for _, pack, _ in part:
             o += pack
         o.append("namespace {")
@@ -822,6 +887,8 @@ def emit_decode_function(w, o):
         s = w.sizes[p.name]
         if wire_out(w, p):
             o.append(f"      uint64_t gls_off_{p.name} = 0;")
+            if unsized_output(w, p):
+                o.append(f"      uint64_t gls_size_{p.name} = gls_bytes_{p.name};  // kUnsizedOutputBytes for kUnsizedMark")
             o.append(f"      if (gls_bytes_{p.name} != kNullMark) {{")
         elif s.kind == "strings":
             o.append(f"      const {p.base}* const* {p.name} = nullptr;")
@@ -857,7 +924,14 @@ def emit_decode_function(w, o):
             o.append(f"{ind}gls_at += gls_bytes_{p.name};")
             if blob_param(idx, p):
                 o.append("        }")
-        if s.kind in COUNTED:
+        if unsized_output(w, p):
+            o.append(f"        int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
+            o.append(f"        if (gls_n < 0 && gls_bytes_{p.name} != kUnsizedMark) return bad_size_enum(\"{c.name}\", \"{p.name}\", \"{s.key}\", (uint32_t){s.key or 0});")
+            o.append(f"        uint64_t gls_want = kUnsizedOutputBytes;")
+            o.append(f"        if (gls_n >= 0 && !checked_bytes(gls_n, {elem_size_expr(p)}, &gls_want)) return size_overflow(\"{c.name}\", \"{p.name}\");")
+            o.append(f"        if (gls_n >= 0 && gls_want != gls_bytes_{p.name}) return size_mismatch(\"{c.name}\", \"{p.name}\", gls_bytes_{p.name}, gls_want);")
+            o.append(f"        gls_size_{p.name} = gls_want;")
+        elif s.kind in COUNTED:
             o.append(f"        int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});")
             o.append(f"        if (gls_n < 0) return bad_size_enum(\"{c.name}\", \"{p.name}\", \"{s.key}\", (uint32_t){s.key or 0});")
             o.append(f"        uint64_t gls_want;")
@@ -872,7 +946,7 @@ def emit_decode_function(w, o):
             o.append(f"        if (!is_attrib_list(gls_src, gls_bytes_{p.name})) return bad_attribs(\"{c.name}\", \"{p.name}\");")
         if wire_out(w, p):
             o.append(f"        gls_off_{p.name} = gls_rep_at = align8(gls_rep_at);")
-            o.append(f"        gls_rep_at += gls_bytes_{p.name};")
+            o.append(f"        gls_rep_at += gls_{'size' if unsized_output(w, p) else 'bytes'}_{p.name};")
         else:
             o.append(f"        {p.name} = reinterpret_cast<const {p.base}*>(gls_src);")
             t = translated_type(w, p)
@@ -905,6 +979,9 @@ def emit_decode_function(w, o):
         o.append("      return {};")
         o.append("}")
         return
+    if probed(w):
+        emit_probed_call(w, o)
+        return
     o.append("      uint8_t* gls_out = gls_rc.reply_space(gls_rep_at);")
     o.append(f"      if (!gls_out) return reply_too_big(\"{c.name}\", gls_rep_at);")
     for p in c.params:
@@ -916,6 +993,33 @@ def emit_decode_function(w, o):
     else:
         o.append(f"      gls_d.{c.name}({c.args()});")
     o.append("      gls_rc.send_reply(gls_rep_at);")
+    o.append("      return {};")
+    o.append("}")
+
+
+def emit_probed_call(w, o):
+    """A probed query's call (PROBE_* above): into the first pattern, once more into the
+    second when some unit still holds the first, then the reply with its written map."""
+    c = w.cmd
+    ri = ret_info(w)
+    outs = [p for p in c.params if wire_out(w, p)]
+    entries = ", ".join(f"{{gls_off_{p.name}, gls_{'size' if unsized_output(w, p) else 'bytes'}_{p.name}, {probe_unit_expr(w, p)}}}"
+                        for p in outs)
+    o.append(f"      const ProbedOutput gls_probed[] = {{{entries}}};")
+    o.append("      uint8_t* gls_out = gls_rc.probe_space(gls_rep_at, gls_probed);")
+    o.append(f"      if (!gls_out) return reply_too_big(\"{c.name}\", gls_rep_at);")
+    o.append("      auto gls_call = [&](uint8_t* gls_base) {")
+    for p in outs:
+        o.append(f"        {p.base}* {p.name} = gls_bytes_{p.name} == kNullMark ? nullptr : reinterpret_cast<{p.base}*>(gls_base + gls_off_{p.name});")
+    o.append(f"        return gls_d.{c.name}({c.args()});")
+    o.append("      };")
+    if ri:
+        o.append(f"      const {ri[0]} gls_ret = gls_call(gls_out);")
+        o.append(f"      std::memcpy(gls_out, &gls_ret, {ri[1]});")
+    else:
+        o.append("      gls_call(gls_out);")
+    o.append("      if (uint8_t* gls_again = gls_rc.probe_again(gls_probed)) gls_call(gls_again);")
+    o.append("      gls_rc.send_probed_reply(gls_rep_at, gls_probed);")
     o.append("      return {};")
     o.append("}")
 
@@ -1202,8 +1306,12 @@ def emit_tests(wires, tables, enum_values):
         o.append("  (void)gls_seed;")
         for k, p in enumerate(c.params):
             if is_output(p) and w.cls in QUERY_CLASSES:
+                # A probed query's outputs are sometimes left alone or written in part, as GL
+                # does when it refuses a query: the reply must leave those bytes as they were.
+                fill = "gls_rec.fill_probed" if probed(w) else "gls_rec.fill"
+                unit = f", {probe_unit_expr(w, p)}" if probed(w) else ""
                 o.append(f"  if ({p.name}) {{ int64_t gls_n = gls_wire_count_{c.name}_{p.name}({scalar_args(w)});"
-                         f" gls_rec.fill({p.name}, gls_n < 0 ? 0 : gls_n * (int64_t){elem_size_expr(p)}, gls_seed + {k + 1}); }}")
+                         f" {fill}({p.name}, gls_n < 0 ? 0 : gls_n * (int64_t){elem_size_expr(p)}, gls_seed + {k + 1}{unit}); }}")
         if c.name in RETURNED_STRINGS:
             o.append("  return gls_rec.answer_string(gls_seed);")
         elif c.ret != "void":

@@ -20,9 +20,14 @@ add_executable(glstream
   replay_command.cpp)
 target_link_libraries(glstream PRIVATE glstream_wire_file glstream_client_memory_layer glstream_client_memory glstream_server_command glstream_net glstream_config glstream_spu_loader glstream_wire_model glstream_state glstream_glapi CLI11::CLI11 fmt::fmt)
 target_compile_definitions(glstream PRIVATE GLSTREAM_VERSION="${PROJECT_VERSION}")
-# CLI11 and fmt are header-only and every subcommand includes them (commands.h): parsed
-# once instead of in each file, they no longer dominate the launcher's build.
-target_precompile_headers(glstream PRIVATE <CLI/CLI.hpp> <fmt/format.h> <filesystem> <functional> <string> <vector>)
+# CLI11's cost is code for its namespace-scope objects in every file that includes it
+# (about 6 s of a subcommand file's 8), which a precompiled header does not save (0.5 s);
+# so only the files that define a subcommand include it (commands.h forward-declares
+# CLI::App), and those are compiled as one unit.
+set(cli_sources main.cpp run_command.cpp spu_command.cpp config_command.cpp api_command.cpp keygen_command.cpp
+    replay_command.cpp)
+set_target_properties(glstream PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(${cli_sources} PROPERTIES UNITY_GROUP cli)
 # api coverage --state lists the limits a server sends in its handshake (server/gl_constants_probe.h).
 target_include_directories(glstream PRIVATE ${PROJECT_SOURCE_DIR}/server)
 install(TARGETS glstream RUNTIME DESTINATION bin)

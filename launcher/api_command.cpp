@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 #include "glstream/client_memory.h"
 #include "glstream/gl_api_info.h"

@@ -224,6 +224,8 @@ int state_coverage(bool summary_only) {
                in_table(state::kVertexBindingPnames, state::kVertexBindingPnameCount, e.value);
     answered = answered ||  // the bound framebuffers' draw and read buffers (framebuffer_buffers.cpp)
                in_table(state::kFramebufferBufferPnames, state::kFramebufferBufferPnameCount, e.value);
+    answered = answered ||  // render mode, name stack, pixel map sizes, attribute stack depths (legacy_state.h)
+               in_table(state::kLegacyPnames, state::kLegacyPnameCount, e.value);
     (answered ? covered : missing).push_back(&e);
   }
   // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).

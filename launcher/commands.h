@@ -6,11 +6,15 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "glstream/chain.h"
 #include "glstream/config.h"
 #include "glstream/result.h"
+
+// Only the files that define a subcommand include CLI11: its header alone costs about 6 s of
+// compile time per file (namespace-scope validators), with or without a precompiled header.
+namespace CLI {
+class App;
+}
 
 namespace gls::launcher {
 

@@ -1,6 +1,8 @@
 // glstream keygen NAME: a CURVE key pair for a server or a client (docs/network.md §CURVE).
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 #include "glstream/net/curve_keys.h"
 

@@ -1,6 +1,8 @@
 // glstream: the command-line entry point. Parses with CLI11, runs the chosen subcommand.
 #include <cstdio>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 #include "glstream/server_command.h"
 

@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 #include "glstream/client_memory_layer.h"
 #include "glstream/wire_decoder.h"

@@ -14,6 +14,8 @@
 #include "glstream/net/job_id.h"
 #include "child_process.h"
 #include "server_nodes.h"
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 #include "xvfb.h"
 

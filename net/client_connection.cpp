@@ -3,6 +3,7 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 
@@ -84,7 +85,7 @@ Result<std::unique_ptr<ClientConnection>> ClientConnection::open(const ClientOpt
     return Error{fmt::format("cannot connect to {} at {}: {}", options.server_name, options.address, e.what())};
   }
   if (auto ok = c->handshake(); !ok) return ok.error();
-  if (options.shared_memory && options.address.rfind("inproc://", 0) != 0) {
+  if (options.shared_memory && is_same_host_address(options.address)) {
     c->offer_shared_memory();
     if (!c->failure_.empty()) return Error{c->failure_};
   }
@@ -114,7 +115,8 @@ Result<void> ClientConnection::handshake() {
 // The server answers the offer before it reads any later message of this connection,
 // so the wait is one round trip; until the answer, nothing is sent.
 void ClientConnection::offer_shared_memory() {
-  auto segment = SharedSegment::create(std::min(options_.max_bytes_in_flight, kMaxSharedMemoryBytes - kSharedHeaderBytes));
+  auto segment = SharedSegment::create(
+      std::min({options_.shared_memory_bytes, options_.max_bytes_in_flight, kMaxSharedMemoryBytes - kSharedHeaderBytes}));
   if (!segment) return no_shared_memory(fmt::format("cannot create the segment: {}", segment.error().message));
   shared_ = std::move(segment.value());
   try {
@@ -180,7 +182,7 @@ void ClientConnection::handle(std::vector<zmq::message_t>& parts) {
         return fail(fmt::format("{} acknowledged message {}, but {} were sent and {} acknowledged", describe_server(),
                                 t->sequence, next_sequence_ - 1, executed_));
       executed_ = t->sequence;
-      if (shared_) shared_->release_through(executed_);
+      if (shared_) shared_->ring().release_through(executed_);
       while (!in_flight_.empty() && in_flight_.front().first <= executed_) {
         bytes_in_flight_ -= in_flight_.front().second;
         in_flight_.pop_front();
@@ -295,7 +297,7 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
     fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
     return Error{failure_};
   }
-  if (!references.empty()) shared_->assign_to(sequence);
+  if (!references.empty()) shared_->ring().assign_to(sequence);
   in_flight_.push_back({sequence, bytes});
   bytes_in_flight_ += bytes;
   stats_.messages++;
@@ -316,12 +318,12 @@ Result<std::vector<uint32_t>> ClientConnection::place_in_shared_memory(OutgoingM
   std::vector<uint32_t> references;
   for (size_t i = 1; i < message.parts.size(); ++i) {
     const OutgoingPart& p = message.parts[i];
-    if (p.size < kSharedMinBlobBytes || !shared_->could_ever_fit(p.size)) continue;
-    std::optional<uint64_t> at = shared_->allocate(p.size);
+    if (p.size < kSharedMinBlobBytes || !shared_->ring().could_ever_fit(p.size)) continue;
+    std::optional<uint64_t> at = shared_->ring().allocate(p.size);
     if (!at) {
       stats_.shared_waits++;
       auto room = wait_for(options_.reply_timeout, [&] {
-        at = shared_->allocate(p.size);
+        at = shared_->ring().allocate(p.size);
         return at.has_value() || executed_ + 1 >= next_sequence_;
       });
       if (!room) return room.error();

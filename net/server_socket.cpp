@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "glstream/net/envelope.h"
+#include "glstream/net/shared_copies.h"
 #include "glstream/net/shared_memory.h"
 #include "monitor.h"
 #include "socket_options.h"
@@ -231,7 +232,13 @@ void ServerSocket::answer_shared_memory(const PeerId& peer, Peer& p, std::span<c
         return Error{fmt::format("the client runs as uid {}, this server as uid {}", credentials.uid, geteuid())};
       peer_pid = static_cast<uint32_t>(credentials.pid);
     }
-    return SharedMapping::open(*offer, peer_pid);
+    auto mapping = SharedMapping::open(*offer, peer_pid);
+    if (!mapping) return mapping;
+    // As much as the client's ring: what it can have in flight (shared_copies.h).
+    auto copies = SharedCopies::create(mapping.value()->size() - kSharedHeaderBytes);
+    if (!copies) return copies.error();
+    p.copies = std::move(copies.value());
+    return mapping;
   };
   auto mapped = map();
   if (mapped) p.shared = std::move(mapped.value());
@@ -254,8 +261,8 @@ Result<TokenRecord> ServerSocket::resolve_references(Peer& p, std::span<const ui
     if (!span) return Error{fmt::format("blob part {} of message {}: {}", blob, token->sequence, span.error().message)};
     // Copied out at once: the client can still write the segment, and the decoder and the
     // client-memory layer check contents (a string's NUL, index ranges) that GL then reads
-    // again; from here on they all read this private copy.
-    part = span->empty() ? zmq::message_t() : zmq::message_t(span->data(), span->size());
+    // again; from here on they all read this private copy (in memory faulted in once).
+    part = p.copies->copy(*span);
   }
   return TokenRecord{token->sequence};
 }

@@ -71,4 +71,13 @@ bool is_loopback_host(const std::string& host) {
   return host.rfind("127.", 0) == 0 || host == "::1" || host == "[::1]" || host.rfind("::ffff:127.", 0) == 0;
 }
 
+bool is_same_host_address(const std::string& address) {
+  if (address.rfind("ipc://", 0) == 0) return true;
+  if (address.rfind("tcp://", 0) != 0) return false;  // inproc: one process, nothing to share
+  const size_t colon = address.rfind(':');
+  if (colon == std::string::npos || colon < 6) return false;
+  const std::string host = address.substr(6, colon - 6);
+  return host == "localhost" || is_loopback_host(host);
+}
+
 }  // namespace gls::net

@@ -44,6 +44,7 @@ Result<std::unique_ptr<SharedSegment>> SharedSegment::create(uint64_t ring_bytes
   if (getrandom(s->offer_.nonce.data(), s->offer_.nonce.size(), 0) != static_cast<ssize_t>(s->offer_.nonce.size()))
     return failed("getrandom");
   std::memcpy(s->base_, s->offer_.nonce.data(), s->offer_.nonce.size());
+  s->ring_.emplace(kSharedHeaderBytes, size);
   return s;
 }
 
@@ -57,38 +58,57 @@ void SharedSegment::close_descriptor() {
   fd_ = -1;
 }
 
-bool SharedSegment::could_ever_fit(uint64_t bytes) const {
-  return bytes <= offer_.size - kSharedHeaderBytes && round_up(bytes, kSharedAlignment) <= offer_.size - kSharedHeaderBytes;
+bool RingSpace::could_ever_fit(uint64_t bytes) const {
+  return bytes <= end_ - begin_ && round_up(bytes, kSharedAlignment) <= end_ - begin_;
 }
 
-std::optional<uint64_t> SharedSegment::allocate(uint64_t bytes) {
+std::optional<uint64_t> RingSpace::allocate(uint64_t bytes) {
   if (bytes == 0 || !could_ever_fit(bytes)) return std::nullopt;
-  const uint64_t n = round_up(bytes, kSharedAlignment), end = offer_.size;
+  const uint64_t n = round_up(bytes, kSharedAlignment);
   std::optional<uint64_t> at;
   if (blocks_.empty()) {
-    at = kSharedHeaderBytes;
+    at = begin_;
   } else {
     const uint64_t tail = blocks_.front().offset;
     if (head_ > tail) {  // live bytes are [tail, head): room after head, or before tail
-      if (end - head_ >= n) at = head_;
-      else if (tail - kSharedHeaderBytes >= n) at = kSharedHeaderBytes;
+      if (end_ - head_ >= n) at = head_;
+      else if (tail - begin_ >= n) at = begin_;
     } else if (tail - head_ >= n) {  // wrapped: the room is [head, tail)
       at = head_;
     }
   }
   if (!at) return std::nullopt;
-  blocks_.push_back({*at, n, 0});
+  blocks_.push_back({*at, n, 0, false});
   head_ = *at + n;
   return at;
 }
 
-void SharedSegment::assign_to(uint64_t sequence) {
+void RingSpace::assign_to(uint64_t sequence) {
   for (auto it = blocks_.rbegin(); it != blocks_.rend() && it->sequence == 0; ++it) it->sequence = sequence;
 }
 
-void SharedSegment::release_through(uint64_t sequence) {
-  while (!blocks_.empty() && blocks_.front().sequence != 0 && blocks_.front().sequence <= sequence) blocks_.pop_front();
-  if (blocks_.empty()) head_ = kSharedHeaderBytes;
+void RingSpace::release_through(uint64_t sequence) {
+  for (auto& b : blocks_) {
+    if (b.sequence == 0 || b.sequence > sequence) break;
+    b.released = true;
+  }
+  pop_released();
+}
+
+bool RingSpace::release(uint64_t offset) {
+  // Releases come mostly oldest first: the block is usually at the front.
+  for (auto& b : blocks_)
+    if (b.offset == offset && !b.released) {
+      b.released = true;
+      pop_released();
+      return true;
+    }
+  return false;
+}
+
+void RingSpace::pop_released() {
+  while (!blocks_.empty() && blocks_.front().released) blocks_.pop_front();
+  if (blocks_.empty()) head_ = begin_;
 }
 
 }  // namespace gls::net

@@ -45,7 +45,7 @@ add_custom_target(update-opcodes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --update
   COMMENT "Appending new commands to glapi/annotations/opcodes.txt")
 
-add_library(glstream_wire_model STATIC names.cpp wire_run.cpp program_interface.cpp ${wire_gen_dir}/wire_model.cpp)
+add_library(glstream_wire_model STATIC names.cpp wire_run.cpp wire_written.cpp program_interface.cpp ${wire_gen_dir}/wire_model.cpp)
 add_dependencies(glstream_wire_model glstream_wire_generated)
 target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)

@@ -7,7 +7,7 @@
 namespace gls::wire {
 namespace {
 
-constexpr uint32_t kProgramFlag = 1, kLinkedFlag = 2;
+constexpr uint32_t kProgramFlag = 1, kLinkedFlag = 2, kShaderFlag = 4;
 
 void put_u32(std::vector<uint8_t>& out, uint32_t v) {
   const size_t at = out.size();
@@ -94,7 +94,7 @@ const int32_t* ProgramInterface::parameter(uint32_t pname) const {
 std::vector<uint8_t> encode_program_interface(const ProgramInterface& p) {
   std::vector<uint8_t> out;
   put_u32(out, kProgramInterfaceVersion);
-  put_u32(out, (p.is_program ? kProgramFlag : 0) | (p.linked ? kLinkedFlag : 0));
+  put_u32(out, (p.is_program ? kProgramFlag : 0) | (p.linked ? kLinkedFlag : 0) | (p.is_shader ? kShaderFlag : 0));
   put_u32(out, static_cast<uint32_t>(p.parameters.size()));
   for (const auto& [pname, value] : p.parameters) {
     put_u32(out, pname);
@@ -105,6 +105,11 @@ std::vector<uint8_t> encode_program_interface(const ProgramInterface& p) {
   put_variables(out, p.uniforms);
   put_u32(out, static_cast<uint32_t>(p.uniform_blocks.size()));
   for (const std::string& b : p.uniform_blocks) put_string(out, b);
+  put_string(out, p.source);
+  put_u32(out, static_cast<uint32_t>(p.uniform_pnames.size()));
+  for (uint32_t pname : p.uniform_pnames) put_u32(out, pname);
+  for (const std::vector<int32_t>& values : p.uniform_values)
+    for (int32_t v : values) put_u32(out, static_cast<uint32_t>(v));
   return out;
 }
 
@@ -120,10 +125,11 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
                              kProgramInterfaceVersion)};
   auto flags = r.u32("flags");
   if (!flags) return flags.error();
-  if (*flags & ~(kProgramFlag | kLinkedFlag))
+  if (*flags & ~(kProgramFlag | kLinkedFlag | kShaderFlag))
     return Error{fmt::format("glsGetProgramInterface reply: unknown flags {:#x}", *flags)};
   p.is_program = *flags & kProgramFlag;
   p.linked = *flags & kLinkedFlag;
+  p.is_shader = *flags & kShaderFlag;
   auto parameters = r.count("parameters", 8);
   if (!parameters) return parameters.error();
   for (uint32_t k = 0; k < *parameters; ++k) {
@@ -147,10 +153,40 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
     if (!name) return name.error();
     p.uniform_blocks.push_back(std::move(*name));
   }
+  auto source = r.string("shader source");
+  if (!source) return source.error();
+  p.source = std::move(*source);
+  auto uniform_pnames = r.count("uniform pnames", 4);
+  if (!uniform_pnames) return uniform_pnames.error();
+  for (uint32_t k = 0; k < *uniform_pnames; ++k) {
+    auto pname = r.u32("uniform pname");
+    if (!pname) return pname.error();
+    p.uniform_pnames.push_back(*pname);
+  }
+  // One value per pname and uniform: checked whole before anything is allocated.
+  if (!p.uniform_pnames.empty() &&
+      uint64_t(p.uniform_pnames.size()) * p.uniforms.size() * 4 != r.left())
+    return Error{fmt::format("glsGetProgramInterface reply: {} bytes of uniform values for {} uniforms of {} pnames "
+                             "(not one value each)",
+                             r.left(), p.uniforms.size(), p.uniform_pnames.size())};
+  if (!p.uniform_pnames.empty()) p.uniform_values.assign(p.uniforms.size(), {});
+  for (std::vector<int32_t>& values : p.uniform_values)
+    for (size_t k = 0; k < p.uniform_pnames.size(); ++k) {
+      auto v = r.u32("uniform value");
+      if (!v) return v.error();
+      values.push_back(static_cast<int32_t>(*v));
+    }
   if (r.left() != 0)
-    return Error{fmt::format("glsGetProgramInterface reply: {} bytes after the uniform blocks", r.left())};
-  if (!p.is_program && (p.linked || !p.parameters.empty() || !p.attributes.empty() || !p.uniforms.empty()))
+    return Error{fmt::format("glsGetProgramInterface reply: {} bytes after the uniform values", r.left())};
+  if (p.is_program && p.is_shader)
+    return Error{"glsGetProgramInterface reply: a name that is both a program and a shader"};
+  const bool has_variables = !p.attributes.empty() || !p.uniforms.empty() || !p.uniform_blocks.empty();
+  if (!p.is_program && (p.linked || has_variables || (!p.is_shader && (!p.parameters.empty() || !p.info_log.empty()))))
     return Error{"glsGetProgramInterface reply: an interface for a name that is not a program"};
+  if (!p.is_shader && !p.source.empty())
+    return Error{"glsGetProgramInterface reply: a shader source for a name that is not a shader"};
+  if (!p.linked && !p.uniform_pnames.empty())
+    return Error{"glsGetProgramInterface reply: uniform values for a program that is not linked"};
   return p;
 }
 

@@ -11,9 +11,13 @@ add_custom_command(
   OUTPUT ${state_gen_outputs}
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/gen_state.py
           --items ${CMAKE_CURRENT_SOURCE_DIR}/state_items.py --out-dir ${state_gen_dir} --gl-xml ${GLS_GL_XML}
-  DEPENDS gen_state.py state_items.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
+          --pack-records ${PROJECT_BINARY_DIR}/generated/wire/glstream/wire_pack_records.h
+  DEPENDS gen_state.py state_items.py display_lists.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
+          ${PROJECT_BINARY_DIR}/generated/wire/glstream/wire_pack_records.h
   COMMENT "Generating the state tracker from state_items.py")
 add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
+# Display lists record tracked calls as wire records (the packer's list of them).
+add_dependencies(glstream_state_generated glstream_wire_generated)
 
 add_library(glstream_state STATIC
   bits.cpp
@@ -29,6 +33,10 @@ add_library(glstream_state STATIC
   framebuffer_buffers.cpp
   renderbuffer_storage.cpp
   attrib_stacks.cpp
+  display_lists.cpp
+  render_modes.cpp
+  pixel_maps.cpp
+  client_arrays.cpp
   vertex_arrays.cpp
   vertex_array_multi_binds.cpp
   vertex_attribs.cpp
@@ -39,3 +47,5 @@ add_library(glstream_state STATIC
 add_dependencies(glstream_state glstream_state_generated)
 target_include_directories(glstream_state PUBLIC include ${state_gen_dir})
 target_link_libraries(glstream_state PUBLIC glstream_glapi_headers)
+# Display lists: recorded with the packer, replayed with the unpacker (display_lists.cpp).
+target_link_libraries(glstream_state PRIVATE glstream_packer glstream_unpacker)

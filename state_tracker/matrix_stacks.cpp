@@ -271,9 +271,11 @@ bool Context::derived_query(GLenum pname, double* values, int* count, bool* norm
       m = v.texture_top[0], transpose = true;
       break;
     default:
-      // The attribute stack depths (attrib_stacks.cpp), not listed either: Diff/Switch
-      // leave the stacks to the stream.
-      if (!attrib_stack_query(pname, values)) return false;
+      // The attribute stack depths (attrib_stacks.cpp), the render mode, name stack and
+      // pixel map sizes (kLegacyPnames), not listed either: Diff/Switch leave them to the
+      // stream.
+      // GL_LIST_INDEX and GL_LIST_MODE (display_lists.cpp): the compilation's, not state.
+      if (!legacy_query(pname, values) && !list_query(pname, values)) return false;
       *count = 1;
       return true;
   }

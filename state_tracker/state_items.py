@@ -197,7 +197,8 @@ for cap in TEXTURE_ENABLES:
     item('enable_' + cap.lower(), 'texture_enable', [F('GL_' + cap, 'bool', fixed_function_unit=beyond)],
          'enable:GL_' + cap, units='texture')
 ENUM_LISTS['texture_enable_cap'] = ['GL_' + c for c in TEXTURE_ENABLES]
-# Client arrays are vertex array object state, not tracked yet: valid caps, no error.
+# Client arrays are vertex array object state: glEnable/glDisable of these caps are
+# glEnableClientState/glDisableClientState, as Mesa (client_arrays.cpp).
 ENUM_LISTS['untracked_cap'] = ['GL_' + c for c in '''VERTEX_ARRAY NORMAL_ARRAY COLOR_ARRAY INDEX_ARRAY
   TEXTURE_COORD_ARRAY EDGE_FLAG_ARRAY FOG_COORD_ARRAY SECONDARY_COLOR_ARRAY'''.split()]
 # Per-index caps (glEnablei/glIsEnabledi): blending per draw buffer, the scissor test per
@@ -621,6 +622,15 @@ cmd('glPixelTransferi', 'GLenum pname, GLint param_i', 'enum:pixel_transfer int:
     'const GLfloat param = GLfloat(param_i);' + PIXEL_TRANSFER_BODY)
 item('pixel_zoom', 'pixel_transfer', [F('GL_ZOOM_X', 'float', 1, 1), F('GL_ZOOM_Y', 'float', 1, 1)], 'glPixelZoom(*)')
 cmd('glPixelZoom', 'GLfloat xfactor, GLfloat yfactor', 'float:-3:3 float:-3:3', 'set_pixel_zoom(xfactor, yfactor);')
+# Pixel maps (hand-written, pixel_maps.cpp: Context::pixel_maps_, answered by glGetPixelMap*
+# and GL_PIXEL_MAP_*_SIZE, left to the stream by Diff/Switch). Random calls: legacy_oracle.cpp
+# (sizes around the powers of two and the table limit, an unpack buffer now and then).
+cmd('glPixelMapfv', 'GLenum map, GLsizei mapsize, const GLfloat * values', 'none',
+    'pixel_map(map, mapsize, PixelMapForm::f, values);')
+cmd('glPixelMapuiv', 'GLenum map, GLsizei mapsize, const GLuint * values', 'none',
+    'pixel_map(map, mapsize, PixelMapForm::ui, values);')
+cmd('glPixelMapusv', 'GLenum map, GLsizei mapsize, const GLushort * values', 'none',
+    'pixel_map(map, mapsize, PixelMapForm::us, values);')
 
 # --- Evaluator grids (compatibility) ---------------------------------------------------
 item('map1_grid', 'evaluator', [F('GL_MAP1_GRID_DOMAIN', 'float', 2, [0, 1]), F('GL_MAP1_GRID_SEGMENTS', 'int', 1, 1)],
@@ -1045,8 +1055,44 @@ cmd('glMultiTexCoord4fv', 'GLenum target, const GLfloat * v_', 'texture_unit fv:
 
 item('list_base', 'lists', [F('GL_LIST_BASE', 'int')], 'glListBase(*)')  # Mesa reads it as a signed int
 cmd('glListBase', 'GLuint base', 'uint:0:4294967295', 'set_list_base(GLint(base)); attrib_group_set(GL_LIST_BIT);')
+# Display lists (hand-written, display_lists.cpp; Mesa 22.3's dlist.c): glNewList/glEndList
+# record the tracked calls Mesa compiles (display_lists.py lists those it executes at once),
+# glCallList(s) replay them; GL_LIST_INDEX and GL_LIST_MODE are answered as derived
+# pnames. Random calls: display_list_oracle.cpp (lists around the other random calls).
+cmd('glNewList', 'GLuint list, GLenum mode', 'none', 'new_list(list, mode);')
+cmd('glEndList', '', 'none', 'end_list();')
+cmd('glCallList', 'GLuint list', 'none', 'call_list(list);')
+cmd('glCallLists', 'GLsizei n, GLenum type, const void * lists', 'none', 'call_lists(n, type, lists);')
+cmd('glDeleteLists', 'GLuint list, GLsizei range', 'none', 'delete_lists(list, range);')
+# Render mode, selection and feedback buffers, name stack (hand-written, render_modes.cpp:
+# Context::render_mode_, answered by glGet, left to the stream by Diff/Switch: a
+# destination's glRenderMode needs the application's buffer). glRenderMode returns GL's
+# count. Random calls: legacy_oracle.cpp (weighted so that sequences reach GL_SELECT and
+# fill the name stack; buffers that outlive the calls).
+cmd('glRenderMode', 'GLenum mode', 'none', 'render_mode(mode);', returns='GLint')
+cmd('glSelectBuffer', 'GLsizei size, GLuint * buffer', 'none', 'select_buffer(size);')
+cmd('glFeedbackBuffer', 'GLsizei size, GLenum type, GLfloat * buffer', 'none', 'feedback_buffer(size, type, buffer);')
+cmd('glInitNames', '', 'none', 'init_names();')
+cmd('glPushName', 'GLuint name', 'none', 'push_name();')
+cmd('glPopName', '', 'none', 'pop_name();')
+cmd('glLoadName', 'GLuint name', 'none', 'load_name();')
 item('client_active_texture', 'client', [F('GL_CLIENT_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')],
      'glClientActiveTexture(*)')
+# The client array enables (hand-written, client_arrays.cpp: per vertex array object).
+# GL_PRIMITIVE_RESTART_NV is a client state of NV_primitive_restart (GL_PRIMITIVE_RESTART).
+ENUM_LISTS['client_state_cap'] = ENUM_LISTS['untracked_cap'] + ['GL_PRIMITIVE_RESTART_NV']
+cmd('glEnableClientState', 'GLenum array', 'enum:client_state_cap', 'client_state(array, true);')
+cmd('glDisableClientState', 'GLenum array', 'enum:client_state_cap', 'client_state(array, false);')
+# EXT_direct_state_access's per-unit forms: GL_TEXTURE_COORD_ARRAY of unit `index` only.
+for name, on in (('glEnableClientStateiEXT', 'true'), ('glDisableClientStateiEXT', 'false'),
+                 ('glEnableClientStateIndexedEXT', 'true'), ('glDisableClientStateIndexedEXT', 'false')):
+    cmd(name, 'GLenum array, GLuint index', 'enum:client_state_cap uint:0:9', 'client_state_unit(array, index, %s);' % on)
+# Sets the client arrays' enables (kept), formats and pointers (not kept); the errors of
+# the gl*Pointer calls it makes are mirrored (client_arrays.cpp).
+ENUM_LISTS['interleaved_format'] = ['GL_' + f for f in '''V2F V3F C4UB_V2F C4UB_V3F C3F_V3F N3F_V3F C4F_N3F_V3F
+  T2F_V3F T4F_V4F T2F_C4UB_V3F T2F_C3F_V3F T2F_N3F_V3F T2F_C4F_N3F_V3F T4F_C4F_N3F_V4F'''.split()]
+cmd('glInterleavedArrays', 'GLenum format, GLsizei stride, const void * pointer', 'enum:interleaved_format int:-1:64 null|offset:0:64',
+    'interleaved_arrays(format, stride, pointer);')
 cmd('glClientActiveTexture', 'GLenum texture', 'texture_unit', '''
   if (texture < GL_TEXTURE0 || texture - GL_TEXTURE0 >= GLuint(limits_.max_texture_units))
     return error(GL_INVALID_ENUM);
@@ -1703,7 +1749,7 @@ ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE);%s return;' %
                            'return%s; set_enable_%s(active_unit(), VALUE); return;'
                            % (c, ' error(GL_INVALID_OPERATION)' if 'GEN' in c else '', c[3:].lower())
                            for c in ENUM_LISTS['texture_enable_cap']] +
-                          ['    case %s: return;' % c for c in ENUM_LISTS['untracked_cap']] +
+                          ['    case %s: return client_state(cap, VALUE);' % c for c in ENUM_LISTS['untracked_cap']] +
                           ['    case %s: for (unsigned i = 0; i < unsigned(limits_.%s); ++i) set_enable_%s(i, VALUE); '
                            'return;' % (c, limit, name) for c, name, limit in INDEXED_ENABLES] +
                           # Mesa takes the sample coverage invert flag as a cap too.

@@ -130,6 +130,9 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::is_texture, &GlsDispatch::glIsTexture>(table);
   answer_locally<&Context::is_enabled, &GlsDispatch::glIsEnabled>(table);
   answer_locally<&Context::is_enabledi, &GlsDispatch::glIsEnabledi>(table);
+  answer_locally<&Context::get_pixel_mapfv, &GlsDispatch::glGetPixelMapfv>(table);
+  answer_locally<&Context::get_pixel_mapuiv, &GlsDispatch::glGetPixelMapuiv>(table);
+  answer_locally<&Context::get_pixel_mapusv, &GlsDispatch::glGetPixelMapusv>(table);
   table->glGetString = get_string;
   table->glGetStringi = get_stringi;
 }

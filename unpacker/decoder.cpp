@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "glstream/wire_model.h"
@@ -33,6 +34,67 @@ uint8_t* RecordContext::reply_space(uint64_t bytes) {
 
 void RecordContext::send_reply(uint64_t bytes) {
   if (reply) reply(reply_user, {reinterpret_cast<const uint8_t*>(reply_.data()), static_cast<size_t>(bytes)});
+}
+
+namespace {
+// The written map's size, and the reply's: the map follows the outputs 8-aligned, and a
+// query with no non-NULL output has none (docs §3a).
+uint64_t written_map_size(std::span<const ProbedOutput> outputs) {
+  uint64_t bytes = 0;
+  for (const ProbedOutput& o : outputs)
+    if (o.bytes != kNullMark) bytes += written_map_bytes(o.bytes, o.unit);
+  return bytes;
+}
+uint64_t probed_reply_size(uint64_t payload, uint64_t map_bytes) {
+  return map_bytes ? align8(payload) + map_bytes : payload;
+}
+}  // namespace
+
+uint8_t* RecordContext::probe_space(uint64_t payload, std::span<const ProbedOutput> outputs) {
+  // payload <= max_reply_bytes is checked first, so the sum cannot overflow.
+  if (payload > max_reply_bytes) return nullptr;
+  uint8_t* out = reply_space(probed_reply_size(payload, written_map_size(outputs)));
+  if (!out) return nullptr;
+  for (const ProbedOutput& o : outputs)
+    if (o.bytes != kNullMark) std::memset(out + o.offset, kProbeFirstPattern, size_t(o.bytes));
+  second_used_ = false;
+  return out;
+}
+
+uint8_t* RecordContext::probe_again(std::span<const ProbedOutput> outputs) {
+  const auto* first = reinterpret_cast<const uint8_t*>(reply_.data());
+  bool needed = false;
+  uint64_t payload = 0;
+  for (const ProbedOutput& o : outputs) {
+    if (o.bytes == kNullMark) continue;
+    needed = needed || needs_second_run(first + o.offset, o.bytes, o.unit);
+    payload = std::max(payload, o.offset + o.bytes);
+  }
+  if (!needed) return nullptr;
+  // The same slack as the reply's: GL may write past what our tables say here too.
+  const size_t words = static_cast<size_t>((payload + kReplySlackBytes + 7) / 8);
+  if (second_.size() < words) second_.resize(words);
+  std::memset(second_.data(), kProbeSecondPattern, words * 8);
+  second_used_ = true;
+  ++second_runs;
+  return reinterpret_cast<uint8_t*>(second_.data());
+}
+
+void RecordContext::send_probed_reply(uint64_t payload, std::span<const ProbedOutput> outputs) {
+  auto* out = reinterpret_cast<uint8_t*>(reply_.data());
+  const auto* second = second_used_ ? reinterpret_cast<const uint8_t*>(second_.data()) : nullptr;
+  const uint64_t map_bytes = written_map_size(outputs);
+  uint8_t* map = out + align8(payload);
+  for (const ProbedOutput& o : outputs) {
+    if (o.bytes == kNullMark) continue;
+    mark_written(out + o.offset, second ? second + o.offset : nullptr, o.bytes, o.unit, map);
+    map += written_map_bytes(o.bytes, o.unit);
+  }
+  // GL may have written past an output into the slack where the map now lies: the map is
+  // written after both runs, and the bytes between the payload and the map are zeroed.
+  if (map_bytes) std::memset(out + payload, 0, size_t(align8(payload) - payload));
+  second_used_ = false;
+  send_reply(probed_reply_size(payload, map_bytes));
 }
 
 Decoder::Decoder(const GlsDispatch& target, std::shared_ptr<NameSpaces> names, DecodeLimits limits)

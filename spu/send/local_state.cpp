@@ -117,6 +117,8 @@ state::Limits limits_from(const net::GlConstants& c, int stencil_bits, int doubl
   l.max_3d_texture_levels = levels(GL_MAX_3D_TEXTURE_SIZE, l.max_3d_texture_levels);
   l.max_cube_texture_levels = levels(GL_MAX_CUBE_MAP_TEXTURE_SIZE, l.max_cube_texture_levels);
   l.max_array_texture_layers = limit_int(c, GL_MAX_ARRAY_TEXTURE_LAYERS, l.max_array_texture_layers);
+  l.max_name_stack_depth = limit_int(c, GL_MAX_NAME_STACK_DEPTH, l.max_name_stack_depth);
+  l.max_pixel_map_table = std::min(limit_int(c, GL_MAX_PIXEL_MAP_TABLE, l.max_pixel_map_table), state::kMaxPixelMapTable);
   if (stencil_bits >= 0) l.stencil_bits = stencil_bits;
   if (doublebuffer >= 0) l.doublebuffer = doublebuffer != 0;
   return l;
@@ -413,6 +415,26 @@ void GLAPIENTRY pop_PopClientAttrib() {
   lost_at_pop("glPopClientAttrib");
 }
 
+// glCallList/glCallLists/glEndList: tracked (display lists record the tracked calls), but
+// a list holding a call the tracker could not record, or any list of a share group (other
+// contexts' lists are unknown here), ends local answers (Context::take_lost_list()).
+GlsDispatch tracked_lists{};
+void lost_at_list(const char* name) {
+  if (AppContext* a = current; a && a->state && a->in_sync && a->state->take_lost_list()) stop_local_answers(name);
+}
+void GLAPIENTRY list_CallList(GLuint list) {
+  tracked_lists.glCallList(list);
+  lost_at_list("glCallList");
+}
+void GLAPIENTRY list_CallLists(GLsizei n, GLenum type, const void* lists) {
+  tracked_lists.glCallLists(n, type, lists);
+  lost_at_list("glCallLists");
+}
+void GLAPIENTRY list_EndList() {
+  tracked_lists.glEndList();
+  lost_at_list("glEndList");
+}
+
 // The command without its type suffix: glColor3ub, glColor4fv -> glColor.
 std::string family(const std::string& name) {
   static const std::regex suffix("([1-4])?(i64|ub|us|ui|b|s|i|f|d|x)?(_v|v)?(ARB|EXT|NV|SGIS|OES|MESA|ATI|IBM)?$");
@@ -422,7 +444,7 @@ std::string family(const std::string& name) {
 // Untracked commands that change state the tracker answers: untracked variants of a
 // tracked setter (same family), and these, which change tracked state as a side effect.
 const std::regex kSideEffects(
-    "gl(CallLists?|NewList|EndList|ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
+    "gl(ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
     "RasterPos.*|WindowPos.*|Bitmap|Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
     "BindImageTextures?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
     "Framebuffer(Draw|Read)Buffers?EXT|(Named)?RenderbufferStorage.*(EXT|AMD|NV)|"
@@ -474,6 +496,10 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   tracked_pops = *self;
   self->glPopAttrib = pop_PopAttrib;
   self->glPopClientAttrib = pop_PopClientAttrib;
+  tracked_lists = *self;
+  self->glCallList = list_CallList;
+  self->glCallLists = list_CallLists;
+  self->glEndList = list_EndList;
   tracked_maps = *self;
   self->glMapBuffer = map_MapBuffer;
   self->glMapBufferRange = map_MapBufferRange;

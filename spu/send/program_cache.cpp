@@ -86,26 +86,70 @@ GLS_CHANGES(ProgramParameteriARB, (GLuint p, GLenum n, GLint v), (p, n, v), p, c
 GLS_CHANGES(ProgramParameteriEXT, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
 GLS_CHANGES(DeleteProgram, (GLuint p), (p), p, deleted)
 GLS_CHANGES(DeleteObjectARB, (GLhandleARB p), (p), p, deleted)
+// GL_ATTACHED_SHADERS.
+GLS_CHANGES(AttachShader, (GLuint p, GLuint s), (p, s), p, changed)
+GLS_CHANGES(AttachObjectARB, (GLhandleARB p, GLhandleARB s), (p, s), p, changed)
+GLS_CHANGES(DetachShader, (GLuint p, GLuint s), (p, s), p, changed)
+GLS_CHANGES(DetachObjectARB, (GLhandleARB p, GLhandleARB s), (p, s), p, changed)
+// Shaders: a source (GL_SHADER_SOURCE_LENGTH), a compile or specialization (status, log).
+GLS_CHANGES(ShaderSource, (GLuint s, GLsizei n, const GLchar* const* t, const GLint* l), (s, n, t, l), s, changed)
+GLS_CHANGES(ShaderSourceARB, (GLhandleARB s, GLsizei n, const GLcharARB** t, const GLint* l), (s, n, t, l), s, changed)
+GLS_CHANGES(CompileShader, (GLuint s), (s), s, changed)
+GLS_CHANGES(CompileShaderARB, (GLhandleARB s), (s), s, changed)
+GLS_CHANGES(CompileShaderIncludeARB, (GLuint s, GLsizei n, const GLchar* const* p, const GLint* l), (s, n, p, l), s,
+            changed)
+GLS_CHANGES(SpecializeShader, (GLuint s, const GLchar* e, GLuint n, const GLuint* i, const GLuint* v),
+            (s, e, n, i, v), s, changed)
+GLS_CHANGES(SpecializeShaderARB, (GLuint s, const GLchar* e, GLuint n, const GLuint* i, const GLuint* v),
+            (s, e, n, i, v), s, changed)
+GLS_CHANGES(DeleteShader, (GLuint s), (s), s, deleted)
 #undef GLS_CHANGES
-
-// --- the queries ---
-void GLAPIENTRY GetProgramiv(GLuint program, GLenum pname, GLint* params) {
-  if (const wire::ProgramInterface* p = params ? interface_of(program) : nullptr)
-    if (const int32_t* v = p->parameter(pname)) {
-      *params = *v;
-      local_answers++;
-      return;
-    }
-  server.glGetProgramiv(program, pname, params);
+GLuint GLAPIENTRY CreateShader(GLenum type) {
+  GLuint s = server.glCreateShader(type);
+  if (ProgramCache* c = cache()) c->created(s);
+  return s;
+}
+void GLAPIENTRY ShaderBinary(GLsizei count, const GLuint* shaders, GLenum format, const void* binary, GLsizei length) {
+  server.glShaderBinary(count, shaders, format, binary, length);
+  if (ProgramCache* c = cache())
+    for (GLsizei i = 0; shaders && i < count; ++i) c->changed(shaders[i]);
 }
 
+// --- the queries: answered from `p` (a program's or shader's interface, nullptr: GL's) ---
+// glGetProgramiv / glGetShaderiv: a pname the interface carries.
+bool cached_parameter(const wire::ProgramInterface* p, GLenum pname, GLint* params) {
+  const int32_t* v = p && params ? p->parameter(pname) : nullptr;
+  if (!v) return false;
+  *params = *v;
+  local_answers++;
+  return true;
+}
+// glIsProgram / glIsShader: true where the interface says so (false is GL's to say).
+bool cached_is(const wire::ProgramInterface* p) {
+  if (p) local_answers++;
+  return p != nullptr;
+}
+// The info logs and glGetShaderSource, copied as Mesa does (a negative bufSize and a NULL
+// buffer are GL's).
+bool cached_string(const wire::ProgramInterface* p, std::string wire::ProgramInterface::*text, GLsizei buf_size,
+                   GLsizei* length, GLchar* out) {
+  if (!p || !out || buf_size < 0) return false;
+  copy_string(p->*text, buf_size, length, out);
+  local_answers++;
+  return true;
+}
+
+void GLAPIENTRY GetProgramiv(GLuint program, GLenum pname, GLint* params) {
+  if (!cached_parameter(params ? interface_of(program) : nullptr, pname, params))
+    server.glGetProgramiv(program, pname, params);
+}
+GLboolean GLAPIENTRY IsProgram(GLuint program) {
+  return cached_is(interface_of(program)) ? GL_TRUE : server.glIsProgram(program);
+}
 void GLAPIENTRY GetProgramInfoLog(GLuint program, GLsizei buf_size, GLsizei* length, GLchar* log) {
-  if (const wire::ProgramInterface* p = log && buf_size >= 0 ? interface_of(program) : nullptr) {
-    copy_string(p->info_log, buf_size, length, log);
-    local_answers++;
-    return;
-  }
-  server.glGetProgramInfoLog(program, buf_size, length, log);
+  const wire::ProgramInterface* p = log && buf_size >= 0 ? interface_of(program) : nullptr;
+  if (!cached_string(p, &wire::ProgramInterface::info_log, buf_size, length, log))
+    server.glGetProgramInfoLog(program, buf_size, length, log);
 }
 
 // glGetUniformLocation / glGetAttribLocation of `variables` (the uniforms or attributes):
@@ -189,6 +233,44 @@ void GLAPIENTRY GetActiveUniformBlockName(GLuint program, GLuint index, GLsizei 
   server.glGetActiveUniformBlockName(program, index, buf_size, length, name);
 }
 
+// glGetActiveUniformsiv: Mesa checks every index before it writes any value, and a pname
+// the server did not fetch (or one GL refuses) is GL's; so are a count of 0 or less and
+// NULL arrays.
+void GLAPIENTRY GetActiveUniformsiv(GLuint program, GLsizei count, const GLuint* indices, GLenum pname,
+                                    GLint* params) {
+  const wire::ProgramInterface* p = count > 0 && indices && params ? linked_interface_of(program) : nullptr;
+  const size_t column =
+      p ? size_t(std::find(p->uniform_pnames.begin(), p->uniform_pnames.end(), pname) - p->uniform_pnames.begin()) : 0;
+  const bool cached = p && column < p->uniform_pnames.size() &&
+                      std::all_of(indices, indices + count, [&](GLuint i) { return i < p->uniform_values.size(); });
+  if (!cached) return server.glGetActiveUniformsiv(program, count, indices, pname, params);
+  for (GLsizei i = 0; i < count; ++i) params[i] = p->uniform_values[indices[i]][column];
+  local_answers++;
+}
+
+// --- shaders (created by this context, not deleted) ---
+const wire::ProgramInterface* shader_of(GLuint shader) {
+  ProgramCache* c = cache();
+  return c ? c->find_shader(shader, server) : nullptr;
+}
+GLboolean GLAPIENTRY IsShader(GLuint shader) {
+  return cached_is(shader_of(shader)) ? GL_TRUE : server.glIsShader(shader);
+}
+void GLAPIENTRY GetShaderiv(GLuint shader, GLenum pname, GLint* params) {
+  if (!cached_parameter(params ? shader_of(shader) : nullptr, pname, params))
+    server.glGetShaderiv(shader, pname, params);
+}
+void GLAPIENTRY GetShaderInfoLog(GLuint shader, GLsizei buf_size, GLsizei* length, GLchar* log) {
+  const wire::ProgramInterface* s = log && buf_size >= 0 ? shader_of(shader) : nullptr;
+  if (!cached_string(s, &wire::ProgramInterface::info_log, buf_size, length, log))
+    server.glGetShaderInfoLog(shader, buf_size, length, log);
+}
+void GLAPIENTRY GetShaderSource(GLuint shader, GLsizei buf_size, GLsizei* length, GLchar* source) {
+  const wire::ProgramInterface* s = source && buf_size >= 0 ? shader_of(shader) : nullptr;
+  if (!cached_string(s, &wire::ProgramInterface::source, buf_size, length, source))
+    server.glGetShaderSource(shader, buf_size, length, source);
+}
+
 // The interface from the server: one round trip, two for one over kFirstAsk bytes.
 std::optional<wire::ProgramInterface> fetch(GLuint program, const GlsDispatch& gl) {
   std::vector<uint8_t> reply(static_cast<size_t>(kFirstAsk), 0);
@@ -225,16 +307,25 @@ void ProgramCache::changed(GLuint program) {
 }
 void ProgramCache::deleted(GLuint program) { programs_.erase(program); }
 
-const wire::ProgramInterface* ProgramCache::find(GLuint program, const GlsDispatch& gl) {
-  auto it = programs_.find(program);
+const wire::ProgramInterface* ProgramCache::fetched(GLuint name, const GlsDispatch& gl) {
+  auto it = programs_.find(name);
   if (it == programs_.end()) return nullptr;
   Entry& e = it->second;
   if (!e.fetched) {
     e.fetched = true;
-    e.interface = fetch(program, gl);
+    e.interface = fetch(name, gl);
   }
-  // A name the server does not know as a program (its creation failed there) is GL's.
-  return e.interface && e.interface->is_program ? &*e.interface : nullptr;
+  return e.interface ? &*e.interface : nullptr;
+}
+// A name the server does not know as a program or shader (its creation failed there)
+// is GL's.
+const wire::ProgramInterface* ProgramCache::find(GLuint program, const GlsDispatch& gl) {
+  const wire::ProgramInterface* p = fetched(program, gl);
+  return p && p->is_program ? p : nullptr;
+}
+const wire::ProgramInterface* ProgramCache::find_shader(GLuint shader, const GlsDispatch& gl) {
+  const wire::ProgramInterface* s = fetched(shader, gl);
+  return s && s->is_shader ? s : nullptr;
 }
 
 // Mesa 22.3 (tested: tests/net/program_queries.cpp) finds an array's element k < size as
@@ -286,6 +377,25 @@ void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cac
   self->glProgramParameteriEXT = ProgramParameteriEXT;
   self->glDeleteProgram = DeleteProgram;
   self->glDeleteObjectARB = DeleteObjectARB;
+  self->glAttachShader = AttachShader;
+  self->glAttachObjectARB = AttachObjectARB;
+  self->glDetachShader = DetachShader;
+  self->glDetachObjectARB = DetachObjectARB;
+  self->glCreateShader = CreateShader;
+  self->glShaderSource = ShaderSource;
+  self->glShaderSourceARB = ShaderSourceARB;
+  self->glCompileShader = CompileShader;
+  self->glCompileShaderARB = CompileShaderARB;
+  self->glCompileShaderIncludeARB = CompileShaderIncludeARB;
+  self->glSpecializeShader = SpecializeShader;
+  self->glSpecializeShaderARB = SpecializeShaderARB;
+  self->glShaderBinary = ShaderBinary;
+  self->glDeleteShader = DeleteShader;
+  self->glIsProgram = IsProgram;
+  self->glIsShader = IsShader;
+  self->glGetShaderiv = GetShaderiv;
+  self->glGetShaderInfoLog = GetShaderInfoLog;
+  self->glGetShaderSource = GetShaderSource;
   self->glGetProgramiv = GetProgramiv;
   self->glGetProgramInfoLog = GetProgramInfoLog;
   self->glGetUniformLocation = GetUniformLocation;
@@ -293,6 +403,7 @@ void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cac
   self->glGetActiveUniform = GetActiveUniform;
   self->glGetActiveAttrib = GetActiveAttrib;
   self->glGetUniformBlockIndex = GetUniformBlockIndex;
+  self->glGetActiveUniformsiv = GetActiveUniformsiv;
   self->glGetActiveUniformBlockName = GetActiveUniformBlockName;
 }
 

@@ -23,19 +23,25 @@ namespace gls::send {
 // One application context's programs (used by the thread it is current on).
 class ProgramCache {
  public:
+  // Programs and shaders (one namespace in GL, one record: glsGetProgramInterface).
   void created(GLuint program);  // made by this context: its queries may be cached
-  void changed(GLuint program);  // linked, validated or given a parameter: fetch anew
+  // A program linked, validated, given a parameter or a shader attached or detached; a
+  // shader given a source, compiled or specialized: fetch anew.
+  void changed(GLuint program);
   void deleted(GLuint program);  // its queries go to GL (it may live on while in use)
   // `program`'s interface, fetched through `server` at the first ask since it changed;
-  // nullptr when GL must answer (not created here, or the fetch failed).
+  // nullptr when GL must answer (not created here, not a program, or the fetch failed).
   const wire::ProgramInterface* find(GLuint program, const GlsDispatch& server);
+  // The same for a shader.
+  const wire::ProgramInterface* find_shader(GLuint shader, const GlsDispatch& server);
 
  private:
   struct Entry {
     bool fetched = false;
     std::optional<wire::ProgramInterface> interface;  // empty after a failed fetch
   };
-  std::map<GLuint, Entry> programs_;
+  const wire::ProgramInterface* fetched(GLuint name, const GlsDispatch& server);
+  std::map<GLuint, Entry> programs_;  // and shaders
 };
 
 // The location glGetUniformLocation / glGetAttribLocation answers for `name`, derived

@@ -22,11 +22,13 @@ const GlsOptionDecl kOptions[] = {
      .help = "arrays of at least this many bytes (texture images, buffer data) are sent from the application's memory "
              "without a copy; the call returns once the socket has them (0: always copy)",
      .min_value = 0, .max_value = 1 << 30},
-    {.name = "shared_memory", .type = GLS_OPTION_ENUM, .default_value = "\"off\"",
-     .help = "auto: a server on this host (ipc, tcp to 127.0.0.1) gets large arrays through shared memory "
-             "(max_bytes_in_flight of it), one copy and no socket; off (the default until buffer uploads are as "
-             "fast as through the socket, docs/performance.md): always the socket",
+    {.name = "shared_memory", .type = GLS_OPTION_ENUM, .default_value = "\"auto\"",
+     .help = "auto (the default): a server on this host (ipc, tcp to a loopback address) gets large arrays "
+             "through shared memory (a ring of shared_memory_bytes), one copy and no socket; off: always the socket",
      .choices = "auto|off"},
+    {.name = "shared_memory_bytes", .type = GLS_OPTION_INT, .default_value = "8388608",
+     .help = "the shared-memory ring per connection (at most max_bytes_in_flight); larger arrays take the socket",
+     .min_value = 65536, .max_value = 1 << 30},
     {.name = "max_bytes_in_flight", .type = GLS_OPTION_INT, .default_value = "67108864",
      .help = "unexecuted bytes allowed per connection; beyond it the app waits for the server (back-pressure)",
      .min_value = 4096, .max_value = 1e12},
@@ -118,6 +120,7 @@ Result<Settings> read_settings(const GlsHost& host, const GlsOptions* o, const c
   c.heartbeat.timeout = std::chrono::milliseconds(host.option_int(o, "heartbeat_timeout_ms"));
   c.max_bytes_in_flight = static_cast<uint64_t>(host.option_int(o, "max_bytes_in_flight"));
   c.shared_memory = host.option_string(o, "shared_memory") == std::string("auto");
+  c.shared_memory_bytes = static_cast<uint64_t>(host.option_int(o, "shared_memory_bytes"));
   c.log = [h = &host](const std::string& line) { h->log(GLS_LOG_INFO, "send", line.c_str()); };
   if (auto ranked = read_rank(c); !ranked) return ranked.error();
   if (auto job = read_job(c); !job) return job.error();

@@ -14,6 +14,12 @@ if(TARGET gls_test_app_common)
   add_executable(buffer_errors buffer_errors.cpp)
   target_link_libraries(buffer_errors PRIVATE gls_test_app_common)
   set_target_properties(buffer_errors PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  add_executable(refused_queries refused_queries.cpp)
+  target_link_libraries(refused_queries PRIVATE gls_test_app_common)
+  set_target_properties(refused_queries PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  add_executable(large_uploads large_uploads.cpp)
+  target_link_libraries(large_uploads PRIVATE gls_test_app_common)
+  set_target_properties(large_uploads PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
 endif()
 
 add_executable(net_probe net_probe.cpp)
@@ -23,7 +29,7 @@ set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # Integration scenarios (net-scenario documents each). They need the launcher, the
 # interposer, the send and render SPUs and pngdiff.
 if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts
-   AND TARGET state_queries AND TARGET buffer_errors AND TARGET program_queries)
+   AND TARGET state_queries AND TARGET buffer_errors AND TARGET program_queries AND TARGET refused_queries)
   set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
                --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
   add_test(NAME net.send_equals_native
@@ -40,10 +46,18 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
   add_test(NAME net.send_answers_queries_locally COMMAND ${harness}/with-xvfb ${scenario} local-queries)
   add_test(NAME net.send_answers_program_queries_locally COMMAND ${harness}/with-xvfb ${scenario} program-queries)
   add_test(NAME net.send_buffer_errors_as_native COMMAND ${harness}/with-xvfb ${scenario} buffer-errors)
+  add_test(NAME net.send_leaves_refused_outputs_alone COMMAND ${harness}/with-xvfb ${scenario} refused-queries)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
   add_test(NAME net.remote_server_through_ssh
     COMMAND ${harness}/with-xvfb ${scenario} remote-ssh
             ${CMAKE_CURRENT_SOURCE_DIR}/configs/remote-send.toml --app-args "--all-ranks --ranks 3 --frames 3")
+  # Two simulated hosts: the server in a network namespace over a veth pair. Needs root and
+  # `ip netns`, so opt-in: cmake -DGLS_NETNS_TESTS=ON (net-scenario netns).
+  option(GLS_NETNS_TESTS "Add net.server_in_network_namespace (needs root and ip netns)" OFF)
+  if(GLS_NETNS_TESTS)
+    add_test(NAME net.server_in_network_namespace
+      COMMAND ${harness}/with-xvfb ${scenario} netns --app-args "--all-ranks --ranks 3 --frames 3")
+  endif()
   add_test(NAME net.kill_clients_barriers COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync barriers")
   add_test(NAME net.kill_clients_semaphores COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync semaphores")
   foreach(s kill-server kill-client rank-never-connects two-jobs garbage mismatch curve)
@@ -72,17 +86,34 @@ if(TARGET glstream AND GLS_TEST_APPS)
               -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
     set_tests_properties(net.send.${app} PROPERTIES LABELS "integration;net" TIMEOUT 180)
   endforeach()
-  # Shared memory (send.shared_memory=auto; off by default, spu/send/README.md): the same
-  # pictures (the textures app's window-sized texture and the vertex arrays' buffers are
-  # blobs that then travel through the segment).
+  # The socket path (send.shared_memory=off; net.send.* may use shared memory, the
+  # default on the launcher's ipc socket, spu/send/README.md): the same pictures. These
+  # apps' arrays are below the 64 KiB blob threshold and travel inside the records
+  # either way; net.send_large_uploads_through_* below carry blobs on both paths.
   foreach(app textures vertex_arrays)
-    add_test(NAME net.send_with_shared_memory.${app}
+    add_test(NAME net.send_through_the_socket.${app}
       COMMAND ${harness}/with-xvfb ${harness}/compare-native
               --glstream $<TARGET_FILE:glstream> --config ${PROJECT_SOURCE_DIR}/configs/send.toml
-              --set send.shared_memory=auto --pngdiff $<TARGET_FILE:pngdiff>
+              --set send.shared_memory=off --pngdiff $<TARGET_FILE:pngdiff>
               -- $<TARGET_FILE:${app}> --frames 5 --size ${GLS_TEST_APP_SIZE})
-    set_tests_properties(net.send_with_shared_memory.${app} PROPERTIES LABELS "integration;net" TIMEOUT 180)
+    set_tests_properties(net.send_through_the_socket.${app} PROPERTIES LABELS "integration;net" TIMEOUT 180)
   endforeach()
+  # Arrays of 768 KiB and 1 MiB per frame, overwritten by the app right after each call:
+  # through shared memory (the default) and through the socket, the pictures are native's.
+  if(TARGET large_uploads)
+    foreach(path shared_memory socket)
+      set(shared auto)
+      if(path STREQUAL socket)
+        set(shared off)
+      endif()
+      add_test(NAME net.send_large_uploads_through_${path}
+        COMMAND ${harness}/with-xvfb ${harness}/compare-native
+                --glstream $<TARGET_FILE:glstream> --config ${PROJECT_SOURCE_DIR}/configs/send.toml
+                --set send.shared_memory=${shared} --pngdiff $<TARGET_FILE:pngdiff>
+                -- $<TARGET_FILE:large_uploads> --frames 5 --size ${GLS_TEST_APP_SIZE})
+      set_tests_properties(net.send_large_uploads_through_${path} PROPERTIES LABELS "integration;net" TIMEOUT 180)
+    endforeach()
+  endif()
   find_program(GLXGEARS glxgears)
   find_program(GLMARK2 glmark2)
   if(GLXGEARS)

@@ -85,7 +85,7 @@ TEST(Handshake, RoundTripsAndChecksEveryField) {
     older[4] = static_cast<uint8_t>(older.size());
     auto refused = net::decode_hello(older, false);
     ASSERT_FALSE(refused);
-    EXPECT_NE(refused.error().message.find(fmt::format("protocol version {} (this is version 5)", version)), std::string::npos)
+    EXPECT_NE(refused.error().message.find(fmt::format("protocol version {} (this is version {})", version, net::kProtocolVersion)), std::string::npos)
         << refused.error().message;
   }
 }

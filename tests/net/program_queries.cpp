@@ -1,13 +1,15 @@
 // program_queries: links programs with attribute arrays, matrices, uniform arrays,
 // structs, arrays of arrays, named, anonymous and instanced uniform blocks, a failed link,
 // a program never linked, a relinked, a validated and a separable program, and prints
-// what the program queries answer (glGetProgramiv, glGetProgramInfoLog,
-// glGetActive{Attrib,Uniform}, glGet{Attrib,Uniform}Location, glGetUniformBlockIndex,
-// glGetActiveUniformBlockName), one line each. The oracle of
-// net.send_answers_program_queries_locally (tests/net/net-scenario program-queries):
+// what the program queries answer (glIsProgram, glGetProgramiv, glGetProgramInfoLog,
+// glGetActive{Attrib,Uniform}, glGetActiveUniformsiv, glGet{Attrib,Uniform}Location,
+// glGetUniformBlockIndex, glGetActiveUniformBlockName) and the shader queries (glIsShader, glGetShaderiv,
+// glGetShaderInfoLog, glGetShaderSource) of compiled, failed and recompiled shaders, one
+// line each. The oracle of net.send_answers_program_queries_locally (tests/net/net-scenario
+// program-queries):
 // - `--local` asks only what the send SPU's program cache answers: through
 //   configs/send.toml the lines equal native ones and the SPU made exactly one round trip
-//   per program queried after a link (the last line says how many);
+//   per program or shader queried after a link or compile (the last line says how many);
 // - without it every query, with names the cache leaves to GL (bad, out of range,
 //   unusual), non-programs, shaders, deleted programs and glGetError after each group:
 //   equal to native line for line.
@@ -44,12 +46,19 @@ namespace {
   X(PFNGLGETATTRIBLOCATIONPROC, glGetAttribLocation)                    \
   X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                  \
   X(PFNGLGETUNIFORMBLOCKINDEXPROC, glGetUniformBlockIndex)              \
-  X(PFNGLGETACTIVEUNIFORMBLOCKNAMEPROC, glGetActiveUniformBlockName)
+  X(PFNGLGETACTIVEUNIFORMBLOCKNAMEPROC, glGetActiveUniformBlockName)    \
+  X(PFNGLISSHADERPROC, glIsShader)                                      \
+  X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                \
+  X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                      \
+  X(PFNGLGETSHADERSOURCEPROC, glGetShaderSource)                        \
+  X(PFNGLDETACHSHADERPROC, glDetachShader)                              \
+  X(PFNGLGETACTIVEUNIFORMSIVPROC, glGetActiveUniformsiv)
 APPS_GL_TABLE(FUNCTIONS);
 #undef FUNCTIONS
 Gl gl;
 bool local_only = false;  // --local: only what the program cache answers
-int programs_queried = 0;  // programs queried after a link (one fetch each)
+int programs_queried = 0;  // programs and shaders queried after a link or compile (one fetch each)
+GLuint last_shaders[2];    // program()'s vertex and fragment shaders
 
 const char* kVertex = R"(#version 430
 in vec4 position;
@@ -104,6 +113,7 @@ GLuint shader(GLenum kind, const char* source) {
 GLuint program(const char* vertex, const char* fragment) {
   GLuint p = gl.glCreateProgram();
   GLuint vs = shader(GL_VERTEX_SHADER, vertex), fs = shader(GL_FRAGMENT_SHADER, fragment);
+  last_shaders[0] = vs, last_shaders[1] = fs;
   gl.glAttachShader(p, vs);
   gl.glAttachShader(p, fs);
   gl.glBindAttribLocation(p, 3, "uv");
@@ -112,19 +122,24 @@ GLuint program(const char* vertex, const char* fragment) {
 }
 
 void print_parameters(GLuint p) {
-  struct Pname { GLenum pname; const char* name; bool cached; };
-#define P(pname, cached) {pname, #pname, cached}
-  const Pname pnames[] = {P(GL_LINK_STATUS, true), P(GL_INFO_LOG_LENGTH, true), P(GL_ACTIVE_ATTRIBUTES, true),
-                          P(GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, true), P(GL_ACTIVE_UNIFORMS, true),
-                          P(GL_ACTIVE_UNIFORM_MAX_LENGTH, true), P(GL_ACTIVE_UNIFORM_BLOCKS, true),
-                          P(GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH, true), P(GL_ATTACHED_SHADERS, false),
-                          P(GL_DELETE_STATUS, false), P(GL_PROGRAM_SEPARABLE, false), P(GL_VALIDATE_STATUS, false)};
+  // cached: answered by the program cache once linked; status: even when not linked.
+  struct Pname { GLenum pname; const char* name; bool cached, status; };
+#define P(pname, cached, status) {pname, #pname, cached, status}
+  const Pname pnames[] = {P(GL_LINK_STATUS, true, true), P(GL_INFO_LOG_LENGTH, true, true),
+                          P(GL_ACTIVE_ATTRIBUTES, true, false), P(GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, true, false),
+                          P(GL_ACTIVE_UNIFORMS, true, false), P(GL_ACTIVE_UNIFORM_MAX_LENGTH, true, false),
+                          P(GL_ACTIVE_UNIFORM_BLOCKS, true, false),
+                          P(GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH, true, false), P(GL_ATTACHED_SHADERS, true, true),
+                          P(GL_DELETE_STATUS, true, true), P(GL_PROGRAM_SEPARABLE, true, true),
+                          P(GL_VALIDATE_STATUS, true, true), P(GL_PROGRAM_BINARY_RETRIEVABLE_HINT, false, false),
+                          P(GL_TRANSFORM_FEEDBACK_VARYINGS, false, false)};
 #undef P
+  std::printf("  glIsProgram: %d\n", gl.glIsProgram(p));
   GLint linked = 0;
   gl.glGetProgramiv(p, GL_LINK_STATUS, &linked);
   for (const Pname& n : pnames) {
     // An unlinked program's interface is GL's (the cache keeps its status and log only).
-    if (local_only && (!n.cached || (!linked && n.pname != GL_INFO_LOG_LENGTH && n.pname != GL_LINK_STATUS))) continue;
+    if (local_only && (!n.cached || (!linked && !n.status))) continue;
     GLint v = -12345;
     gl.glGetProgramiv(p, n.pname, &v);
     std::printf("  glGetProgramiv %s: %d\n", n.name, v);
@@ -167,9 +182,56 @@ void print_variables(GLuint p, bool uniforms) {
   print_error(uniforms ? "glGetActiveUniform" : "glGetActiveAttrib");
 }
 
+// Mesa 22.3 reads a name past its NUL where it is the base of a resource listed as
+// "B[0]" (shader_query.cpp, _mesa_program_resource_find_name: name[strlen("B[0]")]), so
+// uniform "aa" of aa[2][3] is found or not by the bytes that follow it: names are asked
+// from zero-filled memory here, as the server's GL reads them from a record's zero
+// padding (spu/send/README.md), so that the native answer is defined.
+struct PaddedName {
+  char bytes[512] = {};
+  explicit PaddedName(const char* name) { std::strncpy(bytes, name, sizeof bytes - 1); }
+};
+
+// glGetActiveUniformsiv of every uniform, in reverse order (and, for GL, with an index out
+// of range, a pname it refuses, a count of 0).
+void print_uniform_parameters(GLuint p) {
+  GLint count = 0;
+  gl.glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
+  std::vector<GLuint> indices;
+  for (GLint i = count - 1; i >= 0; --i) indices.push_back(GLuint(i));
+  struct Pname { GLenum pname; const char* name; };
+#define P(pname) {pname, #pname}
+  const Pname pnames[] = {P(GL_UNIFORM_TYPE), P(GL_UNIFORM_SIZE), P(GL_UNIFORM_NAME_LENGTH), P(GL_UNIFORM_BLOCK_INDEX),
+                          P(GL_UNIFORM_OFFSET), P(GL_UNIFORM_ARRAY_STRIDE), P(GL_UNIFORM_MATRIX_STRIDE),
+                          P(GL_UNIFORM_IS_ROW_MAJOR), P(GL_UNIFORM_ATOMIC_COUNTER_BUFFER_INDEX)};
+#undef P
+  std::vector<GLint> values(indices.size() + 1, -7);
+  for (const Pname& n : pnames) {
+    if (indices.empty()) break;
+    std::fill(values.begin(), values.end(), -7);
+    gl.glGetActiveUniformsiv(p, GLsizei(indices.size()), indices.data(), n.pname, values.data());
+    std::printf("  glGetActiveUniformsiv %s:", n.name);
+    for (GLint v : values) std::printf(" %d", v);
+    std::printf("\n");
+  }
+  if (!local_only) {
+    std::vector<GLuint> bad = indices;
+    bad.push_back(GLuint(count));
+    std::fill(values.begin(), values.end(), -7);
+    gl.glGetActiveUniformsiv(p, GLsizei(bad.size()), bad.data(), GL_UNIFORM_TYPE, values.data());
+    std::printf("  glGetActiveUniformsiv with index %d: %d %d\n", count, values[0], values.back());
+    print_error("glGetActiveUniformsiv(an index out of range)");
+    gl.glGetActiveUniformsiv(p, GLsizei(indices.size()), indices.data(), GL_TEXTURE_2D, values.data());
+    std::printf("  glGetActiveUniformsiv GL_TEXTURE_2D: %d\n", values[0]);
+    print_error("glGetActiveUniformsiv(GL_TEXTURE_2D)");
+    gl.glGetActiveUniformsiv(p, 0, indices.data(), GL_UNIFORM_TYPE, values.data());
+    print_error("glGetActiveUniformsiv(count 0)");
+  }
+}
+
 void print_locations(GLuint p, bool uniforms, const std::vector<const char*>& names) {
   for (const char* name : names) {
-    const GLint l = (uniforms ? gl.glGetUniformLocation : gl.glGetAttribLocation)(p, name);
+    const GLint l = (uniforms ? gl.glGetUniformLocation : gl.glGetAttribLocation)(p, PaddedName(name).bytes);
     std::printf("  %s location \"%s\": %d\n", uniforms ? "uniform" : "attribute", name, l);
   }
   print_error(uniforms ? "glGetUniformLocation" : "glGetAttribLocation");
@@ -187,7 +249,8 @@ void print_blocks(GLuint p, const std::vector<const char*>& names) {
     gl.glGetActiveUniformBlockName(p, GLuint(i), 2, &length, name);
     std::printf("  uniform block %d in 2: %.4s (%d)\n", i, name, length);
   }
-  for (const char* name : names) std::printf("  uniform block index \"%s\": %u\n", name, gl.glGetUniformBlockIndex(p, name));
+  for (const char* name : names)
+    std::printf("  uniform block index \"%s\": %u\n", name, gl.glGetUniformBlockIndex(p, PaddedName(name).bytes));
   print_error("the uniform block queries");
 }
 
@@ -234,6 +297,7 @@ void print_program(const char* what, GLuint p, const Names& cached = kFullNames)
   if (!linked && local_only) return;
   print_variables(p, false);
   print_variables(p, true);
+  print_uniform_parameters(p);
   print_locations(p, false, names(cached.attributes, kAttributeNamesForGl));
   print_locations(p, true, names(cached.uniforms, kUniformNamesForGl));
   print_blocks(p, names(cached.blocks, kBlockNamesForGl));
@@ -244,11 +308,58 @@ void print_program(const char* what, GLuint p, const Names& cached = kFullNames)
   }
 }
 
+// A shader's queries: all cached once it is compiled (errors are GL's).
+void print_shader(const char* what, GLuint s) {
+  std::printf("shader %s:\n", what);
+  ++programs_queried;
+  std::printf("  glIsShader: %d\n", gl.glIsShader(s));
+  struct Pname { GLenum pname; const char* name; };
+#define P(pname) {pname, #pname}
+  const Pname pnames[] = {P(GL_SHADER_TYPE), P(GL_DELETE_STATUS), P(GL_COMPILE_STATUS), P(GL_INFO_LOG_LENGTH),
+                          P(GL_SHADER_SOURCE_LENGTH)};
+#undef P
+  for (const Pname& n : pnames) {
+    GLint v = -12345;
+    gl.glGetShaderiv(s, n.pname, &v);
+    std::printf("  glGetShaderiv %s: %d\n", n.name, v);
+  }
+  if (!local_only) {
+    GLint v = -12345;
+    gl.glGetShaderiv(s, GL_LINK_STATUS, &v);
+    std::printf("  glGetShaderiv GL_LINK_STATUS: %d\n", v);
+  }
+  print_error("glGetShaderiv");
+  char text[4096];
+  for (bool source : {false, true}) {
+    auto get = source ? gl.glGetShaderSource : gl.glGetShaderInfoLog;
+    const char* name = source ? "source" : "info log";
+    std::memset(text, '#', sizeof text);
+    GLsizei length = -7;
+    get(s, sizeof text, &length, text);
+    std::printf("  %s (%d): %.*s|\n", name, length, int(std::min<GLsizei>(std::max(length, 0), 120)), text);
+    std::memset(text, '#', 8);
+    get(s, 4, &length, text);
+    std::printf("  %s in 4 (%d): %.8s|\n", name, length, text);
+    get(s, 0, &length, text);
+    std::printf("  %s in 0 (%d): %.8s|\n", name, length, text);
+    get(s, 1, nullptr, text);
+    std::printf("  %s in 1 without length: %.8s|\n", name, text);
+    if (!local_only) {
+      std::memset(text, '#', 8);
+      get(s, -1, &length, text);
+      std::printf("  %s in -1 (%d): %.8s|\n", name, length, text);
+    }
+    print_error(name);
+  }
+}
+
 // Queries of names that are not linked programs: all GL's (errors included).
 void print_not_programs(GLuint unlinked, GLuint shader_name) {
   const GLuint not_names[] = {unlinked, shader_name, 4711, 0};
   for (GLuint p : not_names) {
-    std::printf("name %u:\n", p);
+    // Labels, not the names: after deletes Mesa reuses the lowest free name and the
+    // client never does (docs/decisions.md "Object names on the wire").
+    std::printf("name %s:\n", p == unlinked ? "of the unlinked program" : p == shader_name ? "of a shader" : p ? "4711" : "0");
     GLint v = -12345;
     gl.glGetProgramiv(p, GL_LINK_STATUS, &v);
     std::printf("  glGetProgramiv GL_LINK_STATUS: %d\n", v);
@@ -305,6 +416,9 @@ int main(int argc, char** argv) {
   }
   gl.load();
   const GLuint full = program(kVertex, kFragment);
+  const GLuint full_shaders[2] = {last_shaders[0], last_shaders[1]};
+  print_shader("vertex", full_shaders[0]);
+  print_shader("fragment", full_shaders[1]);
   print_program("full", full);
   // Linked again with another attribute binding: the cache must fetch anew.
   gl.glBindAttribLocation(full, 5, "normal");
@@ -313,6 +427,14 @@ int main(int argc, char** argv) {
   gl.glValidateProgram(full);
   print_program("full, validated", full);
   print_program("failed link", program(kVertex, kBadFragment));
+  const char* kBroken = "#version 430\nvoid main() { undefined_call(); }\n";
+  const GLuint broken = shader(GL_FRAGMENT_SHADER, kBroken);
+  print_shader("that fails to compile", broken);
+  // Compiled again with another source: the cache must fetch anew.
+  gl.glShaderSource(broken, 1, &kFragment, nullptr);
+  print_shader("given a new source", broken);
+  gl.glCompileShader(broken);
+  print_shader("compiled again", broken);
   const GLuint never_linked = gl.glCreateProgram();
   print_program("never linked", never_linked);
   print_program("separable", gl.glCreateShaderProgramv(GL_FRAGMENT_SHADER, 1, &kSeparable), kSeparableNames);
@@ -325,8 +447,15 @@ int main(int argc, char** argv) {
     print_program("deleted while in use", full);
     gl.glUseProgram(0);
     print_program("deleted, no longer in use", full);
+    // A shader deleted while attached stays a shader (GL_DELETE_STATUS) until detached.
+    const GLuint attached = program(kVertex, kFragment);
+    gl.glDeleteShader(last_shaders[0]);
+    print_shader("deleted while attached", last_shaders[0]);
+    gl.glDetachShader(attached, last_shaders[0]);
+    print_shader("deleted, then detached", last_shaders[0]);
+    print_shader("of the deleted program (not deleted itself)", full_shaders[0]);
   }
-  std::printf("programs queried after a link: %d\n", programs_queried);
+  std::printf("programs and shaders queried after a link or compile: %d\n", programs_queried);
   std::fflush(stdout);
   apps::destroy_window(window);
   return 0;

@@ -17,6 +17,7 @@
 #include "glstream/net/envelope.h"
 #include "glstream/net/handshake.h"
 #include "glstream/net/server_socket.h"
+#include "glstream/net/shared_copies.h"
 #include "glstream/net/shared_memory.h"
 #include "glstream/wire_format.h"
 
@@ -96,6 +97,32 @@ struct Server {
 
 std::span<const uint8_t> bytes_of(const zmq::message_t& m) { return {m.data<uint8_t>(), m.size()}; }
 
+// A client of `server` that sends one message with a 1 MiB blob (pattern `seed`) and
+// waits until it was acknowledged.
+Result<std::unique_ptr<net::ClientConnection>> open_and_send_one_blob(Server& server, uint32_t seed) {
+  Result<std::unique_ptr<net::ClientConnection>> c = Error{"not opened"};
+  server.serve_during([&] {
+    c = net::ClientConnection::open(server.client());
+    if (!c) return;
+    net::OutgoingMessage m;
+    m.add_copy("records!", 8);
+    m.add_owned(pattern(1u << 20, seed));
+    ASSERT_TRUE(c.value()->send(std::move(m)));
+    ASSERT_TRUE(c.value()->wait_executed(1));
+  });
+  return c;
+}
+
+// The server's last event is that message, its blob intact.
+void expect_last_blob(const Server& server, uint32_t seed) {
+  ASSERT_FALSE(server.events.empty());
+  const auto& last = server.events.back();
+  ASSERT_EQ(last.kind, net::ServerEvent::Kind::Message);
+  ASSERT_EQ(last.parts.size(), 2u);
+  EXPECT_EQ(std::vector<uint8_t>(last.parts[1].data<uint8_t>(), last.parts[1].data<uint8_t>() + last.parts[1].size()),
+            pattern(1u << 20, seed));
+}
+
 TEST(SharedMemory, BlobsArriveIntactAndTheAppMayReuseItsMemoryAtOnce) {
   Server server(ipc_address("intact"));
   std::vector<std::string> client_log;
@@ -105,7 +132,7 @@ TEST(SharedMemory, BlobsArriveIntactAndTheAppMayReuseItsMemoryAtOnce) {
   ASSERT_TRUE(c.value()->shared_memory()) << c.value()->shared_memory_refusal();
   EXPECT_TRUE(client_log.empty()) << client_log.front();
 
-  const size_t big = 8u << 20, medium = 100u << 10, small = 1000;
+  const size_t big = 4u << 20, medium = 100u << 10, small = 1000;  // both large ones fit the 8 MiB ring
   std::vector<uint8_t> app = pattern(big, 1), medium_blob = pattern(medium, 2), small_blob = pattern(small, 3);
   const std::vector<uint8_t> original = app;
   net::OutgoingMessage m;
@@ -116,7 +143,7 @@ TEST(SharedMemory, BlobsArriveIntactAndTheAppMayReuseItsMemoryAtOnce) {
   ASSERT_TRUE(c.value()->send(std::move(m)));
   std::fill(app.begin(), app.end(), 0xEE);  // the application reuses its memory at once
   EXPECT_EQ(c.value()->stats().borrowed_parts, 0u) << "nothing waited for the socket";
-  EXPECT_EQ(c.value()->stats().shared_parts, 2u) << "the 8 MiB and the 100 KiB blob; not the 1000-byte one";
+  EXPECT_EQ(c.value()->stats().shared_parts, 2u) << "the 4 MiB and the 100 KiB blob; not the 1000-byte one";
   EXPECT_EQ(c.value()->stats().shared_bytes, big + medium);
   EXPECT_EQ(c.value()->stats().bytes, 8 + big + small + medium) << "back-pressure counts the blobs, not the references";
 
@@ -131,6 +158,39 @@ TEST(SharedMemory, BlobsArriveIntactAndTheAppMayReuseItsMemoryAtOnce) {
   EXPECT_EQ(std::memcmp(parts[2].data(), small_blob.data(), small), 0);
   ASSERT_EQ(parts[3].size(), medium);
   EXPECT_EQ(std::memcmp(parts[3].data(), medium_blob.data(), medium), 0);
+}
+
+// The ring is shared_memory_bytes, not the whole in-flight window: a blob larger than it
+// takes the socket (from the app's memory), the others of the message still the ring.
+TEST(SharedMemory, ABlobLargerThanTheRingTakesTheSocket) {
+  Server server(ipc_address("larger"));
+  auto options = server.client();
+  options.shared_memory_bytes = 1u << 20;
+  Result<std::unique_ptr<net::ClientConnection>> c = Error{"not opened"};
+  std::vector<uint8_t> app = pattern(2u << 20, 7);
+  const std::vector<uint8_t> original = app, medium = pattern(100u << 10, 8);
+  server.serve_during([&] {
+    c = net::ClientConnection::open(options);
+    if (!c) return;
+    net::OutgoingMessage m;
+    m.add_copy("records!", 8);
+    m.parts.push_back({app.data(), app.size(), nullptr, nullptr, true});
+    m.add_copy(medium.data(), medium.size());
+    ASSERT_TRUE(c.value()->send(std::move(m)));
+    std::fill(app.begin(), app.end(), 0);
+    ASSERT_TRUE(c.value()->wait_executed(1));
+  });
+  ASSERT_TRUE(c) << c.error().message;
+  ASSERT_TRUE(c.value()->shared_memory()) << c.value()->shared_memory_refusal();
+  EXPECT_EQ(c.value()->stats().shared_parts, 1u) << "the 100 KiB blob";
+  EXPECT_EQ(c.value()->stats().borrowed_parts, 1u) << "the 2 MiB array, through the socket";
+  const auto& last = server.events.back();
+  ASSERT_EQ(last.kind, net::ServerEvent::Kind::Message);
+  ASSERT_EQ(last.parts.size(), 3u);
+  ASSERT_EQ(last.parts[1].size(), original.size());
+  EXPECT_EQ(std::memcmp(last.parts[1].data(), original.data(), original.size()), 0);
+  ASSERT_EQ(last.parts[2].size(), medium.size());
+  EXPECT_EQ(std::memcmp(last.parts[2].data(), medium.data(), medium.size()), 0);
 }
 
 // A ring of 1 MiB carrying 40 blobs of 300 KiB: space comes back only with acknowledgements,
@@ -179,7 +239,7 @@ TEST(SharedMemory, TheRingReusesSpaceOnlyAfterAcknowledgements) {
 TEST(SharedMemory, TheRingAllocatesInOrderAndWraps) {
   auto s = net::SharedSegment::create(4096);
   ASSERT_TRUE(s) << s.error().message;
-  auto& ring = *s.value();
+  auto& ring = s.value()->ring();
   auto a = ring.allocate(1500);  // message 1
   ring.assign_to(1);
   auto b = ring.allocate(1500);  // message 2
@@ -199,6 +259,62 @@ TEST(SharedMemory, TheRingAllocatesInOrderAndWraps) {
   EXPECT_FALSE(ring.allocate(4096)) << "message 3 still holds its block";
   ring.release_through(3);
   EXPECT_EQ(*ring.allocate(4096), net::kSharedHeaderBytes) << "all free again";
+}
+
+// The server's copies release block by block, in any order: a block released before an
+// older one keeps its space until the older one is released too.
+TEST(SharedMemory, TheRingReusesABlockReleasedOutOfOrderOnlyAfterTheOlderOnes) {
+  net::RingSpace ring(0, 3072);
+  auto a = ring.allocate(1000), b = ring.allocate(1000), c = ring.allocate(1000);
+  ASSERT_TRUE(a && b && c);
+  EXPECT_EQ(*b, 1024u);
+  EXPECT_TRUE(ring.release(*b));
+  EXPECT_FALSE(ring.release(*b)) << "released twice";
+  EXPECT_FALSE(ring.release(5)) << "no block there";
+  EXPECT_FALSE(ring.allocate(1)) << "b's space waits for a";
+  EXPECT_EQ(ring.live_blocks(), 3u);
+  EXPECT_TRUE(ring.release(*a));
+  EXPECT_EQ(ring.live_blocks(), 1u) << "a and b came back together";
+  auto d = ring.allocate(2048);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(*d, 0u) << "a's and b's space, before c";
+  EXPECT_FALSE(ring.allocate(1));
+  EXPECT_TRUE(ring.release(*c));
+  EXPECT_TRUE(ring.release(*d));
+  EXPECT_EQ(ring.live_blocks(), 0u);
+  EXPECT_EQ(*ring.allocate(3072), 0u);
+}
+
+// Copies live in the reserved memory while it has room, stay as copied while their
+// messages live (whatever the source does afterwards), give their space back when the
+// messages are destroyed, and a message may outlive the copies' owner.
+TEST(SharedMemory, TheServersCopiesStayAsCopiedWhileTheirMessagesLive) {
+  auto created = net::SharedCopies::create(1u << 20);
+  ASSERT_TRUE(created) << created.error().message;
+  std::shared_ptr<net::SharedCopies> copies = created.value();
+  const size_t blob = 400u << 10;
+  std::vector<uint8_t> source = pattern(blob, 1);
+  std::vector<zmq::message_t> held;
+  for (uint32_t i = 1; i <= 3; ++i) {
+    source = pattern(blob, i);
+    held.push_back(copies->copy(source));
+  }
+  std::fill(source.begin(), source.end(), 0xEE);  // the client writes its segment again
+  EXPECT_EQ(copies->stats().reserved, 2u) << "two 400 KiB copies fit in 1 MiB";
+  EXPECT_EQ(copies->stats().heap, 1u) << "the third found no room and went to the heap";
+  held.erase(held.begin());  // message 1 executed
+  source = pattern(blob, 4);
+  held.push_back(copies->copy(source));
+  EXPECT_EQ(copies->stats().reserved, 3u) << "message 1's space came back";
+  copies.reset();  // the connection is gone; its messages are still queued
+  for (uint32_t i = 0; i < held.size(); ++i) {
+    auto expected = pattern(blob, i + 2);
+    ASSERT_EQ(held[i].size(), blob);
+    EXPECT_EQ(std::memcmp(held[i].data(), expected.data(), blob), 0) << "copy of message " << i + 2;
+  }
+  auto none = net::SharedCopies::create(0);
+  ASSERT_FALSE(none);
+  EXPECT_NE(none.error().message.find("copies of shared-memory blobs"), std::string::npos) << none.error().message;
 }
 
 TEST(SharedMemory, EnvelopeRecordsRoundTripAndRejectBadPartLists) {
@@ -263,11 +379,11 @@ struct RawClient {
       ASSERT_EQ(a->code, 0u) << a->reason;
     });
   }
-  void send_reference(uint64_t offset, uint64_t length) {
+  void send_reference(uint64_t offset, uint64_t length, uint64_t sequence = 1) {
     std::vector<uint8_t> reference(16);
     wire::put_u64(&reference[0], offset);
     wire::put_u64(&reference[8], length);
-    socket.send(zmq::buffer(net::encode_shared_token({1, {1}})), zmq::send_flags::sndmore);
+    socket.send(zmq::buffer(net::encode_shared_token({sequence, {1}})), zmq::send_flags::sndmore);
     socket.send(zmq::buffer(std::string("records!")), zmq::send_flags::sndmore);
     socket.send(zmq::buffer(reference));
   }
@@ -298,23 +414,36 @@ TEST(SharedMemory, AMalformedReferenceDropsThatConnectionAndTheServerServesOther
   }
 
   // Another client is served as before, through its own segment.
-  Result<std::unique_ptr<net::ClientConnection>> c = Error{"not opened"};
-  server.serve_during([&] {
-    c = net::ClientConnection::open(server.client());
-    if (!c) return;
-    net::OutgoingMessage m;
-    m.add_copy("records!", 8);
-    m.add_owned(pattern(1u << 20, 5));
-    ASSERT_TRUE(c.value()->send(std::move(m)));
-    ASSERT_TRUE(c.value()->wait_executed(1));
-  });
+  auto c = open_and_send_one_blob(server, 5);
   ASSERT_TRUE(c) << c.error().message;
   EXPECT_TRUE(c.value()->shared_memory());
-  const auto& last = server.events.back();
-  ASSERT_EQ(last.kind, net::ServerEvent::Kind::Message);
-  ASSERT_EQ(last.parts.size(), 2u);
-  EXPECT_EQ(std::vector<uint8_t>(last.parts[1].data<uint8_t>(), last.parts[1].data<uint8_t>() + last.parts[1].size()),
-            pattern(1u << 20, 5));
+  expect_last_blob(server, 5);
+}
+
+// A client that writes its segment after the server received a message (or names the
+// same bytes in several messages) changes nothing the decoder sees: each message carries
+// the bytes as they were when it arrived.
+TEST(SharedMemory, AClientWritingItsSegmentAfterTheServerReceivedChangesNoMessage) {
+  Server server(ipc_address("rewritten"));
+  RawClient raw(server.context, server.socket->endpoint());
+  raw.attach(server);
+  const size_t blob = 300u << 10;
+  const uint64_t offset = net::kSharedHeaderBytes;
+  for (uint64_t sequence = 1; sequence <= 4; ++sequence) {
+    auto bytes = pattern(blob, static_cast<uint32_t>(sequence));
+    std::memcpy(raw.segment->at(offset), bytes.data(), blob);
+    raw.send_reference(offset, blob, sequence);  // the same bytes of the segment each time
+    server.poll_until([&] { return server.count(net::ServerEvent::Kind::Message) == sequence; });
+    ASSERT_EQ(server.count(net::ServerEvent::Kind::Message), sequence);
+  }
+  std::memset(raw.segment->at(offset), 0xEE, blob);
+  for (const auto& e : server.events) {
+    if (e.kind != net::ServerEvent::Kind::Message) continue;
+    auto expected = pattern(blob, static_cast<uint32_t>(e.sequence));
+    ASSERT_EQ(e.parts.size(), 2u);
+    ASSERT_EQ(e.parts[1].size(), blob);
+    EXPECT_EQ(std::memcmp(e.parts[1].data(), expected.data(), blob), 0) << "message " << e.sequence;
+  }
 }
 
 TEST(SharedMemory, AReferenceWithoutAMappedSegmentIsAProtocolError) {
@@ -359,6 +488,25 @@ TEST(SharedMemory, ARefusingServerLeavesTheSocketPathWithOneLogLine) {
   ASSERT_EQ(last.parts.size(), 2u);
   ASSERT_EQ(last.parts[1].size(), original.size());
   EXPECT_EQ(std::memcmp(last.parts[1].data(), original.data(), original.size()), 0);
+}
+
+// The client offers only where its address says the server is on this host; over tcp
+// to 127.0.0.1 the server maps it too (it checks the peer's address is loopback).
+TEST(SharedMemory, OnlyAddressesOfThisHostAreOfferedSharedMemory) {
+  EXPECT_TRUE(net::is_same_host_address("ipc:///tmp/x.sock"));
+  EXPECT_TRUE(net::is_same_host_address("tcp://127.0.0.1:5555"));
+  EXPECT_TRUE(net::is_same_host_address("tcp://[::1]:5555"));
+  EXPECT_TRUE(net::is_same_host_address("tcp://localhost:5555"));
+  EXPECT_FALSE(net::is_same_host_address("tcp://10.0.0.5:5555"));
+  EXPECT_FALSE(net::is_same_host_address("tcp://render1:5555"));
+  EXPECT_FALSE(net::is_same_host_address("tcp://127.0.0.1"));
+  EXPECT_FALSE(net::is_same_host_address("inproc://x"));
+  Server server("tcp://127.0.0.1:0");
+  auto c = open_and_send_one_blob(server, 6);
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_TRUE(c.value()->shared_memory()) << c.value()->shared_memory_refusal();
+  EXPECT_EQ(c.value()->stats().shared_parts, 1u);
+  expect_last_blob(server, 6);
 }
 
 TEST(SharedMemory, TheServerOpensOnlyASealedSegmentWithTheOfferedNonce) {

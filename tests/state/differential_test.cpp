@@ -12,13 +12,21 @@
 namespace gls::state::test {
 namespace {
 
+// Under ASan each sequence costs 5x: the 10,000 there (154 s of CI's time at 30,000);
+// the plain build runs 30,000 here and 150,000 in state_differential_long.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kDefaultSequences = 10000;
+#else
+constexpr long kDefaultSequences = 30000;
+#endif
+
 TEST(StateDifferential, RandomSequencesMatchMesa) {
   RealGl real;
   std::string error;
   ASSERT_TRUE(open_real_gl(real, 1, error)) << error;
   const GlsDispatch& gl = real.mesa->gl();
   const long replay = env_or("GLS_STATE_SEED", -1);
-  const long count = replay >= 0 ? 1 : env_or("GLS_STATE_SEQUENCES", 30000);
+  const long count = replay >= 0 ? 1 : env_or("GLS_STATE_SEQUENCES", kDefaultSequences);
   const Context defaults = fresh_context();
   ASSERT_EQ(compare_state(gl, defaults), "") << "a fresh Mesa context differs from the tracker's defaults";
   ASSERT_EQ(compare_texture_objects(gl, defaults, real.pools), "") << "a fresh Mesa context's textures differ";
@@ -27,6 +35,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   long calls = 0, inexact_sequences = 0;
   bool previous_inexact = false;  // the tracker lost the real context's values there
   BufferComparison buffers;
+  long maps_forwarded = 0, selecting_sequences = 0;
   for (long i = 0; i < count; ++i) {
     const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(i);
     // Back to defaults: the real context gets Switch(previous -> defaults).
@@ -39,6 +48,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     clear_unbound_object_state(gl, real.pools);
     reset_default_vertex_array(&gl);  // object state Switch leaves alone
     reset_window_buffers(gl);
+    reset_legacy_state(gl);  // render mode, name stack, pixel maps: object-like, left alone too
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     if (i % 64 == 0 || previous_inexact) {
@@ -52,6 +62,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     t.copy_objects_from(previous);
     current_tracking() = {&t, &gl};
     reset_texture_objects(tracking_table(), real.pools, t);
+    tracking_table()->glDeleteLists(1, kPoolLists);  // display lists: each sequence makes its own
     // Buffers live on for 16 sequences (their data, storage and maps meet later calls),
     // then both delete them (a replayed seed starts with none).
     if (i % 16 == 0) reset_buffer_objects(tracking_table(), real.pools);
@@ -68,12 +79,19 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     RandomArgs r(seed, real.pools);
     const int length = 1 + r.below(24);
     bool inexact = false;  // a pop the tracker cannot follow (the send SPU stops there)
+    bool lost_list = false;
     for (int k = 0; k < length; ++k) {
+      const uint64_t maps_left = t.pixel_map_calls_left_to_gl();
       random_call(r, tracking_table());
       ++calls;
       inexact = t.take_inexact_pop() || inexact;
+      // A list with a call the tracker could not record: its state and errors are GL's.
+      lost_list = t.take_lost_list() || lost_list;
+      inexact = lost_list || inexact;
       const GLenum real_error = gl.glGetError(), mine = t.get_error();
-      if (real_error != mine) {
+      if (lost_list) continue;
+      // (A pixel map through an unpack buffer: its errors are GL's.)
+      if (real_error != mine && t.pixel_map_calls_left_to_gl() == maps_left) {
         current_tracking() = {};
         FAIL() << "glGetError after the last call: mesa " << real_error << ", tracker " << mine << "\n"
                << replay_text(seed, r, "GLS_STATE_SEED");
@@ -82,10 +100,12 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     current_tracking() = {};
     if (std::getenv("GLS_STATE_TRACE")) std::printf("%s", replay_text(seed, r, "GLS_STATE_SEED").c_str());
     // The stacks' depths, then both emptied (the pops are part of the sequence).
-    std::string diff = compare_attrib_stack_depths(gl, t);
+    std::string diff = end_list_compilation(gl, t, r);  // (before the pops, which a list would compile)
+    if (lost_list) diff.clear();  // (only the tracked values' defaults are restored after it)
+    if (diff.empty() && !lost_list) diff = compare_attrib_stack_depths(gl, t);
     pop_attrib_stacks(gl, t, r);
     const GLenum pop_error = gl.glGetError(), mine_pop_error = t.get_error();
-    if (diff.empty() && pop_error != mine_pop_error)
+    if (diff.empty() && !lost_list && pop_error != mine_pop_error)
       diff = "glGetError after the pops: mesa " + std::to_string(pop_error) + ", tracker " + std::to_string(mine_pop_error) + "\n";
     inexact = t.take_inexact_pop() || inexact;
     // An inexact pop: the tracker's values are not Mesa's (the send SPU forwards every
@@ -93,10 +113,12 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     previous_inexact = inexact;
     inexact_sequences += inexact;
     if (diff.empty() && !inexact) diff = compare_state(gl, t);
-    if (diff.empty()) diff = compare_texture_objects(gl, t, real.pools);
-    if (diff.empty()) diff = compare_buffer_objects(gl, t, real.pools, &buffers);
-    if (diff.empty()) diff = compare_vertex_arrays(gl, t, real.pools);
-    if (diff.empty()) diff = compare_framebuffer_objects(gl, t, real.pools);
+    if (diff.empty() && !lost_list) diff = compare_texture_objects(gl, t, real.pools);
+    if (diff.empty() && !lost_list) diff = compare_buffer_objects(gl, t, real.pools, &buffers);
+    if (diff.empty() && !lost_list) diff = compare_vertex_arrays(gl, t, real.pools);
+    if (diff.empty() && !lost_list) diff = compare_framebuffer_objects(gl, t, real.pools);
+    if (diff.empty() && !lost_list) diff = compare_legacy_state(gl, t, &maps_forwarded);
+    selecting_sequences += t.render_mode_state().mode == GL_SELECT && t.render_mode_state().name_stack_depth > 0;
     if (!diff.empty()) FAIL() << diff << replay_text(seed, r, "GLS_STATE_SEED");
     previous = std::move(t);
   }
@@ -111,6 +133,12 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   // nearly every buffer query is compared.
   std::printf("buffer parameter queries: %ld compared, %ld left to GL\n", buffers.compared, buffers.forwarded);
   EXPECT_LE(buffers.forwarded * 10000, buffers.compared);
+  // Sequences that end in GL_SELECT with names on the stack (legacy_oracle.cpp's weights).
+  std::printf("sequences ending in GL_SELECT with names pushed: %ld; pixel map queries left to GL: %ld\n",
+              selecting_sequences, maps_forwarded);
+  if (count >= 1000) {
+    EXPECT_GT(selecting_sequences * 400, count);  // 138 of 30,000 (display lists take their share)
+  }
 }
 
 }  // namespace

@@ -150,8 +150,8 @@ TEST(StateQueries, UncoveredPnamesAreNotAnswered) {
   GLint v[4] = {7, 7, 7, 7};
   EXPECT_FALSE(c.get_integerv(GL_MAX_TEXTURE_SIZE, v));
   EXPECT_EQ(v[0], 7);
-  GLboolean e;
-  EXPECT_FALSE(c.is_enabled(GL_VERTEX_ARRAY, &e));  // client array state: not tracked yet
+  EXPECT_FALSE(c.get_integerv(GL_VERTEX_ARRAY_SIZE, v));  // client array formats: not tracked
+  EXPECT_EQ(v[0], 7);
   EXPECT_EQ(Context::component_count(GL_VIEWPORT), 4);
   EXPECT_EQ(Context::component_count(GL_MAX_TEXTURE_SIZE), 0);
 }

@@ -113,6 +113,13 @@ class RandomArgs {
   // stacks for 32 units and corrupts memory for the others (see state_items.py).
   void before_matrix_operation(const GlsDispatch* out) {
     const Context* c = current_tracking().context;
+    if (c && c->list_recorder()) {
+      // Compiled into a display list, executed wherever the list is called: on the
+      // modelview stack, whatever unit is active then.
+      log("glMatrixMode", {show(GLenum(GL_MODELVIEW))});
+      out->glMatrixMode(GL_MODELVIEW);
+      return;
+    }
     if (!c || c->values().matrix_mode[0] != GL_TEXTURE || c->active_unit() < 8) return;
     const GLenum unit = GL_TEXTURE0 + GLenum(below(8));
     log("glActiveTexture", {show(unit)});

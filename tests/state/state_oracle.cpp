@@ -615,8 +615,17 @@ void random_call(RandomArgs& r, const GlsDispatch* table) {
   constexpr int kinds = int(sizeof kRandomCalls / sizeof kRandomCalls[0]);
   // One call in 12 pushes or pops an attribute stack (attrib_stack_oracle.cpp).
   if (r.below(12) == 0) return random_attrib_stack_call(r, table);
+  // One in 10 a display list call (display_list_oracle.cpp): the calls between glNewList
+  // and glEndList are compiled, and later lists call earlier ones.
+  if (r.below(10) == 0) return random_list_call(r, table);
+  // One in 10 of the others: render mode, name stack, pixel maps (legacy_oracle.cpp).
+  if (r.below(10) == 0) return random_legacy_call(r, table);
   kRandomCalls[r.below(kinds)](r, table);
 }
+
+int random_call_kinds() { return int(sizeof kRandomCalls / sizeof kRandomCalls[0]); }
+const char* random_call_name(int kind) { return kRandomCallNames[kind]; }
+void random_call_of_kind(int kind, RandomArgs& r, const GlsDispatch* table) { kRandomCalls[kind](r, table); }
 
 const GlsDispatch* tracking_table() {
   static const GlsDispatch tracking = [] {

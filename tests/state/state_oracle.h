@@ -135,6 +135,28 @@ GLbitfield random_attrib_mask(RandomArgs& r);
 void random_attrib_stack_call(RandomArgs& r, const GlsDispatch* table);
 std::string compare_attrib_stack_depths(const GlsDispatch& gl, const Context& t);
 void pop_attrib_stacks(const GlsDispatch& gl, Context& t, RandomArgs& r);
+// Render mode, selection/feedback buffers, name stack, pixel maps (legacy_oracle.cpp): a
+// random call of those (weighted to reach GL_SELECT and fill the name stack); every
+// kLegacyPnames pname through the five glGet*v and every map through
+// glGetPixelMap{fv,uiv,usv}, values and errors, "" if all agree (`*maps_forwarded` counts
+// the queries the tracker left to GL: a map set through an unpack buffer, a pack buffer
+// bound); Mesa's render mode, buffers, name stack and maps back to the defaults (the
+// pixel unpack buffer unbound).
+void random_legacy_call(RandomArgs& r, const GlsDispatch* table);
+std::string compare_legacy_state(const GlsDispatch& gl, const Context& t, long* maps_forwarded);
+void reset_legacy_state(const GlsDispatch& gl);
+// The generated random calls one command at a time (random_calls.inc): how many commands,
+// the name of each, one call of it.
+int random_call_kinds();
+const char* random_call_name(int kind);
+void random_call_of_kind(int kind, RandomArgs& r, const GlsDispatch* table);
+// Display lists (display_list_oracle.cpp): a random glNewList, glEndList, glCallList(s)
+// or glDeleteLists of the pool list names 1..kPoolLists (and 0, unknown names); and, after
+// a sequence, the list left open ended through the tracking dispatch into `t` and `gl`
+// (errors compared; "" if they agree). Lists are deleted before every sequence.
+constexpr GLuint kPoolLists = 4;
+void random_list_call(RandomArgs& r, const GlsDispatch* table);
+std::string end_list_compilation(const GlsDispatch& gl, Context& t, RandomArgs& r);
 // A table whose setter slots feed current_tracking() (the others are null).
 const GlsDispatch* tracking_table();
 // Runs random_calls through the tracking dispatch into `t` (and `child` if not null).

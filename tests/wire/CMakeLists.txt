@@ -4,11 +4,16 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # decoder on hostile input, the opcode table's append-only rule; the libFuzzer target
 # when GLS_BUILD_FUZZERS is on (clang only, see docs/wire-protocol.md §8).
 # The generated recorder/random-call code for ~2000 commands, compiled once for the three
-# programs below (it was compiled into six files); -O1 keeps its build short.
+# programs below (it was compiled into six files); -O1 keeps its build short, and under
+# the sanitizers -O0 (ASan at -O1 took 78-118 s for this file alone, -O0 40 % of that).
 add_library(glstream_wire_test_cases STATIC wire_test_cases.cpp)
 target_link_libraries(glstream_wire_test_cases PUBLIC glstream_wire_model)
 add_dependencies(glstream_wire_test_cases glstream_wire_generated)
-target_compile_options(glstream_wire_test_cases PRIVATE -O1 -g1)
+if(GLS_SANITIZE)
+  target_compile_options(glstream_wire_test_cases PRIVATE -O0 -g1)
+else()
+  target_compile_options(glstream_wire_test_cases PRIVATE -O1 -g1)
+endif()
 
 add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp run_test.cpp
                program_interface_test.cpp)

@@ -275,10 +275,11 @@ TEST(Decoder, QueriesAreAnsweredInRecordOrder) {
   auto r = m.decode(d, 0, collect, &replies);
   ASSERT_TRUE(r) << r.error().message;
   ASSERT_EQ(replies.payloads.size(), 5u);
-  EXPECT_EQ(replies.payloads[0].size(), 16u);  // 4 floats
-  EXPECT_EQ(replies.payloads[1].size(), 4u);   // 1 int
+  // Probed queries (§3a) end with their written map, 8-aligned: one bit per value.
+  EXPECT_EQ(replies.payloads[0].size(), 17u);  // 4 floats, their map byte
+  EXPECT_EQ(replies.payloads[1].size(), 9u);   // 1 int, padding to 8, its map byte
   EXPECT_EQ(replies.payloads[2].size(), 4u);   // GLenum
-  EXPECT_EQ(replies.payloads[4].size(), 0u);   // NULL output: nothing comes back
+  EXPECT_EQ(replies.payloads[4].size(), 0u);   // NULL output: nothing comes back, no map
 }
 
 TEST(Decoder, QueryCapacityIsRechecked) {

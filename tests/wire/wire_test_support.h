@@ -63,6 +63,18 @@ class Recorder {
       b[i] = static_cast<uint8_t>(seed >> 56);
     }
   }
+  // A probed query's output (docs §3a): written whole, not at all, or its first half
+  // (in units of `unit` bytes; whole-unit outputs, unit 0, are never cut), chosen by the
+  // seed, as GL writes all, nothing (a refused query) or a prefix (fewer values).
+  void fill_probed(void* p, int64_t bytes, uint64_t seed, uint32_t unit) {
+    switch (seed % 4) {
+      case 0: return;
+      case 1:
+        if (unit) return fill(p, bytes / unit / 2 * unit, seed);
+        [[fallthrough]];
+      default: return fill(p, bytes, seed);
+    }
+  }
   // A returned string (glGetString), kept for the program's life as GL promises; NULL
   // for some calls, as GL answers a bad enum.
   const GLubyte* answer_string(uint64_t seed) {

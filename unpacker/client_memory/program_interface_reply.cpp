@@ -4,19 +4,73 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <string>
+#include <vector>
 
 namespace gls::client_memory {
 namespace {
 
-// GL_VERSION's major.minor ("4.5 (Compatibility Profile) Mesa ...", "OpenGL ES 3.2 ...").
-bool has_uniform_blocks(const GlsDispatch& gl) {
+// Whether GL_VERSION's major.minor ("4.5 (Compatibility Profile) Mesa ...", "OpenGL ES
+// 3.2 ...") is at least the given desktop or ES version: the queries of a later version
+// would raise an error in the application's context.
+bool has_version(const GlsDispatch& gl, int desktop_major, int desktop_minor, int es_major, int es_minor) {
   const char* v = reinterpret_cast<const char*>(gl.glGetString(GL_VERSION));
   if (!v) return false;
   const bool es = std::strncmp(v, "OpenGL ES ", 10) == 0;
   int major = 0, minor = 0;
   if (std::sscanf(es ? v + 10 : v, "%d.%d", &major, &minor) != 2) return false;
-  return es ? major >= 3 : major > 3 || (major == 3 && minor >= 1);
+  const int want_major = es ? es_major : desktop_major, want_minor = es ? es_minor : desktop_minor;
+  return major > want_major || (major == want_major && minor >= want_minor);
+}
+bool has_uniform_blocks(const GlsDispatch& gl) { return has_version(gl, 3, 1, 3, 0); }
+bool has_separate_shader_objects(const GlsDispatch& gl) { return has_version(gl, 4, 1, 3, 1); }
+bool has_atomic_counters(const GlsDispatch& gl) { return has_version(gl, 4, 2, 3, 1); }
+
+// glGetActiveUniformsiv of every uniform, one call per pname.
+void uniform_values(const GlsDispatch& gl, GLuint program, wire::ProgramInterface& p) {
+  p.uniform_pnames.assign(std::begin(wire::kUniformPnames), std::end(wire::kUniformPnames));
+  if (has_atomic_counters(gl))
+    p.uniform_pnames.insert(p.uniform_pnames.end(), std::begin(wire::kAtomicUniformPnames),
+                            std::end(wire::kAtomicUniformPnames));
+  const GLsizei count = GLsizei(p.uniforms.size());
+  std::vector<GLuint> indices(p.uniforms.size());
+  for (GLsizei i = 0; i < count; ++i) indices[size_t(i)] = GLuint(i);
+  std::vector<GLint> values(p.uniforms.size());
+  p.uniform_values.assign(p.uniforms.size(), {});
+  for (uint32_t pname : p.uniform_pnames) {
+    if (count) gl.glGetActiveUniformsiv(program, count, indices.data(), pname, values.data());
+    for (size_t i = 0; i < values.size(); ++i) p.uniform_values[i].push_back(values[i]);
+  }
+}
+
+// A string query's answer of `length` bytes (NUL included), as GL wrote it.
+template <class Get>
+std::string string_of(GLint length, Get get) {
+  if (length <= 0) return {};
+  std::string s(size_t(length), '\0');
+  GLsizei written = 0;
+  get(length, &written, s.data());
+  s.resize(size_t(std::clamp<GLsizei>(written, 0, length)));
+  return s;
+}
+
+// A shader's glGetShaderiv answers, info log and source.
+wire::ProgramInterface read_shader_interface(const GlsDispatch& gl, GLuint shader) {
+  wire::ProgramInterface s;
+  s.is_shader = true;
+  for (uint32_t pname : wire::kShaderPnames) {
+    GLint v = 0;
+    gl.glGetShaderiv(shader, pname, &v);
+    s.parameters.emplace_back(pname, v);
+  }
+  s.info_log = string_of(*s.parameter(GL_INFO_LOG_LENGTH), [&](GLsizei n, GLsizei* l, GLchar* out) {
+    gl.glGetShaderInfoLog(shader, n, l, out);
+  });
+  s.source = string_of(*s.parameter(GL_SHADER_SOURCE_LENGTH), [&](GLsizei n, GLsizei* l, GLchar* out) {
+    gl.glGetShaderSource(shader, n, l, out);
+  });
+  return s;
 }
 
 void program_int(const GlsDispatch& gl, GLuint program, GLenum pname, wire::ProgramInterface& out) {
@@ -49,18 +103,17 @@ std::vector<wire::ProgramVariable> variables(GLint count, GLint max_length, GetA
 
 wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint program) {
   wire::ProgramInterface p;
-  if (program == 0 || !gl.glIsProgram(program)) return p;
+  if (program == 0) return p;
+  if (gl.glIsShader(program)) return read_shader_interface(gl, program);
+  if (!gl.glIsProgram(program)) return p;
   p.is_program = true;
   for (uint32_t pname : wire::kProgramStatusPnames) program_int(gl, program, pname, p);
+  if (has_separate_shader_objects(gl))
+    for (uint32_t pname : wire::kSeparablePnames) program_int(gl, program, pname, p);
   p.linked = *p.parameter(GL_LINK_STATUS) == GL_TRUE;
-  const GLint log_length = *p.parameter(GL_INFO_LOG_LENGTH);
-  if (log_length > 0) {
-    std::string log(size_t(log_length), '\0');
-    GLsizei written = 0;
-    gl.glGetProgramInfoLog(program, log_length, &written, log.data());
-    log.resize(size_t(std::clamp<GLsizei>(written, 0, log_length)));
-    p.info_log = std::move(log);
-  }
+  p.info_log = string_of(*p.parameter(GL_INFO_LOG_LENGTH), [&](GLsizei n, GLsizei* l, GLchar* out) {
+    gl.glGetProgramInfoLog(program, n, l, out);
+  });
   if (!p.linked) return p;  // the rest of an unlinked program's answers are left to GL
   for (uint32_t pname : wire::kLinkedProgramPnames) program_int(gl, program, pname, p);
   p.attributes = variables(
@@ -80,6 +133,7 @@ wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint prog
       gl.glGetActiveUniformBlockName(program, GLuint(i), GLsizei(name.size()), &length, name.data());
       p.uniform_blocks.emplace_back(name.data(), size_t(std::clamp<GLsizei>(length, 0, GLsizei(name.size()))));
     }
+    uniform_values(gl, program, p);
   }
   return p;
 }

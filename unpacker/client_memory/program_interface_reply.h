@@ -8,8 +8,10 @@
 namespace gls::client_memory {
 
 // What `program`'s queries answer, read with GL calls that raise no error (so the
-// application's pending error stays GL's): nothing but its link status and info log
-// unless it is linked; uniform blocks only where the GL has them (3.1, ES 3.0).
+// application's pending error stays GL's): nothing but its status pnames and info log
+// unless it is linked; uniform blocks only where the GL has them (3.1, ES 3.0),
+// GL_PROGRAM_SEPARABLE only with separate shader objects (4.1, ES 3.1). For a shader
+// (the same namespace), its glGetShaderiv answers, info log and source.
 wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint program);
 
 // The record's entry: `data` gets the serialization if it fits in `buf_size` bytes;

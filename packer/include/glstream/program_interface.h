@@ -3,11 +3,16 @@
 // and cached by the send SPU until the program is linked again or deleted
 // (spu/send/program_cache.cpp; docs/wire-protocol.md §5c).
 //
-// Layout, little-endian, no padding: u32 version (1); u32 flags (bit 0: a program,
-// bit 1: linked); u32 pname count, then (u32 pname, i32 value) pairs (glGetProgramiv's
-// answers); string info log; u32 attribute count, then variables; u32 uniform count, then
-// variables; u32 uniform block count, then strings. A variable is i32 size, u32 type,
-// i32 location, string name; a string is u32 length, then its bytes (no NUL).
+// Layout, little-endian, no padding: u32 version (2); u32 flags (bit 0: a program,
+// bit 1: linked, bit 2: a shader); u32 pname count, then (u32 pname, i32 value) pairs
+// (glGetProgramiv's answers, a shader's glGetShaderiv's); string info log; u32 attribute
+// count, then variables; u32 uniform count, then variables; u32 uniform block count, then
+// strings; string source (a shader's glGetShaderSource; empty for a program); u32
+// uniform pname count, then the pnames, then for each uniform one i32 per pname (its
+// glGetActiveUniformsiv answers; no pnames where the server's GL has no uniform blocks,
+// nor for an unlinked program or a shader). A variable
+// is i32 size, u32 type, i32 location, string name; a string is u32 length, then its
+// bytes (no NUL). A shader has no variables, blocks or link status.
 //
 // The decoder takes the reply as untrusted: every count and length is checked against
 // the bytes left (overflow-checked), and a bad reply is an error with its reason.
@@ -31,14 +36,20 @@ struct ProgramVariable {
   std::string name;       // as glGetActiveUniform / glGetActiveAttrib write it
 };
 
+// A program's interface, or a shader's (the two share GL's namespace: one record).
 struct ProgramInterface {
   bool is_program = false;
+  bool is_shader = false;
   bool linked = false;
   std::vector<std::pair<uint32_t, int32_t>> parameters;  // glGetProgramiv (pname, value)
   std::string info_log;
   std::vector<ProgramVariable> attributes;
   std::vector<ProgramVariable> uniforms;
   std::vector<std::string> uniform_blocks;  // glGetActiveUniformBlockName, by index
+  std::string source;                       // a shader's glGetShaderSource
+  // glGetActiveUniformsiv: the pnames fetched, and per uniform one value per pname.
+  std::vector<uint32_t> uniform_pnames;
+  std::vector<std::vector<int32_t>> uniform_values;
 
   // glGetProgramiv's cached answer for `pname`, or nullptr.
   const int32_t* parameter(uint32_t pname) const;
@@ -47,12 +58,24 @@ struct ProgramInterface {
 // The glGetProgramiv pnames a reply carries (the server asks GL each; the client answers
 // these and forwards the others): of every program; of a linked one; of a linked one
 // where the server's GL has uniform blocks.
-inline constexpr uint32_t kProgramStatusPnames[] = {GL_LINK_STATUS, GL_INFO_LOG_LENGTH};
+inline constexpr uint32_t kProgramStatusPnames[] = {GL_LINK_STATUS, GL_INFO_LOG_LENGTH, GL_DELETE_STATUS,
+                                                    GL_VALIDATE_STATUS, GL_ATTACHED_SHADERS};
+// Of every program where the server's GL has separate shader objects (4.1, ES 3.1).
+inline constexpr uint32_t kSeparablePnames[] = {GL_PROGRAM_SEPARABLE};
+// glGetActiveUniformsiv's pnames, of a linked program where the server's GL has uniform
+// blocks (3.1, ES 3.0); the atomic counter's buffer index with atomic counters (4.2, ES 3.1).
+inline constexpr uint32_t kUniformPnames[] = {GL_UNIFORM_TYPE,         GL_UNIFORM_SIZE,         GL_UNIFORM_NAME_LENGTH,
+                                              GL_UNIFORM_BLOCK_INDEX,  GL_UNIFORM_OFFSET,       GL_UNIFORM_ARRAY_STRIDE,
+                                              GL_UNIFORM_MATRIX_STRIDE, GL_UNIFORM_IS_ROW_MAJOR};
+inline constexpr uint32_t kAtomicUniformPnames[] = {GL_UNIFORM_ATOMIC_COUNTER_BUFFER_INDEX};
+// Of every shader (glGetShaderiv).
+inline constexpr uint32_t kShaderPnames[] = {GL_SHADER_TYPE, GL_DELETE_STATUS, GL_COMPILE_STATUS, GL_INFO_LOG_LENGTH,
+                                             GL_SHADER_SOURCE_LENGTH};
 inline constexpr uint32_t kLinkedProgramPnames[] = {GL_ACTIVE_ATTRIBUTES, GL_ACTIVE_ATTRIBUTE_MAX_LENGTH,
                                                     GL_ACTIVE_UNIFORMS, GL_ACTIVE_UNIFORM_MAX_LENGTH};
 inline constexpr uint32_t kUniformBlockPnames[] = {GL_ACTIVE_UNIFORM_BLOCKS, GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH};
 
-constexpr uint32_t kProgramInterfaceVersion = 1;
+constexpr uint32_t kProgramInterfaceVersion = 2;
 // The most a reply may hold (the client's second ask uses the size the server wrote).
 constexpr uint32_t kMaxProgramInterfaceBytes = 16u << 20;
 

@@ -72,6 +72,8 @@ class Decoder {
 
   // Records executed since construction (wire.Nop and wire.Blob records not counted).
   uint64_t records_decoded() const { return records_; }
+  // Probed queries that were run a second time (docs §3a) since construction.
+  uint64_t probe_second_runs() const { return record_.second_runs; }
   const std::shared_ptr<NameSpaces>& names() const { return names_; }
 
  private:

@@ -20,6 +20,7 @@
 #include "glstream/result.h"
 #include "glstream/wire_format.h"
 #include "glstream/wire_names.h"
+#include "glstream/wire_written.h"
 
 namespace gls::wire {
 
@@ -56,6 +57,19 @@ class RecordContext {
   uint8_t* reply_space(uint64_t bytes);
   void send_reply(uint64_t bytes);
 
+  // A probed query (docs §3a, glstream/wire_written.h), whose outputs lie in the first
+  // `payload` bytes of the reply: probe_space() is reply_space() for the payload and its
+  // written map, with the outputs filled with the first pattern; after the call,
+  // probe_again() gives a second buffer of the payload's size, outputs filled with the
+  // second pattern, when some unit of an output still holds the first (else nullptr:
+  // the call is made once); send_probed_reply() writes the map from both runs, zeroes
+  // what GL did not write and sends the reply.
+  uint8_t* probe_space(uint64_t payload, std::span<const ProbedOutput> outputs);
+  uint8_t* probe_again(std::span<const ProbedOutput> outputs);
+  void send_probed_reply(uint64_t payload, std::span<const ProbedOutput> outputs);
+  // How many probed queries needed their second run (tests; statistics).
+  uint64_t second_runs = 0;
+
   // Object names (wire_names.h). Without NameSpaces (decode_buffer, tests) names pass
   // verbatim and GLsync ids become the pointer of the same value.
   NameSpaces* names = nullptr;
@@ -77,6 +91,8 @@ class RecordContext {
 
  private:
   std::vector<uint64_t> reply_;
+  std::vector<uint64_t> second_;  // probe_again's buffer
+  bool second_used_ = false;
 };
 
 // Decodes one record's payload (header already checked: len >= 8, len % 8 == 0, the

@@ -49,8 +49,13 @@ struct ClientOptions {
   uint64_t max_bytes_in_flight = 64ull << 20;
   CurveClientKeys curve;
   zmq::context_t* context = nullptr;  // default: process_context()
-  // Offer shared memory (of max_bytes_in_flight) when the address is local; false: never.
+  // Offer shared memory when the address is on this host (is_same_host_address); false: never.
   bool shared_memory = true;
+  // Its ring (at most max_bytes_in_flight): blobs larger than this take the socket. A
+  // small ring stays in the caches and costs few first-touch faults on both sides; two
+  // or three blobs in flight keep the server busy (docs/performance.md: 4-8 MiB ran
+  // 3-7x faster than 64 MiB), it need not hold the whole window.
+  uint64_t shared_memory_bytes = 8ull << 20;
   std::function<void(const std::string&)> log;  // one line on why shared memory is not used
 };
 

@@ -22,7 +22,8 @@ constexpr uint32_t kHelloMagic = 0x534C4720;  // "GLS "
 // 3: wire.Run (opcode 9) shares one header among consecutive scalar-only calls (wire-protocol §2a).
 // 4: the Hello carries the client's rank and rank count (a parallel job's GLSTREAM_RANK/_RANKS).
 // 5: the Hello carries the client's job id (GLSTREAM_JOB, job_id.h).
-constexpr uint32_t kProtocolVersion = 5;
+// 6: a probed query's reply ends with its written map (wire-protocol §3a).
+constexpr uint32_t kProtocolVersion = 6;
 constexpr uint32_t kMaxPeerNameBytes = 1024;
 constexpr uint32_t kMaxRanks = 1u << 20;  // ranks of one parallel job (a sanity bound on untrusted input)
 

@@ -29,6 +29,7 @@ namespace gls::net {
 class SocketMonitor;
 class ZapHandler;
 class SharedMapping;
+class SharedCopies;
 
 struct ServerOptions {
   std::string address;                 // tcp://127.0.0.1:0 picks a free port; see endpoint()
@@ -102,6 +103,7 @@ class ServerSocket {
     bool connected = false;  // the Connected event was reported
     bool offered = false;    // a shared-memory offer was answered
     std::shared_ptr<SharedMapping> shared;  // its segment, when mapped
+    std::shared_ptr<SharedCopies> copies;   // memory for the copies out of it (shared_copies.h)
   };
   std::vector<ServerEvent>* events_ = nullptr;  // during poll()
   ServerOptions options_;

@@ -39,8 +39,38 @@ struct SharedMemoryOffer {
   std::array<uint8_t, 16> nonce{};  // also at the segment's start: proves it is the offered one
 };
 
-// The client's segment and its ring. Space is taken in order and given back in order
-// (acknowledgements come in sequence order), so a ring with one write position is enough.
+// Space in [begin, end) handed out in order, in blocks of kSharedAlignment, and taken
+// back in order: a block's space is reused only once every older block was released
+// too, so one write position is enough. The client's segment releases by message
+// (acknowledgements come in sequence order); the server's copies release block by block
+// as their messages are destroyed, in any order (an early release waits for the older).
+class RingSpace {
+ public:
+  RingSpace(uint64_t begin, uint64_t end) : begin_(begin), end_(end), head_(begin) {}
+  // An offset where `bytes` may be written now, or none while the ring is too full.
+  std::optional<uint64_t> allocate(uint64_t bytes);
+  // Whether `bytes` could fit at all (once everything was given back).
+  bool could_ever_fit(uint64_t bytes) const;
+  // What was allocated since the last call belongs to message `sequence`.
+  void assign_to(uint64_t sequence);
+  // Every message up to `sequence` was executed: its blocks are free again.
+  void release_through(uint64_t sequence);
+  // The block allocated at `offset` is free again (false: no such live block).
+  bool release(uint64_t offset);
+  size_t live_blocks() const { return blocks_.size(); }
+
+ private:
+  struct Block {
+    uint64_t offset = 0, bytes = 0, sequence = 0;  // sequence 0: not sent yet
+    bool released = false;
+  };
+  void pop_released();
+  uint64_t begin_, end_;
+  uint64_t head_;             // next write position
+  std::deque<Block> blocks_;  // live, oldest first
+};
+
+// The client's segment and its ring.
 class SharedSegment {
  public:
   // A segment with `ring_bytes` of ring after the header page.
@@ -52,26 +82,16 @@ class SharedSegment {
   const SharedMemoryOffer& offer() const { return offer_; }
   // The server has answered (it opened its own descriptor, or refused): ours can go.
   void close_descriptor();
-  // An offset where `bytes` may be written now, or none while the ring is too full.
-  std::optional<uint64_t> allocate(uint64_t bytes);
-  // Whether `bytes` could fit at all (once everything was given back).
-  bool could_ever_fit(uint64_t bytes) const;
+  // The ring after the header page (offsets from the segment's start).
+  RingSpace& ring() { return *ring_; }
   uint8_t* at(uint64_t offset) { return base_ + offset; }
-  // What was allocated since the last call belongs to message `sequence`.
-  void assign_to(uint64_t sequence);
-  // Every message up to `sequence` was executed: its space is free again.
-  void release_through(uint64_t sequence);
 
  private:
   SharedSegment() = default;
-  struct Block {
-    uint64_t offset = 0, bytes = 0, sequence = 0;  // sequence 0: not sent yet
-  };
   SharedMemoryOffer offer_;
   int fd_ = -1;
   uint8_t* base_ = nullptr;
-  uint64_t head_ = kSharedHeaderBytes;  // next write position
-  std::deque<Block> blocks_;            // live, oldest first
+  std::optional<RingSpace> ring_;
 };
 
 // The server's read-only mapping of a client's segment. Shared by the messages that
@@ -96,5 +116,9 @@ class SharedMapping {
 
 // Whether a peer's address (ZeroMQ's Peer-Address: "127.0.0.1", "::1") is this host's loopback.
 bool is_loopback_host(const std::string& host);
+// Whether a client address names a server on this host that the client can tell from the
+// address alone: ipc://, or tcp:// to a loopback address or "localhost". Only those are
+// offered shared memory (a tcp address of this host's own interface takes the socket).
+bool is_same_host_address(const std::string& address);
 
 }  // namespace gls::net

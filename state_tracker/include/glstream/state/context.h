@@ -15,6 +15,7 @@
 #include "glstream/state/server_strings.h"
 #include "glstream/state/texture_objects.h"
 #include "glstream/state/framebuffer_objects.h"
+#include "glstream/state/legacy_state.h"
 #include "glstream/state/vertex_arrays.h"
 #include "glstream/state/values.h"
 
@@ -70,6 +71,8 @@ struct Limits {
   // The draw framebuffer has fixed-point color: GL_FIXED_ONLY clamping applies to the
   // clear/blend/fog colors that glGet returns.
   bool fixed_point_color = true;
+  int max_name_stack_depth = 64;  // GL_MAX_NAME_STACK_DEPTH (glPushName overflows past it)
+  int max_pixel_map_table = 256;  // GL_MAX_PIXEL_MAP_TABLE (at most kMaxPixelMapTable)
 };
 
 // What Diff/Switch emitted: calls, and bytes as a packer would encode them (4-byte
@@ -290,6 +293,45 @@ class Context {
   }
   // GL_ATTRIB_STACK_DEPTH, GL_CLIENT_ATTRIB_STACK_DEPTH; false for other pnames.
   bool attrib_stack_query(GLenum pname, double* value) const;
+  // Display lists (display_lists.cpp, as Mesa 22.3's dlist.c). While a list is compiled
+  // (and no list is being executed), the tracking entries of the commands Mesa compiles
+  // pack their call into list_recorder() and apply it only in GL_COMPILE_AND_EXECUTE
+  // (list_recorded(packed) says whether to apply: false in GL_COMPILE).
+  wire::Writer* list_recorder() const { return list_.name && !list_.call_depth ? list_.writer.get() : nullptr; }
+  GLuint compiled_list() const { return list_.name; }  // GL_LIST_INDEX: 0 outside glNewList
+  bool list_recorded(bool packed) {
+    list_.followed = list_.followed && packed;
+    return list_.mode == GL_COMPILE_AND_EXECUTE;
+  }
+  // True once after glCallList(s) executed a list the tracker could not record, or any
+  // list while objects are left to GL (a list another context compiled): its answers
+  // may be wrong from then on (the send SPU stops answering locally).
+  // A compiled call whose effect the tracker cannot know (display_lists.py LOST_IF).
+  void lose_list_state() {
+    list_.followed = false;
+    lost_list_ = true;
+  }
+  bool take_lost_list() {
+    const bool was = lost_list_;
+    lost_list_ = false;
+    return was;
+  }
+  // GL_LIST_INDEX, GL_LIST_MODE; false for other pnames.
+  bool list_query(GLenum pname, double* value) const;
+  const DisplayLists& display_lists() const { return objects_.lists(); }
+  // kLegacyPnames (render_modes.cpp, pixel_maps.cpp): the render mode, selection and
+  // feedback buffer sizes and type, the name stack depth, the pixel map sizes; false
+  // for other pnames and for a pixel map left to GL.
+  bool legacy_query(GLenum pname, double* value) const;
+  // glGetPixelMap{fv,uiv,usv} (pixel_maps.cpp), as Mesa converts the stored floats:
+  // false (GL answers) for a map left to GL and while a pixel pack buffer is bound (GL
+  // writes the buffer); a bad map records GL_INVALID_ENUM. `out` holds the map's size.
+  bool get_pixel_mapfv(GLenum map, GLfloat* out) const;
+  bool get_pixel_mapuiv(GLenum map, GLuint* out) const;
+  bool get_pixel_mapusv(GLenum map, GLushort* out) const;
+  // glPixelMap* calls through a pixel unpack buffer: their effect and errors are GL's.
+  uint64_t pixel_map_calls_left_to_gl() const { return pixel_map_calls_left_to_gl_; }
+  const RenderModeState& render_mode_state() const { return render_mode_; }
   static const GLfloat kIdentityMatrix[16];
   // The constant strings of the destination's GL (from its handshake). Until they are
   // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
@@ -618,6 +660,13 @@ class Context {
   std::shared_ptr<const Values> attrib_event_values_;
   GLbitfield attrib_event_bits_ = 0;
   bool inexact_pop_ = false;
+  ListCompilation list_;  // display_lists.cpp
+  bool lost_list_ = false;
+  void new_list(GLuint name, GLenum mode);
+  void end_list();
+  void call_list(GLuint name);
+  void call_lists(GLsizei n, GLenum type, const void* lists);
+  void delete_lists(GLuint first, GLsizei range);
   bool blend_func_per_buffer_ = false, blend_equation_per_buffer_ = false;  // Mesa's _Blend*PerBuffer
   void push_attrib(GLbitfield mask);
   void pop_attrib();
@@ -635,6 +684,28 @@ class Context {
   void note_blend_func(int buf, GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha);
   void note_blend_equation(int buf, GLenum rgb, GLenum alpha);
   uint64_t texture_calls_left_to_gl_ = 0;  // see texture_calls_left_to_gl()
+  // Render mode, selection, feedback, name stack (render_modes.cpp); pixel maps
+  // (pixel_maps.cpp): legacy_state.h.
+  RenderModeState render_mode_;
+  std::array<PixelMap, kPixelMapCount> pixel_maps_;
+  uint64_t pixel_map_calls_left_to_gl_ = 0;
+  void render_mode(GLenum mode);
+  void select_buffer(GLsizei size);
+  void feedback_buffer(GLsizei size, GLenum type, const void* buffer);
+  void init_names();
+  void push_name();
+  void pop_name();
+  void load_name();
+  // glPixelMap{fv,uiv,usv}: `values` of the form's type, converted to floats as Mesa.
+  enum class PixelMapForm { f, ui, us };
+  void pixel_map(GLenum map, GLsizei mapsize, PixelMapForm form, const void* values);
+  // Client array enables of the bound VAO (client_arrays.cpp): glEnableClientState and
+  // glEnable of the array caps; glInterleavedArrays; the cap's glIsEnabled/glGet answer.
+  void client_state(GLenum cap, bool enabled);
+  void client_state_unit(GLenum cap, GLuint unit, bool enabled);  // glEnableClientStateiEXT...
+  void interleaved_arrays(GLenum format, GLsizei stride, const void* pointer);
+  bool client_array_query(GLenum cap, double* value) const;
+  const PixelMap* pixel_map_for_query(GLenum map) const;
   // The default framebuffer's draw and read buffers (Mesa's window-system framebuffer),
   // each known until a make-current may have changed it (made_current_again()).
   FramebufferBuffers window_buffers_;

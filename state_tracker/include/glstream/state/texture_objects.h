@@ -11,6 +11,7 @@
 
 #include "glstream/gl_api.h"
 #include "glstream/state/buffer_objects.h"
+#include "glstream/state/display_lists.h"
 #include "glstream/state/texture_levels.h"
 
 namespace gls::state {
@@ -103,13 +104,19 @@ void emit_texture_parameters(const TextureObject& from, const TextureObject& to,
 // TextureObjects).
 class SharedObjects {
  public:
-  SharedObjects() : textures_(std::make_shared<TextureObjects>()), buffers_(std::make_shared<BufferObjects>()) {}
+  SharedObjects()
+      : textures_(std::make_shared<TextureObjects>()),
+        buffers_(std::make_shared<BufferObjects>()),
+        lists_(std::make_shared<DisplayLists>()) {}
   SharedObjects(const SharedObjects& o)
-      : textures_(std::make_shared<TextureObjects>(*o.textures_)), buffers_(std::make_shared<BufferObjects>(*o.buffers_)) {}
+      : textures_(std::make_shared<TextureObjects>(*o.textures_)),
+        buffers_(std::make_shared<BufferObjects>(*o.buffers_)),
+        lists_(std::make_shared<DisplayLists>(*o.lists_)) {}
   SharedObjects& operator=(const SharedObjects& o) {
     if (this != &o) {
       textures_ = std::make_shared<TextureObjects>(*o.textures_);
       buffers_ = std::make_shared<BufferObjects>(*o.buffers_);
+      lists_ = std::make_shared<DisplayLists>(*o.lists_);
     }
     return *this;
   }
@@ -118,15 +125,19 @@ class SharedObjects {
   void share_with(const SharedObjects& o) {
     textures_ = o.textures_;
     buffers_ = o.buffers_;
+    lists_ = o.lists_;
   }
   TextureObjects& textures() { return *textures_; }
   const TextureObjects& textures() const { return *textures_; }
   BufferObjects& buffers() { return *buffers_; }
   const BufferObjects& buffers() const { return *buffers_; }
+  DisplayLists& lists() { return *lists_; }  // display_lists.h (their calls are immutable, shared)
+  const DisplayLists& lists() const { return *lists_; }
 
  private:
   std::shared_ptr<TextureObjects> textures_;
   std::shared_ptr<BufferObjects> buffers_;
+  std::shared_ptr<DisplayLists> lists_;
 };
 
 }  // namespace gls::state

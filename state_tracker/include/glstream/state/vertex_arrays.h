@@ -53,6 +53,11 @@ struct VertexArrayObject {
   // A multi-bind or glVertexArrayElementBuffer named buffers while buffer objects were
   // left to GL (a share group): which bindings took them is GL's, and so are the queries.
   bool opaque = false;
+  // The legacy client arrays' enables (glEnableClientState..., client_arrays.cpp), a bit
+  // each in Mesa's VERT_BIT_* order: position, normal, color, secondary color, fog
+  // coordinate, color index, edge flag, texture coordinates 0-7. Their formats and
+  // pointers are not kept (GL answers).
+  uint16_t client_arrays_enabled = 0;
   VertexArrayObject() {
     for (unsigned i = 0; i < kVertexAttribArrays; ++i) attribs[i].binding = i;
   }
