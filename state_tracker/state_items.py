@@ -827,12 +827,18 @@ cmd('glLighti', 'GLenum light, GLenum pname, GLint param', 'enum:light enum:ligh
   GLfloat p[4] = {GLfloat(param), 0, 0, 0};
   if (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR)
     for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(i ? 0 : param);''' + LIGHT_BODY)
-cmd('glLightfv', 'GLenum light, GLenum pname, const GLfloat * params', 'enum:light enum:light_parameter fv:4:-2:2', '''
-  const GLfloat p[4] = {params[0], params[1], params[2], params[3]};''' + LIGHT_BODY)
-cmd('glLightiv', 'GLenum light, GLenum pname, const GLint * params', 'enum:light enum:light_parameter iv:4:-3:100', '''
-  GLfloat p[4];
+# The vector forms read only as many values as the pname has (a scalar pname's array may
+# hold one: ASan caught the 4-value read in a display list's record).
+LIGHT_COUNT = '''
+  const int count = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_POSITION ? 4
+                    : pname == GL_SPOT_DIRECTION ? 3 : 1;'''
+cmd('glLightfv', 'GLenum light, GLenum pname, const GLfloat * params', 'enum:light enum:light_parameter fv:4:-2:2', LIGHT_COUNT + '''
+  GLfloat p[4] = {0, 0, 0, 0};
+  for (int i = 0; i < count; ++i) p[i] = params[i];''' + LIGHT_BODY)
+cmd('glLightiv', 'GLenum light, GLenum pname, const GLint * params', 'enum:light enum:light_parameter iv:4:-3:100', LIGHT_COUNT + '''
+  GLfloat p[4] = {0, 0, 0, 0};
   const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
-  for (int i = 0; i < 4; ++i) p[i] = color ? int_to_float_norm(params[i]) : GLfloat(params[i]);''' + LIGHT_BODY)
+  for (int i = 0; i < count; ++i) p[i] = color ? int_to_float_norm(params[i]) : GLfloat(params[i]);''' + LIGHT_BODY)
 
 # --- User clip planes (glClipPlane, answered by glGetClipPlane) --------------------------
 # Stored in eye coordinates: transformed by the inverse of the modelview when set

@@ -38,7 +38,9 @@ GLsizei random_map_size(RandomArgs& r) {
 void random_pixel_map(RandomArgs& r, const GlsDispatch* table) {
   const GLenum map = random_map(r);
   const GLsizei size = random_map_size(r);
-  const size_t n = size_t(std::clamp(size, 0, kMaxPixelMapTable));
+  // Values for every size GL may take, whatever `size` is (ASan: Mesa read past an array of
+  // clamp(size) values).
+  const size_t n = size_t(kMaxPixelMapTable) * 2;
   switch (r.below(3)) {
     case 0: {
       std::vector<GLfloat> values(n);
