@@ -1125,7 +1125,60 @@ def split_evenly(items, weight, parts):
     return slices
 
 
-def emit_unpack(wires, opcode_count, parts):
+def opaque_blobs(wires, ann):
+    """wire.toml [opaque]: per packable opcode, the mask of blob parameters whose bytes
+    neither the decoder nor GL interprets, and for records that carry the application's
+    call by opcode ("carried(P)"), P's record offset and the parameters it decides.
+    Returns (masks {opcode: (name, mask)}, carried {opcode: (name, offset, mask)},
+    opaque_calls {opcode: name}: every command with an [opaque] pointer, packable or not)."""
+    masks, carried, opaque_calls = {}, {}, {}
+    for pattern, why in ann.get("opaque", {}).items():
+        cglob, _, pname = pattern.partition(".")
+        m = re.match(r"carried\((\w+)\)", why)
+        hits = [w for w in wires if w.opcode and fnmatch.fnmatchcase(w.cmd.name, cglob)
+                and any(p.name == pname and p.pointer for p in w.cmd.params)]
+        if not hits:
+            fail(f"wire.toml [opaque] {pattern!r}: no command with an opcode has a pointer parameter {pname!r}")
+        for w in hits:
+            if not m:
+                opaque_calls[w.opcode] = w.cmd.name
+            if not w.packable:
+                continue  # its data travels in a glstream record that carries it (carried(P))
+            fields, _ = layout(w)
+            idx = next(i for i, (p, _, _) in enumerate(fields) if p.name == pname)
+            if not blob_param(idx, fields[idx][0]):
+                fail(f"wire.toml [opaque] {pattern!r}: {w.cmd.name}.{pname} never travels as a blob")
+            if m:
+                field = next((f for f in fields if f[0].name == m.group(1)), None)
+                if not field or field[0].pointer or field[2] != 4:
+                    fail(f"wire.toml [opaque] {pattern!r}: {m.group(1)} is not a 32-bit scalar of {w.cmd.name}")
+                carried[w.opcode] = (w.cmd.name, field[1], carried.get(w.opcode, ("", 0, 0))[2] | 1 << idx)
+            else:
+                masks[w.opcode] = (w.cmd.name, masks.get(w.opcode, ("", 0))[1] | 1 << idx)
+    return masks, carried, opaque_calls
+
+
+def emit_opaque_blobs(wires, ann):
+    """opaque_blob_params() for wire_unpack.cpp (declared in unpacker/record_decoders.h)."""
+    masks, carried, calls = opaque_blobs(wires, ann)
+    o = ["", "namespace {",
+         "// The application's calls whose pointer input wire.toml [opaque] lists, for records",
+         "// that carry such a call by its opcode.",
+         "bool carried_call_is_opaque(uint32_t gls_op) {", "  switch (gls_op) {"]
+    o += [f"    case OP_{name}:" for _, name in sorted(calls.items())]
+    o += ["      return true;" if calls else "", "    default: return false;", "  }", "}",
+          "}  // namespace", "",
+          "uint32_t opaque_blob_params(uint32_t gls_op, const uint8_t* gls_r, uint32_t gls_len) {",
+          "  switch (gls_op) {"]
+    for op, (name, mask) in sorted(masks.items()):
+        o.append(f"    case OP_{name}: return 0x{mask:X}u;")
+    for op, (name, off, mask) in sorted(carried.items()):
+        o.append(f"    case OP_{name}: return gls_len >= {off + 4} && carried_call_is_opaque(get_u32(gls_r + {off})) ? 0x{mask:X}u : 0;")
+    o += ["    default: return 0;", "  }", "}"]
+    return o
+
+
+def emit_unpack(wires, opcode_count, parts, ann):
     """The decoder as files: wire_unpack.cpp, opcode -> decoder tables; and `parts`
     files wire_unpack_part<k>.cpp holding one function per packable opcode (and one per
     command that forms runs). One function per opcode, several files: a single switch of
@@ -1191,7 +1244,9 @@ def emit_unpack(wires, opcode_count, parts):
           "  if (gls_op < GLS_WIRE_OPCODE_COUNT && kRunDecoders[gls_op])",
           "    return kRunDecoders[gls_op](gls_blocks, gls_first, gls_count, gls_d, gls_rc, gls_pause);",
           "  return gls_first;",
-          "}", "", "}  // namespace gls::wire"]
+          "}"]
+    o += emit_opaque_blobs(wires, ann)
+    o += ["", "}  // namespace gls::wire"]
     files["wire_unpack.cpp"] = "\n".join(o) + "\n"
     return files
 
@@ -1528,7 +1583,7 @@ def main():
     for name, text in emit_pack(wires, args.pack_parts).items():
         model.write(os.path.join(out, name), text)
     model.write(os.path.join(out, "glstream", "wire_pack_records.h"), emit_pack_declarations(wires))
-    for name, text in emit_unpack(wires, len(opcode_names) + 1, args.unpack_parts).items():
+    for name, text in emit_unpack(wires, len(opcode_names) + 1, args.unpack_parts, ann).items():
         model.write(os.path.join(out, name), text)
     model.write(os.path.join(out, "wire_test_cases.inc"), emit_tests(wires, tables, enum_values))
 

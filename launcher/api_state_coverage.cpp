@@ -154,6 +154,20 @@ void vertex_array_coverage() {
   print_lists(c, nullptr);
 }
 
+// glGetPointerv: the legacy arrays' pointers and the selection and feedback buffers
+// (legacy_arrays.cpp), against gl.xml's GetPointervPName group.
+void pointer_coverage() {
+  FamilyCoverage c = group_coverage({"GetPointervPName"}, [](uint64_t value) {
+    return in_table(state::kLegacyPointerPnames, state::kLegacyPointerPnameCount, value);
+  });
+  add_unlisted(c, state::kLegacyPointerPnames, state::kLegacyPointerPnameCount, "GetPointervPName");
+  std::printf("\nclient pointers (glGetPointerv of the bound VAO's legacy arrays and the selection and feedback "
+              "buffers; the debug callback's are the packer's): %zu of %zu pnames of gl.xml group GetPointervPName "
+              "answered locally, %zu more\n",
+              c.covered.size(), c.covered.size() + c.missing.size(), c.extra.size());
+  print_lists(c, "GetPointervPName");
+}
+
 // glGet{,Named}FramebufferParameteriv: the default parameters answered per framebuffer
 // object, against gl.xml's GetFramebufferParameter group (and glIsFramebuffer,
 // glIsRenderbuffer).
@@ -197,19 +211,46 @@ void program_parameter_coverage() {
   };
   const FamilyCoverage c = group_coverage({"ProgramPropertyARB"}, [&](uint64_t value) {
     return in(wire::kProgramStatusPnames, value) || in(wire::kLinkedProgramPnames, value) ||
-           in(wire::kUniformBlockPnames, value);
+           in(wire::kUniformBlockPnames, value) || in(wire::kSeparablePnames, value) ||
+           in(wire::kFeedbackPnames, value) || in(wire::kBinaryHintPnames, value) ||
+           in(wire::kAtomicProgramPnames, value);
   });
   std::printf("\nprograms (glGetProgramiv; not the tracker: the send SPU's program cache, one round trip per "
               "program linked and queried, which also answers glGetProgramInfoLog, glGetActive{Attrib,Uniform}, "
-              "glGet{Attrib,Uniform}Location, glGetUniformBlockIndex, glGetActiveUniformBlockName; an unlinked "
-              "program's status and log only): %zu of %zu pnames of gl.xml group ProgramPropertyARB answered locally\n",
+              "glGet{Attrib,Uniform}Location, glGetUniformBlockIndex, glGetActiveUniformBlockName, "
+              "glGetAttachedShaders, glGetUniformIndices, glGetActiveUniformName, glGetFragData{Location,Index}, "
+              "glGetTransformFeedbackVarying; an unlinked program's status, log and attached shaders only; the "
+              "geometry and compute pnames are forwarded: GL refuses them for a program without that stage): %zu of "
+              "%zu pnames of gl.xml group ProgramPropertyARB answered locally\n",
               c.covered.size(), c.covered.size() + c.missing.size());
   print_lists(c, nullptr);
+  // glGetActiveUniformBlockiv: the scalar pnames of the reply and the index lists.
+  const FamilyCoverage blocks = group_coverage({"UniformBlockPName"}, [&](uint64_t value) {
+    return value == GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES || in(wire::kBlockPnames, value) ||
+           in(wire::kGeometryBlockPnames, value) || in(wire::kTessellationBlockPnames, value) ||
+           in(wire::kComputeBlockPnames, value);
+  });
+  std::printf("\nuniform blocks (glGetActiveUniformBlockiv, from the same cache; GL_UNIFORM_BLOCK_BINDING followed "
+              "through glUniformBlockBinding): %zu of %zu pnames of gl.xml group UniformBlockPName answered locally\n",
+              blocks.covered.size(), blocks.covered.size() + blocks.missing.size());
+  print_lists(blocks, nullptr);
 }
 
 }  // namespace
 
+// Whether a fresh tracker answers `pname` through glGetDoublev (a refusal with its error
+// is an answer too): the pnames answered from state outside the field tables
+// (GL_LIST_INDEX, GL_LIST_MODE...) are listed because the tracker answers them, not
+// because a table here names them.
+bool fresh_tracker_answers(const state::Context& fresh, GLenum pname) {
+  double values[64];
+  const bool answered = fresh.get_doublev(pname, values);
+  fresh.get_error();
+  return answered;
+}
+
 int state_coverage(bool summary_only) {
+  const state::Context fresh;
   // One row per value: gls_enum_table is sorted by value, preferred name first.
   std::vector<const GlsEnumInfo*> covered, missing;
   uint64_t last = ~uint64_t{0};
@@ -226,6 +267,7 @@ int state_coverage(bool summary_only) {
                in_table(state::kFramebufferBufferPnames, state::kFramebufferBufferPnameCount, e.value);
     answered = answered ||  // render mode, name stack, pixel map sizes, attribute stack depths (legacy_state.h)
                in_table(state::kLegacyPnames, state::kLegacyPnameCount, e.value);
+    answered = answered || fresh_tracker_answers(fresh, GLenum(e.value));
     (answered ? covered : missing).push_back(&e);
   }
   // Pnames the tracker answers that gl.xml does not put in GetPName (still glGet-able).
@@ -276,6 +318,7 @@ int state_coverage(bool summary_only) {
   texture_parameter_coverage();
   texture_level_coverage();
   vertex_array_coverage();
+  pointer_coverage();
   framebuffer_parameter_coverage();
   framebuffer_attachment_coverage();
   renderbuffer_parameter_coverage();

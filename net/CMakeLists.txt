@@ -12,7 +12,6 @@ add_library(glstream_net STATIC
   client_connection.cpp
   server_socket.cpp
   shared_segment.cpp
-  shared_copies.cpp
   shared_mapping.cpp
   curve_keys.cpp
   zap_handler.cpp

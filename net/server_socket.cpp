@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "glstream/net/envelope.h"
-#include "glstream/net/shared_copies.h"
 #include "glstream/net/shared_memory.h"
 #include "monitor.h"
 #include "socket_options.h"
@@ -24,6 +23,14 @@ std::span<const uint8_t> bytes_of(const zmq::message_t& m) { return {m.data<uint
 const char* peer_address(zmq::message_t& m) { return zmq_msg_gets(m.handle(), "Peer-Address"); }
 int source_fd(zmq::message_t& m) { return zmq_msg_get(m.handle(), ZMQ_SRCFD); }
 constexpr size_t kMaxRemembered = 4096;  // dropped routing ids kept to ignore their stragglers
+
+// A message over `bytes` of a client's mapped segment (no copy) that keeps the mapping
+// alive while it lives: a message may wait behind a barrier after its client is gone.
+zmq::message_t in_mapping(const std::shared_ptr<SharedMapping>& mapping, std::span<const uint8_t> bytes) {
+  if (bytes.empty()) return zmq::message_t();
+  auto release = [](void*, void* keep) { delete static_cast<std::shared_ptr<SharedMapping>*>(keep); };
+  return zmq::message_t(const_cast<uint8_t*>(bytes.data()), bytes.size(), release, new std::shared_ptr<SharedMapping>(mapping));
+}
 
 // ZeroMQ binds to interface names and addresses, not host names: "tcp://render1:0"
 // becomes "tcp://10.0.0.5:0" (the host name's first IPv4 address), so a server binds to
@@ -184,7 +191,8 @@ void ServerSocket::handle(std::vector<zmq::message_t>& parts, std::vector<Server
       return answer_shared_memory(peer, it->second, head);
     case kOpSharedToken:
     case kOpToken: {
-      auto token = opcode == kOpToken ? decode_token(head) : resolve_references(it->second, head, parts);
+      std::vector<uint8_t> shared;
+      auto token = opcode == kOpToken ? decode_token(head) : resolve_references(it->second, head, parts, shared);
       if (!token) return drop(peer, kProtocolError, token.error().message);
       if (token->sequence != it->second.last_sequence + 1)
         return drop(peer, kProtocolError, fmt::format("message {} after message {}", token->sequence, it->second.last_sequence));
@@ -196,6 +204,7 @@ void ServerSocket::handle(std::vector<zmq::message_t>& parts, std::vector<Server
       e.sequence = token->sequence;
       e.parts.reserve(parts.size() - 2);
       for (size_t i = 2; i < parts.size(); ++i) e.parts.push_back(std::move(parts[i]));
+      e.shared = std::move(shared);
       out.push_back(std::move(e));
       return;
     }
@@ -232,13 +241,7 @@ void ServerSocket::answer_shared_memory(const PeerId& peer, Peer& p, std::span<c
         return Error{fmt::format("the client runs as uid {}, this server as uid {}", credentials.uid, geteuid())};
       peer_pid = static_cast<uint32_t>(credentials.pid);
     }
-    auto mapping = SharedMapping::open(*offer, peer_pid);
-    if (!mapping) return mapping;
-    // As much as the client's ring: what it can have in flight (shared_copies.h).
-    auto copies = SharedCopies::create(mapping.value()->size() - kSharedHeaderBytes);
-    if (!copies) return copies.error();
-    p.copies = std::move(copies.value());
-    return mapping;
+    return SharedMapping::open(*offer, peer_pid);
   };
   auto mapped = map();
   if (mapped) p.shared = std::move(mapped.value());
@@ -249,20 +252,23 @@ void ServerSocket::answer_shared_memory(const PeerId& peer, Peer& p, std::span<c
 }
 
 // The server never reads a length from the segment: offsets and lengths come from the
-// reference parts, checked against the size it mapped.
-Result<TokenRecord> ServerSocket::resolve_references(Peer& p, std::span<const uint8_t> head, std::vector<zmq::message_t>& parts) {
+// reference parts, checked against the size it mapped (which the seals keep from
+// shrinking). The blobs stay in the segment, marked shared: the decoder copies those it
+// or GL interprets before decoding their record, and lets GL read the others (texels,
+// buffer contents) in place (docs/network.md §2a).
+Result<TokenRecord> ServerSocket::resolve_references(Peer& p, std::span<const uint8_t> head, std::vector<zmq::message_t>& parts,
+                                                     std::vector<uint8_t>& shared) {
   if (!p.shared) return Error{"a wire.SharedToken on a connection without mapped shared memory"};
   if (parts.size() < 3) return Error{"a wire message without its record part"};
   auto token = decode_shared_token(head, parts.size() - 3);
   if (!token) return token.error();
+  shared.assign(parts.size() - 2, 0);
   for (uint32_t blob : token->parts) {
     zmq::message_t& part = parts[2 + blob];
     auto span = p.shared->resolve(bytes_of(part));
     if (!span) return Error{fmt::format("blob part {} of message {}: {}", blob, token->sequence, span.error().message)};
-    // Copied out at once: the client can still write the segment, and the decoder and the
-    // client-memory layer check contents (a string's NUL, index ranges) that GL then reads
-    // again; from here on they all read this private copy (in memory faulted in once).
-    part = p.copies->copy(*span);
+    part = in_mapping(p.shared, *span);
+    shared[blob] = 1;
   }
   return TokenRecord{token->sequence};
 }

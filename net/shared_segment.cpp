@@ -95,17 +95,6 @@ void RingSpace::release_through(uint64_t sequence) {
   pop_released();
 }
 
-bool RingSpace::release(uint64_t offset) {
-  // Releases come mostly oldest first: the block is usually at the front.
-  for (auto& b : blocks_)
-    if (b.offset == offset && !b.released) {
-      b.released = true;
-      pop_released();
-      return true;
-    }
-  return false;
-}
-
 void RingSpace::pop_released() {
   while (!blocks_.empty() && blocks_.front().released) blocks_.pop_front();
   if (blocks_.empty()) head_ = begin_;

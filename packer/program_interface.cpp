@@ -1,13 +1,15 @@
 #include "glstream/program_interface.h"
 
+#include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include <fmt/format.h>
 
 namespace gls::wire {
 namespace {
 
-constexpr uint32_t kProgramFlag = 1, kLinkedFlag = 2, kShaderFlag = 4;
+constexpr uint32_t kProgramFlag = 1, kLinkedFlag = 2, kShaderFlag = 4, kResourcesFlag = 8;
 
 void put_u32(std::vector<uint8_t>& out, uint32_t v) {
   const size_t at = out.size();
@@ -83,6 +85,75 @@ class ReplyReader {
   size_t at_ = 0;
 };
 
+// `n` u32s, their bytes checked before anything is allocated.
+template <class T>
+Result<std::vector<T>> words(ReplyReader& r, size_t n, const char* what) {
+  if (uint64_t(n) * 4 > r.left())
+    return Error{fmt::format("glsGetProgramInterface reply: {} {} cannot fit in the {} bytes left", n, what, r.left())};
+  std::vector<T> out(n);
+  for (T& v : out) {
+    auto w = r.u32(what);
+    if (!w) return w.error();
+    v = static_cast<T>(*w);
+  }
+  return out;
+}
+template <class T>
+Result<std::vector<T>> counted_words(ReplyReader& r, const char* what) {
+  auto n = r.count(what, 4);
+  if (!n) return n.error();
+  return words<T>(r, *n, what);
+}
+
+// The fields version 3 appends: attached shaders, uniform block values, resources.
+Result<bool> read_version_3(ReplyReader& r, ProgramInterface& p) {
+  auto attached = counted_words<uint32_t>(r, "attached shaders");
+  if (!attached) return attached.error();
+  p.attached_shaders = std::move(*attached);
+  auto block_pnames = counted_words<uint32_t>(r, "uniform block pnames");
+  if (!block_pnames) return block_pnames.error();
+  p.block_pnames = std::move(*block_pnames);
+  if (!p.block_pnames.empty()) {
+    auto max_bindings = r.u32("GL_MAX_UNIFORM_BUFFER_BINDINGS");
+    if (!max_bindings) return max_bindings.error();
+    p.max_uniform_buffer_bindings = *max_bindings;
+    // Each block's values and index count: checked whole before anything is allocated.
+    if (uint64_t(p.block_pnames.size() + 1) * p.uniform_blocks.size() * 4 > r.left())
+      return Error{fmt::format("glsGetProgramInterface reply: {} bytes left for the values of {} uniform blocks of {} "
+                               "pnames",
+                               r.left(), p.uniform_blocks.size(), p.block_pnames.size())};
+    const auto active = std::find(p.block_pnames.begin(), p.block_pnames.end(), GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS);
+    for (size_t b = 0; b < p.uniform_blocks.size(); ++b) {
+      auto values = words<int32_t>(r, p.block_pnames.size(), "uniform block value");
+      if (!values) return values.error();
+      auto indices = counted_words<uint32_t>(r, "uniform block uniform indices");
+      if (!indices) return indices.error();
+      for (uint32_t i : *indices)
+        if (i >= p.uniforms.size())
+          return Error{fmt::format("glsGetProgramInterface reply: uniform block {} lists uniform {} of {}", b, i,
+                                   p.uniforms.size())};
+      if (active != p.block_pnames.end() &&
+          uint64_t(uint32_t((*values)[size_t(active - p.block_pnames.begin())])) != indices->size())
+        return Error{fmt::format("glsGetProgramInterface reply: uniform block {} has {} active uniforms but {} indices",
+                                 b, (*values)[size_t(active - p.block_pnames.begin())], indices->size())};
+      p.block_values.push_back(std::move(*values));
+      p.block_uniform_indices.push_back(std::move(*indices));
+    }
+  }
+  if (p.has_resources) {
+    auto outputs = r.variables("program outputs");
+    if (!outputs) return outputs.error();
+    p.outputs = std::move(*outputs);
+    auto indices = words<int32_t>(r, p.outputs.size(), "fragment data indices");
+    if (!indices) return indices.error();
+    p.output_indices = std::move(*indices);
+    auto varyings = r.variables("transform feedback varyings");
+    if (!varyings) return varyings.error();
+    p.feedback_varyings = std::move(*varyings);
+  }
+  return true;
+}
+
 }  // namespace
 
 const int32_t* ProgramInterface::parameter(uint32_t pname) const {
@@ -90,11 +161,20 @@ const int32_t* ProgramInterface::parameter(uint32_t pname) const {
     if (p == pname) return &v;
   return nullptr;
 }
+const int32_t* ProgramInterface::block_value(uint32_t block, uint32_t pname) const {
+  const auto column = std::find(block_pnames.begin(), block_pnames.end(), pname);
+  if (block >= block_values.size() || column == block_pnames.end()) return nullptr;
+  return &block_values[block][size_t(column - block_pnames.begin())];
+}
+int32_t* ProgramInterface::block_value(uint32_t block, uint32_t pname) {
+  return const_cast<int32_t*>(std::as_const(*this).block_value(block, pname));
+}
 
 std::vector<uint8_t> encode_program_interface(const ProgramInterface& p) {
   std::vector<uint8_t> out;
   put_u32(out, kProgramInterfaceVersion);
-  put_u32(out, (p.is_program ? kProgramFlag : 0) | (p.linked ? kLinkedFlag : 0) | (p.is_shader ? kShaderFlag : 0));
+  put_u32(out, (p.is_program ? kProgramFlag : 0) | (p.linked ? kLinkedFlag : 0) | (p.is_shader ? kShaderFlag : 0) |
+                   (p.has_resources ? kResourcesFlag : 0));
   put_u32(out, static_cast<uint32_t>(p.parameters.size()));
   for (const auto& [pname, value] : p.parameters) {
     put_u32(out, pname);
@@ -110,6 +190,25 @@ std::vector<uint8_t> encode_program_interface(const ProgramInterface& p) {
   for (uint32_t pname : p.uniform_pnames) put_u32(out, pname);
   for (const std::vector<int32_t>& values : p.uniform_values)
     for (int32_t v : values) put_u32(out, static_cast<uint32_t>(v));
+  put_u32(out, static_cast<uint32_t>(p.attached_shaders.size()));
+  for (uint32_t s : p.attached_shaders) put_u32(out, s);
+  put_u32(out, static_cast<uint32_t>(p.block_pnames.size()));
+  for (uint32_t pname : p.block_pnames) put_u32(out, pname);
+  if (!p.block_pnames.empty()) {
+    put_u32(out, p.max_uniform_buffer_bindings);
+    for (size_t b = 0; b < p.block_values.size(); ++b) {
+      for (int32_t v : p.block_values[b]) put_u32(out, static_cast<uint32_t>(v));
+      const std::vector<uint32_t> none;
+      const std::vector<uint32_t>& indices = b < p.block_uniform_indices.size() ? p.block_uniform_indices[b] : none;
+      put_u32(out, static_cast<uint32_t>(indices.size()));
+      for (uint32_t i : indices) put_u32(out, i);
+    }
+  }
+  if (p.has_resources) {
+    put_variables(out, p.outputs);
+    for (int32_t index : p.output_indices) put_u32(out, static_cast<uint32_t>(index));
+    put_variables(out, p.feedback_varyings);
+  }
   return out;
 }
 
@@ -125,11 +224,12 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
                              kProgramInterfaceVersion)};
   auto flags = r.u32("flags");
   if (!flags) return flags.error();
-  if (*flags & ~(kProgramFlag | kLinkedFlag | kShaderFlag))
+  if (*flags & ~(kProgramFlag | kLinkedFlag | kShaderFlag | kResourcesFlag))
     return Error{fmt::format("glsGetProgramInterface reply: unknown flags {:#x}", *flags)};
   p.is_program = *flags & kProgramFlag;
   p.linked = *flags & kLinkedFlag;
   p.is_shader = *flags & kShaderFlag;
+  p.has_resources = *flags & kResourcesFlag;
   auto parameters = r.count("parameters", 8);
   if (!parameters) return parameters.error();
   for (uint32_t k = 0; k < *parameters; ++k) {
@@ -165,9 +265,9 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
   }
   // One value per pname and uniform: checked whole before anything is allocated.
   if (!p.uniform_pnames.empty() &&
-      uint64_t(p.uniform_pnames.size()) * p.uniforms.size() * 4 != r.left())
-    return Error{fmt::format("glsGetProgramInterface reply: {} bytes of uniform values for {} uniforms of {} pnames "
-                             "(not one value each)",
+      uint64_t(p.uniform_pnames.size()) * p.uniforms.size() * 4 > r.left())
+    return Error{fmt::format("glsGetProgramInterface reply: {} bytes left for the uniform values of {} uniforms of {} "
+                             "pnames (fewer than one value each)",
                              r.left(), p.uniforms.size(), p.uniform_pnames.size())};
   if (!p.uniform_pnames.empty()) p.uniform_values.assign(p.uniforms.size(), {});
   for (std::vector<int32_t>& values : p.uniform_values)
@@ -176,8 +276,9 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
       if (!v) return v.error();
       values.push_back(static_cast<int32_t>(*v));
     }
+  if (auto tail = read_version_3(r, p); !tail) return tail.error();
   if (r.left() != 0)
-    return Error{fmt::format("glsGetProgramInterface reply: {} bytes after the uniform values", r.left())};
+    return Error{fmt::format("glsGetProgramInterface reply: {} bytes after the transform feedback varyings", r.left())};
   if (p.is_program && p.is_shader)
     return Error{"glsGetProgramInterface reply: a name that is both a program and a shader"};
   const bool has_variables = !p.attributes.empty() || !p.uniforms.empty() || !p.uniform_blocks.empty();
@@ -187,6 +288,10 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
     return Error{"glsGetProgramInterface reply: a shader source for a name that is not a shader"};
   if (!p.linked && !p.uniform_pnames.empty())
     return Error{"glsGetProgramInterface reply: uniform values for a program that is not linked"};
+  if (!p.is_program && !p.attached_shaders.empty())
+    return Error{"glsGetProgramInterface reply: attached shaders of a name that is not a program"};
+  if (!p.linked && (!p.block_pnames.empty() || p.has_resources))
+    return Error{"glsGetProgramInterface reply: uniform block values or resources of a program that is not linked"};
   return p;
 }
 

@@ -19,8 +19,9 @@ RecordDecoder::RecordDecoder(const GlsDispatch& target, std::shared_ptr<ProcessN
 
 void RecordDecoder::pause() { impl_->decoder.pause(); }
 
-Result<size_t> RecordDecoder::decode(std::span<const std::span<const uint8_t>> parts, size_t offset, Reply reply, void* user) {
-  return impl_->decoder.decode(wire::InMessage{parts}, offset, reply, user);
+Result<size_t> RecordDecoder::decode(std::span<const std::span<const uint8_t>> parts, std::span<const uint8_t> shared,
+                                     size_t offset, Reply reply, void* user) {
+  return impl_->decoder.decode(wire::InMessage{parts, shared}, offset, reply, user);
 }
 
 

@@ -27,8 +27,10 @@ class RecordDecoder {
   // Called by the layer while a record executes: stop after it.
   void pause();
   // Decodes parts[0] (8-aligned) from `offset`; returns the offset reached (the end, or
-  // just after the record that paused). Protocol errors name the offset.
-  Result<size_t> decode(std::span<const std::span<const uint8_t>> parts, size_t offset, Reply reply, void* user);
+  // just after the record that paused). Protocol errors name the offset. shared[i] != 0:
+  // parts[i] lies in the client's shared-memory segment (wire::InMessage::shared).
+  Result<size_t> decode(std::span<const std::span<const uint8_t>> parts, std::span<const uint8_t> shared, size_t offset,
+                        Reply reply, void* user);
 
  private:
   struct Impl;

@@ -336,7 +336,9 @@ struct Server::Impl final : StreamHandler {
     running = &c;
     set_stream_handler(this);
     ReplyTarget target{this, &c, m.sequence};
-    auto reached = c.decoder->decode(parts, c.offset, send_reply, &target);
+    // Blobs in the client's segment are flagged: the decoder copies the ones it or GL
+    // interprets, GL reads the others in place.
+    auto reached = c.decoder->decode(parts, m.shared, c.offset, send_reply, &target);
     running = nullptr;
     if (reached && memory) {
       if (std::string refused = memory->take_error(); !refused.empty()) reached = Error{refused};

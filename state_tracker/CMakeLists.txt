@@ -26,6 +26,7 @@ add_library(glstream_state STATIC
   materials.cpp
   planes.cpp
   texture_env.cpp
+  image_units.cpp
   texture_objects.cpp
   texture_levels.cpp
   framebuffer_objects.cpp
@@ -37,6 +38,7 @@ add_library(glstream_state STATIC
   render_modes.cpp
   pixel_maps.cpp
   client_arrays.cpp
+  legacy_arrays.cpp
   vertex_arrays.cpp
   vertex_array_multi_binds.cpp
   vertex_attribs.cpp

@@ -3,8 +3,8 @@
 // units, through which calls (the blend functions and the fog color go through the
 // setters, as Mesa's pop calls _mesa_BlendFuncSeparate and _mesa_Fogfv), and Mesa's
 // "only what changed since the push" rule (ctx->PopAttribState). A pop that restores
-// state the tracker does not hold (texture objects, vertex array objects) is flagged:
-// take_inexact_pop() tells the send SPU to stop answering locally.
+// state the tracker does not hold (texture objects) is flagged: take_inexact_pop() tells
+// the send SPU to stop answering locally.
 #include <cstring>
 
 #include "glstream/state/context.h"
@@ -117,7 +117,7 @@ Rule rule_of(unsigned item) {
     case kItem_pixel_pack_buffer_binding: case kItem_pixel_unpack_buffer_binding:
       return {0, GL_CLIENT_PIXEL_STORE_BIT};
     // copy_array_attrib: the client active texture and primitive restart (the vertex
-    // array object itself makes the pop inexact).
+    // array object: restore_client_vertex_array).
     case kItem_client_active_texture: case kItem_enable_primitive_restart:
     case kItem_enable_primitive_restart_fixed_index: case kItem_primitive_restart_index:
       return {0, GL_CLIENT_VERTEX_ARRAY_BIT};
@@ -317,7 +317,50 @@ void Context::push_client_attrib(GLbitfield mask) {
   AttribFrame f;
   f.mask = mask;
   f.values = std::make_shared<const Values>(v);
+  if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) f.vertex_array = std::make_shared<const VertexArrayObject>(bound_vertex_array());
   client_attrib_stack_.push_back(std::move(f));
+}
+
+// Mesa's restore_array_attrib: a VAO deleted since the push (or never bound: not
+// glIsVertexArray) is not made again, and nothing of the bit is restored, not even the
+// client active texture; otherwise it is bound, and unless GL_ARRAY_BUFFER's buffer at
+// the push is gone (a named VAO), its arrays, bindings and enables come back from the
+// copy and that buffer is bound again (a deleted name made again, as glBindBuffer makes
+// it); the element array buffer is bound again when it still exists (or in the default
+// VAO). Mesa's copy holds the buffer objects, not their names: a binding to a buffer
+// deleted since the push comes back as the deleted object (inexact).
+void Context::restore_client_vertex_array(const AttribFrame& f) {
+  const Values& saved = *f.values;
+  const VertexArrayObject& copy = *f.vertex_array;
+  const GLuint name = saved.vertex_array_binding[0];
+  const GLuint array_buffer = saved.array_buffer_binding[0];
+  GLboolean array_buffer_live = GL_FALSE, element_live = GL_FALSE;
+  if (copy.opaque || bound_vertex_array().opaque || !is_buffer(array_buffer, &array_buffer_live) ||
+      !is_buffer(copy.element_array_buffer, &element_live)) {
+    inexact_pop_ = true;  // buffers or bindings left to GL
+    return;
+  }
+  glBindVertexArray(name);
+  if (name == 0 || array_buffer == 0 || array_buffer_live) {
+    VertexArrayObject& o = bound_vertex_array();
+    o.attribs = copy.attribs;
+    o.bindings = copy.bindings;
+    o.legacy = copy.legacy;
+    o.legacy_bindings = copy.legacy_bindings;
+    glBindBuffer(GL_ARRAY_BUFFER, array_buffer);
+    if (f.vertex_array_buffer_deleted) inexact_pop_ = true;
+  }
+  if (name == 0 || copy.element_array_buffer == 0 || element_live)
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, copy.element_array_buffer);
+}
+
+void Context::note_buffer_deleted_under_client_attribs(GLuint buffer) {
+  for (AttribFrame& f : client_attrib_stack_) {
+    if (!f.vertex_array || f.vertex_array_buffer_deleted) continue;
+    for (const VertexBufferBinding& b : f.vertex_array->bindings) f.vertex_array_buffer_deleted |= b.buffer == buffer;
+    for (const VertexBufferBinding& b : f.vertex_array->legacy_bindings)
+      f.vertex_array_buffer_deleted |= b.buffer == buffer;
+  }
 }
 
 void Context::pop_client_attrib() {
@@ -325,15 +368,20 @@ void Context::pop_client_attrib() {
   AttribFrame f = std::move(client_attrib_stack_.back());
   client_attrib_stack_.pop_back();
   const Values& saved = *f.values;
+  GLbitfield mask = f.mask;
+  if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
+    // Mesa's restore_array_attrib returns at once for a VAO that is no longer one.
+    const GLuint name = saved.vertex_array_binding[0];
+    const VertexArrayObject* o = name ? vertex_arrays_.find(name) : nullptr;
+    if (name != 0 && (!o || !o->ever_bound)) mask &= ~GLbitfield(GL_CLIENT_VERTEX_ARRAY_BIT);
+  }
   for (unsigned i = 0; i < kItemCount; ++i) {
-    if (!(rule(i).client_bits & f.mask)) continue;
+    if (!(rule(i).client_bits & mask)) continue;
     for (unsigned u = 0; u < kItems[i].units; ++u) restore_item(saved, i, u);
   }
-  // The vertex array object binding and contents, and the array buffer binding: Mesa
-  // restores them from a copy of the object (unless it was deleted) that the tracker
-  // does not make. Pixel store buffers: Mesa keeps a reference to the object, which
-  // may have been deleted since.
-  if (f.mask & GL_CLIENT_VERTEX_ARRAY_BIT) inexact_pop_ = true;
+  // (Mesa restores the pixel store first, then the arrays.) Pixel store buffers: Mesa
+  // keeps a reference to the object, which may have been deleted since.
+  if (mask & GL_CLIENT_VERTEX_ARRAY_BIT) restore_client_vertex_array(f);
   if (f.mask & GL_CLIENT_PIXEL_STORE_BIT) {
     for (GLuint name : {saved.pixel_pack_buffer_binding[0], saved.pixel_unpack_buffer_binding[0]}) {
       GLboolean live = GL_FALSE;

@@ -138,6 +138,7 @@ void Context::delete_buffers(GLsizei n, const GLuint* buffers) {
         for (unsigned k = 0; k < kMaxTransformFeedbackBuffers; ++k)
           if (slots.buffer[k] == name) stale_feedback_slots_[id] |= 1u << k;
     unbind_buffer_from_vertex_array(name);  // and the bound VAO's (vertex_arrays.cpp)
+    note_buffer_deleted_under_client_attribs(name);  // (attrib_stacks.cpp)
     objects_.buffers().erase(name);
   }
 }

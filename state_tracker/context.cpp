@@ -256,6 +256,7 @@ bool Context::get_integerv(GLenum pname, GLint* out) const {
 }
 
 bool Context::get_integer64v(GLenum pname, GLint64* out) const {
+  if (legacy_array_stride_unwritten_as_int64(pname)) return true;  // (legacy_arrays.cpp)
   return read_components(pname, out, [](const FieldInfo& f, double x) -> GLint64 {
     // Matrices (the approximate fields): Mesa's TYPE_MATRIX maps onto the 64-bit range
     // (FLOAT_TO_INT64; out of range, as cvttsd2si gives it, INT64_MIN).
@@ -303,6 +304,8 @@ bool Context::read_indexed_components(GLenum pname, GLuint index, T* out, Conver
   }
   if (found < 0) return false;
   const FieldInfo& f = kFields[found];
+  // An image unit's texture may be a name only GL knows (image_units.cpp).
+  if (f.unit_kind == kUnits_image_unit && objects_left_to_gl_) return false;
   if (f.indexed == 2) {  // glIsEnabledi only
     error(GL_INVALID_ENUM);
     return true;

@@ -1,5 +1,6 @@
 // Display lists, as Mesa 22.3's dlist.c: glNewList/glEndList, glCallList, glCallLists,
-// glDeleteLists and GL_LIST_INDEX/GL_LIST_MODE (glListBase is a generated setter).
+// glDeleteLists, glGenLists, glIsList and GL_LIST_INDEX/GL_LIST_MODE (glListBase is a
+// generated setter).
 //
 // Recording is generic: the generated tracking entry of every command Mesa compiles
 // (display_lists.py lists those it executes at once) packs its call with the wire
@@ -143,6 +144,21 @@ void Context::delete_lists(GLuint first, GLsizei range) {
     if (name >= first && name < end) doomed.push_back(name);
   });
   for (GLuint name : doomed) objects_.lists().erase(name);
+}
+
+// Mesa's glGenLists: GL_INVALID_VALUE for a negative range; `first` (0 for none) and the
+// names after it become empty lists (free names: nothing is replaced).
+void Context::gen_lists(GLsizei range, GLuint first) {
+  if (range < 0) return error(GL_INVALID_VALUE);
+  if (first == 0) return;
+  static const std::shared_ptr<const DisplayList> empty = std::make_shared<DisplayList>();
+  for (GLsizei i = 0; i < range; ++i) objects_.lists().set(first + GLuint(i), empty);
+}
+
+bool Context::is_list(GLuint list, GLboolean* out) const {
+  if (objects_left_to_gl_) return false;  // other contexts' lists
+  *out = list && objects_.lists().find(list) ? GL_TRUE : GL_FALSE;
+  return true;
 }
 
 bool Context::list_query(GLenum pname, double* value) const {

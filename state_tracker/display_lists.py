@@ -46,6 +46,7 @@ EXECUTED_AT_ONCE = {
     'glSelectBuffer', 'glFeedbackBuffer',
     # ES and GL 4.x commands dlist.c has no save_ function for.
     'glDepthRangef', 'glClearDepthf', 'glMinSampleShading', 'glSampleMaski', 'glPrimitiveRestartIndex',
+    'glBindImageTexture',
     # Program pipelines.
     'glBindProgramPipeline',
     # The legacy client arrays (client state; the patterns below too).
@@ -61,19 +62,22 @@ EXECUTED_AT_ONCE_PATTERNS = [
 # followed (calling the list makes it lose its state, so the send SPU forwards queries).
 #   glClearIndex: dlist.c stores the float and executes ClearIndex((GLfloat) n[1].ui), the
 #   float's bits read as an integer.
-#   glTexParameteriv: see LOST_IF (seeds 48104, 48105: a listed GL_TEXTURE_SWIZZLE_RGBA).
-NOT_FOLLOWED_IN_LISTS = {'glClearIndex', 'glTexParameteriv'}
+NOT_FOLLOWED_IN_LISTS = {'glClearIndex'}
 
 # Compiled by Mesa as another command: the list records that command (the packer's
 # pack_<command>, arguments given from the call's, {0} the first): dlist.c's save_Fogi is
 # save_Fogiv of {param, 0, 0, 0} (GL_FOG_COLOR: INT_TO_FLOAT of -1 is about -0, not -1), and
 # save_TexParameter{f,i} store glTexParameterfv's four floats (the integer converted to
 # float, then zeros), so in a list glTexParameteri takes the vector pnames
-# (GL_TEXTURE_BORDER_COLOR) and converts integers through float.
+# (GL_TEXTURE_BORDER_COLOR) and converts integers through float. save_TexParameteriv does
+# the same with params[0] alone: a listed GL_TEXTURE_SWIZZLE_RGBA {r, g, b, a} sets
+# {r, GL_ZERO, GL_ZERO, GL_ZERO} (so an invalid g, b or a is no error there: random
+# differential seed 48104), a listed integer border color is {float(r), 0, 0, 0} unscaled.
 RECORDED_AS = {
     'glFogi': ('glFogiv', '{0}, std::array<GLint, 4>{{{1}, 0, 0, 0}}.data()'),
     'glTexParameterf': ('glTexParameterfv', '{0}, {1}, std::array<GLfloat, 4>{{{2}, 0, 0, 0}}.data()'),
     'glTexParameteri': ('glTexParameterfv', '{0}, {1}, std::array<GLfloat, 4>{{GLfloat({2}), 0, 0, 0}}.data()'),
+    'glTexParameteriv': ('glTexParameterfv', '{0}, {1}, std::array<GLfloat, 4>{{GLfloat({2}[0]), 0, 0, 0}}.data()'),
 }
 
 # Compiled by Mesa, but executed at once when this condition on the arguments holds (Mesa
@@ -92,12 +96,8 @@ EXECUTED_AT_ONCE_IF = {
 # to the tracker, which loses its state (Context::take_lost_list()): glDrawBuffers of more
 # than MAX_DRAW_BUFFERS in GL_COMPILE_AND_EXECUTE raises GL_INVALID_OPERATION, not the
 # GL_INVALID_VALUE of the same call outside a list.
-# glTexParameteriv: in a list in GL_COMPILE_AND_EXECUTE Mesa accepted GL_TEXTURE_SWIZZLE_RGBA
-# with an invalid component (-1) that it refuses outside one (random differential seed
-# 48104); why is not known yet, so every compiled glTexParameteriv loses the state.
 LOST_IF = {
     'glDrawBuffers': '{0} > 8',
-    'glTexParameteriv': 'true',
 }
 
 # Compiled by Mesa and not executed in GL_COMPILE_AND_EXECUTE (dlist.c's save function has

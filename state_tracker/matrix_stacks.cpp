@@ -126,8 +126,12 @@ void Context::matrix_rotate(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
   MatrixStack s;
   if (!matrix_for_change(&s)) return;
   if (angle == 0.0f) return;
-  const GLfloat sine = GLfloat(std::sin(double(angle) * std::numbers::pi / 180.0));
-  const GLfloat cosine = GLfloat(std::cos(double(angle) * std::numbers::pi / 180.0));
+  // Mesa's sinf/cosf of the angle in radians as a float (its double product cast): 60
+  // degrees give a cosine of 0.49999997, 90 degrees -4.37e-08 (tested against OSMesa;
+  // net.send_answers_list_queries_locally prints such matrices).
+  const GLfloat radians = GLfloat(double(angle) * std::numbers::pi / 180.0);
+  const GLfloat sine = std::sin(radians);
+  const GLfloat cosine = std::cos(radians);
   GLfloat r[16];
   std::memcpy(r, kIdentityMatrix, sizeof r);
   const int zeros = (x == 0.0f) + (y == 0.0f) + (z == 0.0f);

@@ -19,9 +19,15 @@ bool is_index_map(GLenum map) { return map == GL_PIXEL_MAP_I_TO_I || map == GL_P
 GLfloat uint_to_float(GLuint u) { return GLfloat(double(u) * (1.0f / 4294967295.0)); }
 GLfloat ushort_to_float(GLushort u) { return GLfloat(u) * (1.0f / 65535.0f); }
 
-// A float to an integer type as Mesa's C cast compiles on x86-64 (the low bits of the
-// 64-bit conversion), without C++'s undefined behaviour out of range.
-GLuint low_bits(double f) { return f > -9.2e18 && f < 9.2e18 ? GLuint(uint64_t(int64_t(f))) : GLuint(0); }
+// A double to GLuint as Mesa's C cast compiles on x86-64: cvttsd2si to 64 bits, the low
+// 32 bits kept; out of the int64 range (and NaN) the instruction gives 0x8000000000000000,
+// whose low bits are 0. Without C++'s undefined behaviour out of range. Tested against
+// OSMesa across the range (StatePixelMaps.IndexMapConvertsAsMesa): 2^31 as an index reads
+// 0x80000000 (its product with 4294967295.0 is just below 2^63), 2^32 reads 0.
+GLuint low_bits(double f) {
+  constexpr double kTwo63 = 9223372036854775808.0;
+  return f >= -kTwo63 && f < kTwo63 ? GLuint(uint64_t(int64_t(f))) : GLuint(0);
+}
 
 }  // namespace
 
@@ -87,9 +93,6 @@ bool Context::get_pixel_mapuiv(GLenum map, GLuint* out) const {
   if (v.pixel_pack_buffer_binding[0] != 0) return false;
   const PixelMap* m = pixel_map_for_query(map);
   if (m && !m->known) return false;
-  // GL_PIXEL_MAP_I_TO_I's huge index values convert in a way not matched yet (random
-  // differential seed 1374: Mesa 0x80468000, this product 0): left to GL.
-  if (map == GL_PIXEL_MAP_I_TO_I) return false;
   for (GLint i = 0; m && i < m->size; ++i) {
     if (map == GL_PIXEL_MAP_S_TO_S) {
       std::memcpy(&out[i], &m->values[size_t(i)], sizeof(GLuint));
@@ -108,7 +111,9 @@ bool Context::get_pixel_mapusv(GLenum map, GLushort* out) const {
   if (m && !m->known) return false;
   for (GLint i = 0; m && i < m->size; ++i) {
     const GLfloat f = m->values[size_t(i)];
-    out[i] = is_index_map(map) ? GLushort(std::clamp(f, 0.0f, 65535.0f)) : GLushort(std::lrint(f * 65535.0f));
+    // (Mesa's CLAMP lets NaN through, and its cast reads 0: the low bits of cvttss2si's 0x80000000.)
+    if (is_index_map(map)) out[i] = std::isnan(f) ? GLushort(0) : GLushort(std::clamp(f, 0.0f, 65535.0f));
+    else out[i] = GLushort(std::lrint(f * 65535.0f));
   }
   return true;
 }

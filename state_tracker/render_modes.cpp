@@ -34,6 +34,21 @@ const LegacyPname kLegacyPnames[] = {
     {GL_INDEX_ARRAY, "GL_INDEX_ARRAY"},
     {GL_EDGE_FLAG_ARRAY, "GL_EDGE_FLAG_ARRAY"},
     {GL_TEXTURE_COORD_ARRAY, "GL_TEXTURE_COORD_ARRAY"},
+    // Their formats, strides and buffers (legacy_arrays.cpp).
+#define GLS_PNAME(p) {p, #p}
+    GLS_PNAME(GL_VERTEX_ARRAY_SIZE), GLS_PNAME(GL_VERTEX_ARRAY_TYPE), GLS_PNAME(GL_VERTEX_ARRAY_STRIDE),
+    GLS_PNAME(GL_VERTEX_ARRAY_BUFFER_BINDING), GLS_PNAME(GL_NORMAL_ARRAY_TYPE), GLS_PNAME(GL_NORMAL_ARRAY_STRIDE),
+    GLS_PNAME(GL_NORMAL_ARRAY_BUFFER_BINDING), GLS_PNAME(GL_COLOR_ARRAY_SIZE), GLS_PNAME(GL_COLOR_ARRAY_TYPE),
+    GLS_PNAME(GL_COLOR_ARRAY_STRIDE), GLS_PNAME(GL_COLOR_ARRAY_BUFFER_BINDING),
+    GLS_PNAME(GL_SECONDARY_COLOR_ARRAY_SIZE), GLS_PNAME(GL_SECONDARY_COLOR_ARRAY_TYPE),
+    GLS_PNAME(GL_SECONDARY_COLOR_ARRAY_STRIDE), GLS_PNAME(GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING),
+    GLS_PNAME(GL_FOG_COORD_ARRAY_TYPE), GLS_PNAME(GL_FOG_COORD_ARRAY_STRIDE),
+    GLS_PNAME(GL_FOG_COORD_ARRAY_BUFFER_BINDING), GLS_PNAME(GL_INDEX_ARRAY_TYPE), GLS_PNAME(GL_INDEX_ARRAY_STRIDE),
+    GLS_PNAME(GL_INDEX_ARRAY_BUFFER_BINDING), GLS_PNAME(GL_EDGE_FLAG_ARRAY_STRIDE),
+    GLS_PNAME(GL_EDGE_FLAG_ARRAY_BUFFER_BINDING), GLS_PNAME(GL_TEXTURE_COORD_ARRAY_SIZE),
+    GLS_PNAME(GL_TEXTURE_COORD_ARRAY_TYPE), GLS_PNAME(GL_TEXTURE_COORD_ARRAY_STRIDE),
+    GLS_PNAME(GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING),
+#undef GLS_PNAME
 };
 const size_t kLegacyPnameCount = std::size(kLegacyPnames);
 
@@ -75,10 +90,11 @@ void Context::render_mode(GLenum mode) {
 }
 
 // _mesa_SelectBuffer: the size is checked before the mode.
-void Context::select_buffer(GLsizei size) {
+void Context::select_buffer(GLsizei size, const void* buffer) {
   if (size < 0) return error(GL_INVALID_VALUE);
   if (render_mode_.mode == GL_SELECT) return error(GL_INVALID_OPERATION);
   render_mode_.selection_buffer_size = size;
+  render_mode_.selection_buffer = buffer;
 }
 
 // _mesa_FeedbackBuffer: the mode before the size; a null buffer of a positive size
@@ -96,6 +112,7 @@ void Context::feedback_buffer(GLsizei size, GLenum type, const void* buffer) {
   }
   render_mode_.feedback_buffer_type = type;
   render_mode_.feedback_buffer_size = size;
+  render_mode_.feedback_buffer = buffer;
 }
 
 // The name stack: glInitNames empties it in any mode; the others do nothing outside

@@ -97,6 +97,7 @@ UNIT_KINDS = [
     UnitKind('material_face', 'kMaterialFaces', 2, 'material_faces', 'front and back'),
     UnitKind('clip_plane', 'kMaxClipPlanes', 8, 'max_clip_planes', 'GL_MAX_CLIP_PLANES, llvmpipe: 8'),
     UnitKind('vertex_attrib', 'kMaxVertexAttribs', 16, 'max_vertex_attribs', 'GL_MAX_VERTEX_ATTRIBS, llvmpipe: 16'),
+    UnitKind('image_unit', 'kMaxImageUnits', 192, 'max_image_units', 'GL_MAX_IMAGE_UNITS, llvmpipe: 192'),
 ]
 
 
@@ -445,8 +446,12 @@ item('cull_face_mode', 'raster', [F('GL_CULL_FACE_MODE', 'enum', 1, 'GL_BACK')],
 item('front_face', 'raster', [F('GL_FRONT_FACE', 'enum', 1, 'GL_CCW')], 'glFrontFace(*)')
 item('polygon_mode_front', 'raster', [F('GL_POLYGON_MODE', 'enum', 2, ['GL_FILL', 'GL_FILL'])],
      'glPolygonMode(GL_FRONT, v.polygon_mode[0]); d->glPolygonMode(GL_BACK, v.polygon_mode[1])')
-item('polygon_offset', 'raster', [F('GL_POLYGON_OFFSET_FACTOR', 'float'), F('GL_POLYGON_OFFSET_UNITS', 'float')],
-     'glPolygonOffset(*)')
+# GL 4.6's clamp shares the item: glPolygonOffset sets it to 0. Emitted with glPolygonOffset
+# while it is 0, so destinations without ARB_polygon_offset_clamp never see the new command.
+item('polygon_offset', 'raster', [F('GL_POLYGON_OFFSET_FACTOR', 'float'), F('GL_POLYGON_OFFSET_UNITS', 'float'),
+                                  F('GL_POLYGON_OFFSET_CLAMP', 'float')],
+     'code:if (v.polygon_offset_clamp[0] == 0) d->glPolygonOffset(v.polygon_offset_factor[0], v.polygon_offset_units[0]); '
+     'else d->glPolygonOffsetClamp(v.polygon_offset_factor[0], v.polygon_offset_units[0], v.polygon_offset_clamp[0]);')
 item('line_width', 'raster', [F('GL_LINE_WIDTH', 'float', 1, 1)], 'glLineWidth(*)')
 item('point_size', 'raster', [F('GL_POINT_SIZE', 'float', 1, 1)], 'glPointSize(*)')
 item('shade_model', 'raster', [F('GL_SHADE_MODEL', 'enum', 1, 'GL_SMOOTH')], 'glShadeModel(*)')
@@ -472,7 +477,9 @@ cmd('glFrontFace', 'GLenum mode', 'enum:front_face', '''
 cmd('glPolygonMode', 'GLenum face, GLenum mode', 'enum:face enum:polygon_mode', '''
   if (!is_face(face) || !is_polygon_mode(mode)) return error(GL_INVALID_ENUM);
   set_polygon_mode_front(face == GL_BACK ? v.polygon_mode[0] : mode, face == GL_FRONT ? v.polygon_mode[1] : mode);''')
-cmd('glPolygonOffset', 'GLfloat factor, GLfloat units', 'float:-4:4 float:-4:4', 'set_polygon_offset(factor, units);')
+cmd('glPolygonOffset', 'GLfloat factor, GLfloat units', 'float:-4:4 float:-4:4', 'set_polygon_offset(factor, units, 0.0f);')
+cmd('glPolygonOffsetClamp', 'GLfloat factor, GLfloat units, GLfloat clamp', 'float:-4:4 float:-4:4 float:-4:4',
+    'set_polygon_offset(factor, units, clamp);')
 cmd('glLineWidth', 'GLfloat width', 'float:-1:8', '''
   if (!(width > 0)) return error(GL_INVALID_VALUE);
   set_line_width(width);''')
@@ -891,17 +898,19 @@ cmd('glTexGeni', 'GLenum coord, GLenum pname, GLint param', 'inverse_guard enum:
 cmd('glTexGenf', 'GLenum coord, GLenum pname, GLfloat param', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname enum:tex_gen_mode|float:-2:2', '''
   const GLfloat p[4] = {param, 0, 0, 0};
   tex_gen(coord, pname, p);''')
+# The vector forms read 4 values for the planes only (as Mesa's glTexGeniv; another pname's
+# array may hold one: StateValuesByPname).
 cmd('glTexGenfv', 'GLenum coord, GLenum pname, const GLfloat * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname fv:4:-2:2', '''
   GLfloat p[4] = {params[0], 0, 0, 0};
-  if (pname != GL_TEXTURE_GEN_MODE) for (int i = 1; i < 4; ++i) p[i] = params[i];
+  if (pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE) for (int i = 1; i < 4; ++i) p[i] = params[i];
   tex_gen(coord, pname, p);''')
 cmd('glTexGeniv', 'GLenum coord, GLenum pname, const GLint * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname iv:4:-3:3', '''
   GLfloat p[4] = {GLfloat(params[0]), 0, 0, 0};
-  if (pname != GL_TEXTURE_GEN_MODE) for (int i = 1; i < 4; ++i) p[i] = GLfloat(params[i]);
+  if (pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE) for (int i = 1; i < 4; ++i) p[i] = GLfloat(params[i]);
   tex_gen(coord, pname, p);''')
 cmd('glTexGendv', 'GLenum coord, GLenum pname, const GLdouble * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname dv:4:-2:2', '''
   GLfloat p[4] = {GLfloat(params[0]), 0, 0, 0};
-  if (pname != GL_TEXTURE_GEN_MODE) for (int i = 1; i < 4; ++i) p[i] = GLfloat(params[i]);
+  if (pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE) for (int i = 1; i < 4; ++i) p[i] = GLfloat(params[i]);
   tex_gen(coord, pname, p);''')
 
 # --- Matrix stacks: modelview, projection, texture (per coordinate set), program -------
@@ -1070,13 +1079,16 @@ cmd('glEndList', '', 'none', 'end_list();')
 cmd('glCallList', 'GLuint list', 'none', 'call_list(list);')
 cmd('glCallLists', 'GLsizei n, GLenum type, const void * lists', 'none', 'call_lists(n, type, lists);')
 cmd('glDeleteLists', 'GLuint list, GLsizei range', 'none', 'delete_lists(list, range);')
+# glGenLists: the child's names (GL's, or the packer's client names, which the server makes
+# lists too) become empty lists, as Mesa's glGenLists makes them (glIsList answers true).
+cmd('glGenLists', 'GLsizei range', 'none', 'gen_lists(range, returned);', returns='GLuint')
 # Render mode, selection and feedback buffers, name stack (hand-written, render_modes.cpp:
 # Context::render_mode_, answered by glGet, left to the stream by Diff/Switch: a
 # destination's glRenderMode needs the application's buffer). glRenderMode returns GL's
 # count. Random calls: legacy_oracle.cpp (weighted so that sequences reach GL_SELECT and
 # fill the name stack; buffers that outlive the calls).
 cmd('glRenderMode', 'GLenum mode', 'none', 'render_mode(mode);', returns='GLint')
-cmd('glSelectBuffer', 'GLsizei size, GLuint * buffer', 'none', 'select_buffer(size);')
+cmd('glSelectBuffer', 'GLsizei size, GLuint * buffer', 'none', 'select_buffer(size, buffer);')
 cmd('glFeedbackBuffer', 'GLsizei size, GLenum type, GLfloat * buffer', 'none', 'feedback_buffer(size, type, buffer);')
 cmd('glInitNames', '', 'none', 'init_names();')
 cmd('glPushName', 'GLuint name', 'none', 'push_name();')
@@ -1093,8 +1105,8 @@ cmd('glDisableClientState', 'GLenum array', 'enum:client_state_cap', 'client_sta
 for name, on in (('glEnableClientStateiEXT', 'true'), ('glDisableClientStateiEXT', 'false'),
                  ('glEnableClientStateIndexedEXT', 'true'), ('glDisableClientStateIndexedEXT', 'false')):
     cmd(name, 'GLenum array, GLuint index', 'enum:client_state_cap uint:0:9', 'client_state_unit(array, index, %s);' % on)
-# Sets the client arrays' enables (kept), formats and pointers (not kept); the errors of
-# the gl*Pointer calls it makes are mirrored (client_arrays.cpp).
+# Sets the client arrays' enables, formats and pointers through the gl*Pointer calls it
+# makes (client_arrays.cpp, legacy_arrays.cpp).
 ENUM_LISTS['interleaved_format'] = ['GL_' + f for f in '''V2F V3F C4UB_V2F C4UB_V3F C3F_V3F N3F_V3F C4F_N3F_V3F
   T2F_V3F T4F_V4F T2F_C4UB_V3F T2F_C3F_V3F T2F_N3F_V3F T2F_C4F_N3F_V3F T4F_C4F_N3F_V4F'''.split()]
 cmd('glInterleavedArrays', 'GLenum format, GLsizei stride, const void * pointer', 'enum:interleaved_format int:-1:64 null|offset:0:64',
@@ -1280,6 +1292,25 @@ ENUM_LISTS['texture_target'] = [t for t, _ in TEXTURE_TARGETS]
 for target, pname in TEXTURE_TARGETS:
     item(pname[3:].lower(), 'texture_binding', [F(pname, 'uint')], 'glBindTexture(%s, *)' % target, units='texture')
 item('sampler_binding', 'texture_binding', [F('GL_SAMPLER_BINDING', 'uint')], 'glBindSampler(%unit, *)', units='texture')
+# Image units (image_units.cpp, as Mesa 22.3's shaderimage.c). Answered by glGet*i_v only;
+# glBindImageTexture(unit, 0, ...) leaves them as they start (access GL_READ_ONLY, GL_R8).
+item('image_unit', 'image_units',
+     [F('GL_IMAGE_BINDING_NAME', 'uint', plain=False, indexed=True),
+      F('GL_IMAGE_BINDING_LEVEL', 'int', plain=False, indexed=True),
+      F('GL_IMAGE_BINDING_LAYERED', 'bool', plain=False, indexed=True),
+      F('GL_IMAGE_BINDING_LAYER', 'int', plain=False, indexed=True),
+      F('GL_IMAGE_BINDING_ACCESS', 'enum', 1, 'GL_READ_ONLY', plain=False, indexed=True),
+      F('GL_IMAGE_BINDING_FORMAT', 'enum', 1, 'GL_R8', plain=False, indexed=True)],
+     'glBindImageTexture(%unit, *)', units='image_unit')
+ENUM_LISTS['image_access'] = ['GL_' + e for e in 'READ_ONLY WRITE_ONLY READ_WRITE'.split()]
+# Mesa's _mesa_is_shader_image_format_supported on desktop GL (GL 4.2's table 8.33).
+ENUM_LISTS['image_format'] = ['GL_' + e for e in ('RGBA32F RGBA16F RG32F RG16F R11F_G11F_B10F R32F R16F RGBA32UI RGBA16UI RGB10_A2UI '
+                              'RGBA8UI RG32UI RG16UI RG8UI R32UI R16UI R8UI RGBA32I RGBA16I RGBA8I RG32I RG16I '
+                              'RG8I R32I R16I R8I RGBA16 RGB10_A2 RGBA8 RG16 RG8 R16 R8 RGBA16_SNORM RGBA8_SNORM '
+                              'RG16_SNORM RG8_SNORM R16_SNORM R8_SNORM').split()]
+cmd('glBindImageTexture', 'GLuint unit, GLuint texture, GLint level, GLboolean layered, GLint layer, GLenum access, '
+    'GLenum format', 'uint:0:200 name:texture int:-1:3 bool int:-1:3 enum:image_access enum:image_format',
+    'bind_image_texture(unit, texture, level, layered, layer, access, format);')
 # Restored last by Diff itself (the per-unit items above select units as they go).
 item('active_texture', 'texture', [F('GL_ACTIVE_TEXTURE', 'enum', 1, 'GL_TEXTURE0')], '')
 # Texture objects (texture_objects.cpp): a name keeps the target of its first binding
@@ -1603,6 +1634,28 @@ cmd('glVertexArrayVertexBuffers', 'GLuint vaobj, ' + MULTI_BIND_PARAMS, 'any_nam
     'bind_vertex_buffers(vertex_array_for_dsa(vaobj), first, count, buffers, offsets, strides);')
 cmd('glVertexArrayElementBuffer', 'GLuint vaobj, GLuint buffer', 'any_name:vertex_array name:buffer',
     'vertex_array_element_buffer(vaobj, buffer);')
+# The legacy client arrays' formats, strides, pointers and buffers (legacy_arrays.cpp):
+# the bound VAO's arrays, as Mesa's _mesa_*Pointer validate and store them; the texture
+# coordinates of the client active texture. EXT_vertex_array's forms take a count Mesa
+# ignores.
+LEGACY_POINTERS = [  # (command, cap, takes a size, takes a type)
+    ('glVertexPointer', 'GL_VERTEX_ARRAY', True, True), ('glNormalPointer', 'GL_NORMAL_ARRAY', False, True),
+    ('glColorPointer', 'GL_COLOR_ARRAY', True, True), ('glSecondaryColorPointer', 'GL_SECONDARY_COLOR_ARRAY', True, True),
+    ('glFogCoordPointer', 'GL_FOG_COORD_ARRAY', False, True), ('glIndexPointer', 'GL_INDEX_ARRAY', False, True),
+    ('glEdgeFlagPointer', 'GL_EDGE_FLAG_ARRAY', False, False), ('glTexCoordPointer', 'GL_TEXTURE_COORD_ARRAY', True, True),
+]
+for name, cap, sized, typed in LEGACY_POINTERS:
+    params = (['GLint size'] if sized else []) + (['GLenum type'] if typed else []) + ['GLsizei stride']
+    gen = ([VA_SIZE_GEN] if sized else []) + (['enum:vertex_attrib_type'] if typed else []) + [VA_STRIDE_GEN]
+    body = 'legacy_array_pointer(%s, %s, %s, stride, pointer);' % (cap, 'size' if sized else '0',
+                                                                    'type' if typed else '0')
+    cmd(name, ', '.join(params + ['const void * pointer']), ' '.join(gen + [VA_POINTER_GEN]), body)
+    if name not in ('glSecondaryColorPointer', 'glFogCoordPointer'):  # (EXT_vertex_array has none)
+        # (glEdgeFlagPointerEXT's pointer is a GLboolean*, which the random offsets are not:
+        # left out of the random tests, its body is glEdgeFlagPointer's.)
+        edge = name == 'glEdgeFlagPointer'
+        cmd(name + 'EXT', ', '.join(params + ['GLsizei count', 'const GLboolean * pointer' if edge else 'const void * pointer']),
+            'none' if edge else ' '.join(gen + ['int:0:4', VA_POINTER_GEN]), body)
 
 # --- Materials (glMaterial*, answered by glGetMaterial{f,i}v) and GL_COLOR_MATERIAL --------
 # While GL_COLOR_MATERIAL is on, the attributes glColorMaterial selects follow the

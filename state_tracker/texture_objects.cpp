@@ -164,6 +164,7 @@ void Context::delete_textures(GLsizei n, const GLuint* textures) {
       for (unsigned unit = 0; unit < unit_limit(kUnits_texture); ++unit)
         if (bound_texture(unit, index) == name) set_bound_texture(unit, index, 0);
     if (objects.find(name)) detach_deleted_object(GL_TEXTURE, name);  // framebuffer_attachments.cpp
+    if (objects.find(name)) unbind_deleted_image_texture(name);       // image_units.cpp
     objects.erase(name);
   }
 }

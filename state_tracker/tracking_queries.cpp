@@ -113,6 +113,7 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_vertex_attrib_iuiv, &GlsDispatch::glGetVertexAttribIuiv>(table);
   answer_locally<&Context::get_vertex_attrib_ldv, &GlsDispatch::glGetVertexAttribLdv>(table);
   answer_locally<&Context::get_vertex_attrib_pointerv, &GlsDispatch::glGetVertexAttribPointerv>(table);
+  answer_locally<&Context::get_pointerv, &GlsDispatch::glGetPointerv>(table);
   answer_locally<&Context::get_vertex_arrayiv, &GlsDispatch::glGetVertexArrayiv>(table);
   answer_locally<&Context::get_vertex_array_indexediv, &GlsDispatch::glGetVertexArrayIndexediv>(table);
   answer_locally<&Context::get_vertex_array_indexed64iv, &GlsDispatch::glGetVertexArrayIndexed64iv>(table);
@@ -128,6 +129,7 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_renderbuffer_parameteriv, &GlsDispatch::glGetRenderbufferParameteriv>(table);
   answer_locally<&Context::get_named_renderbuffer_parameteriv, &GlsDispatch::glGetNamedRenderbufferParameteriv>(table);
   answer_locally<&Context::is_texture, &GlsDispatch::glIsTexture>(table);
+  answer_locally<&Context::is_list, &GlsDispatch::glIsList>(table);
   answer_locally<&Context::is_enabled, &GlsDispatch::glIsEnabled>(table);
   answer_locally<&Context::is_enabledi, &GlsDispatch::glIsEnabledi>(table);
   answer_locally<&Context::get_pixel_mapfv, &GlsDispatch::glGetPixelMapfv>(table);

@@ -11,20 +11,16 @@
 namespace gls::state {
 namespace {
 
-// Mesa's *_BIT type classes of varray.c.
-enum TypeBits : unsigned {
-  kByte = 1u << 1, kUnsignedByte = 1u << 2, kShort = 1u << 3, kUnsignedShort = 1u << 4, kInt = 1u << 5,
-  kUnsignedInt = 1u << 6, kHalf = 1u << 7, kFloat = 1u << 8, kDouble = 1u << 9, kFixed = 1u << 11,
-  kUint2101010 = 1u << 12, kInt2101010 = 1u << 13, kUint10f11f11f = 1u << 14,
-};
 constexpr unsigned kIntegerTypes = kByte | kUnsignedByte | kShort | kUnsignedShort | kInt | kUnsignedInt;
 // glVertexAttribPointer and glVertexAttribFormat take the same types on desktop GL.
 constexpr unsigned kFloatTypes =
     kIntegerTypes | kHalf | kFloat | kDouble | kFixed | kUint2101010 | kInt2101010 | kUint10f11f11f;
 constexpr unsigned kLongTypes = kDouble;  // GL_UNSIGNED_INT64_ARB needs ARB_bindless_texture
 
-// Mesa's type_to_bit, less the types no generic attribute takes (GL_BOOL).
-unsigned type_bit(GLenum type) {
+}  // namespace
+
+// Mesa's type_to_bit, less the types no array takes (GL_BOOL).
+unsigned vertex_type_bit(GLenum type) {
   switch (type) {
     case GL_BYTE: return kByte;
     case GL_UNSIGNED_BYTE: return kUnsignedByte;
@@ -44,8 +40,7 @@ unsigned type_bit(GLenum type) {
   }
 }
 
-// Mesa's _mesa_bytes_per_vertex_attrib (sizes and types already validated).
-uint8_t element_size(GLint size, GLenum type) {
+uint8_t vertex_element_size(GLint size, GLenum type) {
   switch (type) {
     case GL_BYTE:
     case GL_UNSIGNED_BYTE: return uint8_t(size);
@@ -60,8 +55,6 @@ uint8_t element_size(GLint size, GLenum type) {
     default: return uint8_t(4 * size);
   }
 }
-
-}  // namespace
 
 const VertexArrayPname kVertexAttribArrayPnames[] = {
 #define GLS_PNAME(p) {p, #p}
@@ -81,6 +74,21 @@ const VertexArrayPname kVertexBindingPnames[] = {
 const size_t kVertexBindingPnameCount = std::size(kVertexBindingPnames);
 
 // --- objects ---
+
+// Mesa's init_array of each attribute: the generic ones read binding i; the legacy
+// arrays start as 4 floats but the normal and secondary color (3), the fog coordinate and
+// color index (1 float) and the edge flag (1 unsigned byte).
+VertexArrayObject::VertexArrayObject() {
+  for (unsigned i = 0; i < kVertexAttribArrays; ++i) attribs[i].binding = i;
+  for (unsigned i = 0; i < kLegacyArrays; ++i) {
+    VertexAttribArray& a = legacy[i];
+    a.binding = i;
+    a.size = i == 1 || i == 3 ? 3 : i == 4 || i == 5 || i == 6 ? 1 : 4;
+    a.type = i == 6 ? GL_UNSIGNED_BYTE : GL_FLOAT;
+    a.element_size = vertex_element_size(a.size, a.type);
+    legacy_bindings[i].stride = a.element_size;
+  }
+}
 
 VertexArrayObject& Context::bound_vertex_array() {
   VertexArrayObject* o = vertex_arrays_.find(v.vertex_array_binding[0]);
@@ -165,13 +173,19 @@ bool Context::vertex_format_valid(VertexAttribKind kind, GLint size, GLenum type
   const unsigned legal = kind == VertexAttribKind::integer ? kIntegerTypes
                          : kind == VertexAttribKind::doubles ? kLongTypes
                                                              : kFloatTypes;
-  const unsigned bit = type_bit(type);
-  if (!(bit & legal)) {
+  return array_format_valid({legal, 1, 4, kind == VertexAttribKind::floats}, size, type, normalized, relative_offset);
+}
+
+// validate_array_format for any array: the types and sizes it takes, whether GL_BGRA is
+// a size (the generic float arrays, the colors).
+bool Context::array_format_valid(const ArrayFormatRule& rule, GLint size, GLenum type, bool normalized,
+                                 GLuint relative_offset) {
+  const unsigned bit = vertex_type_bit(type);
+  if (!(bit & rule.legal_types)) {
     error(GL_INVALID_ENUM);
     return false;
   }
-  const bool bgra = kind == VertexAttribKind::floats && size == GL_BGRA;
-  if (bgra) {
+  if (rule.bgra && size == GL_BGRA) {
     if (type != GL_UNSIGNED_INT_2_10_10_10_REV && type != GL_INT_2_10_10_10_REV && type != GL_UNSIGNED_BYTE) {
       error(GL_INVALID_OPERATION);
       return false;
@@ -181,7 +195,7 @@ bool Context::vertex_format_valid(VertexAttribKind kind, GLint size, GLenum type
       return false;
     }
     size = 4;
-  } else if (size < 1 || size > 4) {
+  } else if (size < rule.size_min || size > rule.size_max) {
     error(GL_INVALID_VALUE);
     return false;
   }
@@ -200,6 +214,15 @@ bool Context::vertex_format_valid(VertexAttribKind kind, GLint size, GLenum type
   return true;
 }
 
+// Mesa's validate_array: its errors are recorded and the call goes on (Mesa 22 returns
+// from validate_array only); a negative or too large stride, then a non-null pointer in a
+// VAO other than the default one with no array buffer bound.
+void Context::record_array_pointer_errors(GLsizei stride, const void* pointer) {
+  if (stride < 0) error(GL_INVALID_VALUE);
+  else if (stride > limits_.max_vertex_attrib_stride) error(GL_INVALID_VALUE);
+  else if (pointer && v.vertex_array_binding[0] != 0 && v.array_buffer_binding[0] == 0) error(GL_INVALID_OPERATION);
+}
+
 // Mesa's _mesa_update_array_format (after validation).
 // Mesa keeps `normalized` in a one-bit GLboolean field: its low bit (the validation
 // above took any nonzero value as true).
@@ -213,7 +236,7 @@ void Context::set_vertex_format(VertexArrayObject& o, GLuint index, VertexAttrib
   a.integer = kind == VertexAttribKind::integer;
   a.doubles = kind == VertexAttribKind::doubles;
   a.relative_offset = relative_offset;
-  a.element_size = element_size(a.size, type);
+  a.element_size = vertex_element_size(a.size, type);
 }
 
 // glVertexAttrib{,I,L}Pointer: Mesa's validate_array_and_format, then update_array. Mesa
@@ -224,9 +247,7 @@ void Context::vertex_attrib_pointer(GLuint index, VertexAttribKind kind, GLint s
   if (index >= kVertexAttribArrays || index >= unsigned(limits_.max_vertex_attribs)) return error(GL_INVALID_VALUE);
   VertexArrayObject& o = bound_vertex_array();
   const GLuint array_buffer = v.array_buffer_binding[0];
-  if (stride < 0) error(GL_INVALID_VALUE);
-  else if (stride > limits_.max_vertex_attrib_stride) error(GL_INVALID_VALUE);
-  else if (pointer && v.vertex_array_binding[0] != 0 && array_buffer == 0) error(GL_INVALID_OPERATION);
+  record_array_pointer_errors(stride, pointer);
   if (!vertex_format_valid(kind, size, type, normalized != GL_FALSE, 0)) return;
   set_vertex_format(o, index, kind, size, type, normalized, 0);
   VertexAttribArray& a = o.attribs[index];
@@ -291,6 +312,8 @@ void Context::bind_element_array_buffer(GLuint buffer) { bound_vertex_array().el
 void Context::unbind_buffer_from_vertex_array(GLuint buffer) {
   VertexArrayObject& o = bound_vertex_array();
   for (VertexBufferBinding& b : o.bindings)
+    if (b.buffer == buffer) b.buffer = 0;
+  for (VertexBufferBinding& b : o.legacy_bindings)
     if (b.buffer == buffer) b.buffer = 0;
   if (o.element_array_buffer == buffer) o.element_array_buffer = 0;
 }
@@ -472,6 +495,7 @@ void emit_vertex_array(const VertexArrayObject& from, const VertexArrayObject& t
   }
   if (from.element_array_buffer != to.element_array_buffer)
     d->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, to.element_array_buffer);
+  emit_legacy_arrays(from, to, d);  // (legacy_arrays.cpp)
 }
 
 }  // namespace gls::state

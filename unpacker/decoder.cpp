@@ -153,9 +153,13 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
       if (blob_offset > blob.size() || blob_size > blob.size() - blob_offset)
         return protocol_error(at, fmt::format("wire.Blob bytes [{}, +{}) lie outside part {} of {} bytes", blob_offset,
                                               blob_size, part, blob.size()));
-      if (!record_.blob_mask) first_blob_at = at;
+      if (!record_.blob_mask) {
+        first_blob_at = at;
+        shared_blob_mask_ = 0;
+      }
       record_.blobs[param] = blob.subspan(static_cast<size_t>(blob_offset), static_cast<size_t>(blob_size));
       record_.blob_mask |= 1u << param;
+      if (message.is_shared(part)) shared_blob_mask_ |= 1u << param;
     } else if (opcode == kOpRun) {
       if (record_.blob_mask) {
         record_.blob_mask = 0;
@@ -177,6 +181,7 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
     } else if (opcode != OP_wire_Nop) {
       // The generated decoder straight from its table (record_decoders.h).
       const RecordDecoder decode = opcode < GLS_WIRE_OPCODE_COUNT ? record_decoders[opcode] : nullptr;
+      if (record_.blob_mask & shared_blob_mask_) copy_shared_blobs(opcode, r, len);
       DecodeStatus s = decode ? decode(r, len, *target_, record_) : not_decodable(opcode);
       if (!s.ok()) {
         record_.blob_mask = 0;
@@ -195,6 +200,22 @@ Result<size_t> Decoder::decode(const InMessage& message, size_t offset, ReplyFn 
     return protocol_error(first_blob_at, "wire.Blob is not followed by the record it belongs to");
   }
   return at;
+}
+
+// The record's blobs that lie in shared memory, and that its decoder or GL interprets,
+// are read from a private copy from here on: the client could change them between the
+// decoder's checks and GL's reads. Opaque ones (wire.toml [opaque]) GL reads in place.
+void Decoder::copy_shared_blobs(uint32_t opcode, const uint8_t* r, uint32_t len) {
+  const uint32_t shared = record_.blob_mask & shared_blob_mask_;
+  const uint32_t copy = shared & ~opaque_blob_params(opcode, r, len);
+  blobs_in_place_ += static_cast<uint64_t>(__builtin_popcount(shared & ~copy));
+  for (uint32_t bits = copy; bits; bits &= bits - 1) {
+    const int k = __builtin_ctz(bits);
+    std::vector<uint8_t>& mine = private_blobs_[k];
+    mine.assign(record_.blobs[k].begin(), record_.blobs[k].end());
+    record_.blobs[k] = mine;
+    ++blobs_copied_;
+  }
 }
 
 std::string Decoder::decode_run(const uint8_t* r, uint32_t len, uint32_t first, uint32_t* next) {

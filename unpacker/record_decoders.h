@@ -14,4 +14,9 @@ using RecordDecoder = DecodeStatus (*)(const uint8_t* r, uint32_t len, const Gls
 // packable (decode_record answers not_decodable).
 extern const RecordDecoder record_decoders[];
 
+// The blob parameters (bit k: parameter k) of the record `opcode` at r (len bytes, its
+// header checked) whose bytes neither the decoder nor GL interprets (wire.toml [opaque]):
+// GL may read them from memory the client can still write. Generated (wire_unpack.cpp).
+uint32_t opaque_blob_params(uint32_t opcode, const uint8_t* r, uint32_t len);
+
 }  // namespace gls::wire

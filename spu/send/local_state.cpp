@@ -82,6 +82,7 @@ state::Limits limits_from(const net::GlConstants& c, int stencil_bits, int doubl
   l.max_shader_storage_buffer_bindings = limit_int(c, GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, l.max_shader_storage_buffer_bindings);
   l.max_atomic_counter_buffer_bindings = limit_int(c, GL_MAX_ATOMIC_COUNTER_BUFFER_BINDINGS, l.max_atomic_counter_buffer_bindings);
   l.max_transform_feedback_buffers = limit_int(c, GL_MAX_TRANSFORM_FEEDBACK_BUFFERS, l.max_transform_feedback_buffers);
+  l.max_image_units = limit_int(c, GL_MAX_IMAGE_UNITS, l.max_image_units);
   l.max_sample_mask_words = limit_int(c, GL_MAX_SAMPLE_MASK_WORDS, l.max_sample_mask_words);
   l.uniform_buffer_offset_alignment = limit_int(c, GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, l.uniform_buffer_offset_alignment);
   l.shader_storage_buffer_offset_alignment =
@@ -325,6 +326,7 @@ GLS_QUERY(GetVertexAttribIiv, (GLuint i, GLenum p, GLint* o), (i, p, o))
 GLS_QUERY(GetVertexAttribIuiv, (GLuint i, GLenum p, GLuint* o), (i, p, o))
 GLS_QUERY(GetVertexAttribLdv, (GLuint i, GLenum p, GLdouble* o), (i, p, o))
 GLS_QUERY(GetVertexAttribPointerv, (GLuint i, GLenum p, void** o), (i, p, o))
+GLS_QUERY(GetPointerv, (GLenum p, void** o), (p, o))  // the application's pointers (the server's mean nothing)
 GLS_QUERY(GetVertexArrayiv, (GLuint a, GLenum p, GLint* o), (a, p, o))
 GLS_QUERY(GetVertexArrayIndexediv, (GLuint a, GLuint i, GLenum p, GLint* o), (a, i, p, o))
 GLS_QUERY(GetVertexArrayIndexed64iv, (GLuint a, GLuint i, GLenum p, GLint64* o), (a, i, p, o))
@@ -338,6 +340,7 @@ GLS_QUERY_RETURNING(GLboolean, IsRenderbuffer, (GLuint rb), (rb))
 GLS_QUERY(GetRenderbufferParameteriv, (GLenum t, GLenum p, GLint* o), (t, p, o))
 GLS_QUERY(GetNamedRenderbufferParameteriv, (GLuint rb, GLenum p, GLint* o), (rb, p, o))
 GLS_QUERY_RETURNING(GLboolean, IsTexture, (GLuint t), (t))
+GLS_QUERY_RETURNING(GLboolean, IsList, (GLuint l), (l))
 GLS_QUERY_RETURNING(GLboolean, IsEnabled, (GLenum c), (c))
 GLS_QUERY_RETURNING(GLboolean, IsEnabledi, (GLenum c, GLuint i), (c, i))
 GLS_QUERY_RETURNING(const GLubyte*, GetString, (GLenum n), (n))
@@ -445,11 +448,13 @@ std::string family(const std::string& name) {
 // tracked setter (same family), and these, which change tracked state as a side effect.
 const std::regex kSideEffects(
     "gl(ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
-    "RasterPos.*|WindowPos.*|Bitmap|Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
+    "Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
     "BindImageTextures?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
     "Framebuffer(Draw|Read)Buffers?EXT|(Named)?RenderbufferStorage.*(EXT|AMD|NV)|"
     "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
     "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax|"
+    // other extensions' forms of the legacy array pointers (legacy_arrays.cpp follows the core and EXT ones)
+    "(Vertex|Normal|Color|SecondaryColor|FogCoord|Index|EdgeFlag|TexCoord)Pointer(ListIBM|vINTEL)|"
     // texture and buffer objects made or given storage by calls the tracker does not follow
     "EGLImageTarget.*|TexStorageMem.*|TextureStorageMem.*|(Named)?BufferStorage(Mem|External).*)");
 
@@ -551,6 +556,7 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glGetVertexAttribIuiv = query_GetVertexAttribIuiv;
   self->glGetVertexAttribLdv = query_GetVertexAttribLdv;
   self->glGetVertexAttribPointerv = query_GetVertexAttribPointerv;
+  self->glGetPointerv = query_GetPointerv;
   self->glGetVertexArrayiv = query_GetVertexArrayiv;
   self->glGetVertexArrayIndexediv = query_GetVertexArrayIndexediv;
   self->glGetVertexArrayIndexed64iv = query_GetVertexArrayIndexed64iv;
@@ -564,6 +570,7 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glGetRenderbufferParameteriv = query_GetRenderbufferParameteriv;
   self->glGetNamedRenderbufferParameteriv = query_GetNamedRenderbufferParameteriv;
   self->glIsTexture = query_IsTexture;
+  self->glIsList = query_IsList;
   self->glIsEnabled = query_IsEnabled;
   self->glIsEnabledi = query_IsEnabledi;
   self->glGetString = query_GetString;

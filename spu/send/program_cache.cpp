@@ -6,14 +6,17 @@
 #include <cstdio>
 #include <string>
 
-namespace gls::send {
-namespace {
+#include "program_cache_detail.h"
 
-constexpr GLsizei kFirstAsk = 4096;  // most programs' interfaces fit: one round trip
+namespace gls::send {
+namespace program_cache_detail {
 
 GlsDispatch server{};  // the SPU's table before this layer (the program calls as sent)
-std::function<ProgramCache*()> cache_of_thread;
 std::atomic<uint64_t> local_answers{0};
+
+namespace {
+std::function<ProgramCache*()> cache_of_thread;
+}  // namespace
 
 // Mesa's _mesa_copy_string: at most bufSize - 1 characters and a NUL; `length` gets the
 // characters written.
@@ -59,6 +62,44 @@ const wire::ProgramInterface* linked_interface_of(GLuint program) {
   const wire::ProgramInterface* p = interface_of(program);
   return p && p->linked ? p : nullptr;
 }
+// Uniform blocks: only where the server fetched them (its GL has them).
+const wire::ProgramInterface* blocks_of(GLuint program) {
+  const wire::ProgramInterface* p = linked_interface_of(program);
+  return p && p->parameter(GL_ACTIVE_UNIFORM_BLOCKS) ? p : nullptr;
+}
+
+// glGetActiveUniform / glGetActiveAttrib (and the other queries of a listed name by
+// index): GL's errors (a negative bufSize, an index out of range) and a NULL name are
+// GL's to answer.
+bool active_variable(const std::vector<wire::ProgramVariable>* variables, GLuint index, GLsizei buf_size,
+                     GLsizei* length, GLint* size, GLenum* type, GLchar* name) {
+  // (bufSize 0 too: Mesa may still write the NUL of an array's "[0]" there, untested.)
+  if (!variables || !name || buf_size <= 0 || index >= variables->size()) return false;
+  const wire::ProgramVariable& v = (*variables)[index];
+  copy_string(v.name, buf_size, length, name);
+  if (size) *size = v.size;
+  if (type) *type = v.type;
+  local_answers++;
+  return true;
+}
+
+// A plain identifier (no '.', '[' or "gl_") that no variable is, nor begins at '[' or
+// '.' (a struct, an array): GL finds nothing for it.
+bool absent_identifier(const std::vector<wire::ProgramVariable>& variables, std::string_view name) {
+  if (!plain_name(name) || name.rfind("gl_", 0) == 0 || name.find_first_of(".[") != name.npos) return false;
+  for (const wire::ProgramVariable& v : variables)
+    if (v.name == name || (v.name.size() > name.size() && v.name.compare(0, name.size(), name) == 0 &&
+                           (v.name[name.size()] == '[' || v.name[name.size()] == '.')))
+      return false;
+  return true;
+}
+
+}  // namespace program_cache_detail
+
+namespace {
+using namespace program_cache_detail;
+
+constexpr GLsizei kFirstAsk = 4096;  // most programs' interfaces fit: one round trip
 
 // --- the setters that make a program's cached answers stale ---
 GLuint GLAPIENTRY CreateProgram() {
@@ -84,6 +125,12 @@ GLS_CHANGES(ProgramBinary, (GLuint p, GLenum f, const void* b, GLsizei n), (p, f
 GLS_CHANGES(ProgramParameteri, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
 GLS_CHANGES(ProgramParameteriARB, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
 GLS_CHANGES(ProgramParameteriEXT, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
+// GL_TRANSFORM_FEEDBACK_* and the varyings, which GL answers from the calls since the link.
+GLS_CHANGES(TransformFeedbackVaryings, (GLuint p, GLsizei n, const GLchar* const* v, GLenum m), (p, n, v, m), p,
+            changed)
+GLS_CHANGES(TransformFeedbackVaryingsEXT, (GLuint p, GLsizei n, const GLchar* const* v, GLenum m), (p, n, v, m), p,
+            changed)
+GLS_CHANGES(TransformFeedbackVaryingsNV, (GLuint p, GLsizei n, const GLint* l, GLenum m), (p, n, l, m), p, changed)
 GLS_CHANGES(DeleteProgram, (GLuint p), (p), p, deleted)
 GLS_CHANGES(DeleteObjectARB, (GLhandleARB p), (p), p, deleted)
 // GL_ATTACHED_SHADERS.
@@ -157,7 +204,9 @@ void GLAPIENTRY GetProgramInfoLog(GLuint program, GLsizei buf_size, GLsizei* len
 std::optional<GLint> cached_location(GLuint program, const GLchar* name,
                                      std::vector<wire::ProgramVariable> wire::ProgramInterface::*variables) {
   const wire::ProgramInterface* p = name ? linked_interface_of(program) : nullptr;
-  std::optional<GLint> l = p ? variable_location(p->*variables, name) : std::nullopt;
+  const ElementLocations elements = variables == &wire::ProgramInterface::attributes ? ElementLocations::matrix_columns
+                                                                                     : ElementLocations::one;
+  std::optional<GLint> l = p ? variable_location(p->*variables, name, elements) : std::nullopt;
   if (l) local_answers++;
   return l;
 }
@@ -170,19 +219,6 @@ GLint GLAPIENTRY GetAttribLocation(GLuint program, const GLchar* name) {
   return l ? *l : server.glGetAttribLocation(program, name);
 }
 
-// glGetActiveUniform / glGetActiveAttrib: GL's errors (a negative bufSize, an index out
-// of range) and a NULL name are GL's to answer.
-bool active_variable(const std::vector<wire::ProgramVariable>* variables, GLuint index, GLsizei buf_size,
-                     GLsizei* length, GLint* size, GLenum* type, GLchar* name) {
-  // (bufSize 0 too: Mesa may still write the NUL of an array's "[0]" there, untested.)
-  if (!variables || !name || buf_size <= 0 || index >= variables->size()) return false;
-  const wire::ProgramVariable& v = (*variables)[index];
-  copy_string(v.name, buf_size, length, name);
-  if (size) *size = v.size;
-  if (type) *type = v.type;
-  local_answers++;
-  return true;
-}
 void GLAPIENTRY GetActiveUniform(GLuint program, GLuint index, GLsizei buf_size, GLsizei* length, GLint* size,
                                  GLenum* type, GLchar* name) {
   const wire::ProgramInterface* p = linked_interface_of(program);
@@ -196,11 +232,6 @@ void GLAPIENTRY GetActiveAttrib(GLuint program, GLuint index, GLsizei buf_size, 
     server.glGetActiveAttrib(program, index, buf_size, length, size, type, name);
 }
 
-// Uniform blocks: only where the server fetched them (its GL has them).
-const wire::ProgramInterface* blocks_of(GLuint program) {
-  const wire::ProgramInterface* p = linked_interface_of(program);
-  return p && p->parameter(GL_ACTIVE_UNIFORM_BLOCKS) ? p : nullptr;
-}
 GLuint GLAPIENTRY GetUniformBlockIndex(GLuint program, const GLchar* name) {
   if (const wire::ProgramInterface* p = name ? blocks_of(program) : nullptr) {
     const std::string_view n(name);
@@ -306,6 +337,11 @@ void ProgramCache::changed(GLuint program) {
   if (auto it = programs_.find(program); it != programs_.end()) it->second = Entry{};
 }
 void ProgramCache::deleted(GLuint program) { programs_.erase(program); }
+wire::ProgramInterface* ProgramCache::fetched_interface(GLuint program) {
+  auto it = programs_.find(program);
+  return it != programs_.end() && it->second.interface && it->second.interface->is_program ? &*it->second.interface
+                                                                                           : nullptr;
+}
 
 const wire::ProgramInterface* ProgramCache::fetched(GLuint name, const GlsDispatch& gl) {
   auto it = programs_.find(name);
@@ -328,11 +364,33 @@ const wire::ProgramInterface* ProgramCache::find_shader(GLuint shader, const Gls
   return s && s->is_shader ? s : nullptr;
 }
 
+namespace {
+// The locations one element of an array of `type` takes as an attribute (Mesa's
+// program_resource_location: its matrix columns; every other type one).
+GLint attribute_columns(uint32_t type) {
+  switch (type) {
+    case GL_FLOAT_MAT2: case GL_FLOAT_MAT2x3: case GL_FLOAT_MAT2x4:
+    case GL_DOUBLE_MAT2: case GL_DOUBLE_MAT2x3: case GL_DOUBLE_MAT2x4:
+      return 2;
+    case GL_FLOAT_MAT3: case GL_FLOAT_MAT3x2: case GL_FLOAT_MAT3x4:
+    case GL_DOUBLE_MAT3: case GL_DOUBLE_MAT3x2: case GL_DOUBLE_MAT3x4:
+      return 3;
+    case GL_FLOAT_MAT4: case GL_FLOAT_MAT4x2: case GL_FLOAT_MAT4x3:
+    case GL_DOUBLE_MAT4: case GL_DOUBLE_MAT4x2: case GL_DOUBLE_MAT4x3:
+      return 4;
+    default:
+      return 1;
+  }
+}
+}  // namespace
+
 // Mesa 22.3 (tested: tests/net/program_queries.cpp) finds an array's element k < size as
 // "B[k]" whether the variable is listed as "B[0]" (uniforms) or as "B" (attributes, and
-// non-arrays as their element 0); and it matches names by prefix at '.' and '['
+// non-arrays as their element 0), an attribute's element k at k times its matrix
+// columns; and it matches names by prefix at '.' and '['
 // ("mvp.x" finds "mvp"), so a name with either is -1 only where GL says so.
-std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>& variables, std::string_view name) {
+std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>& variables, std::string_view name,
+                                       ElementLocations elements) {
   for (const wire::ProgramVariable& v : variables)
     if (v.name == name) return v.location;
   if (!plain_name(name) || name.rfind("gl_", 0) == 0) return std::nullopt;
@@ -346,20 +404,16 @@ std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>&
   }
   auto element = [&](const wire::ProgramVariable& v) -> std::optional<GLint> {
     if (k >= uint64_t(std::max(v.size, 1))) return std::nullopt;  // past its end: GL's to say
-    return v.location < 0 ? -1 : GLint(v.location + int64_t(k));
+    const int64_t per_element = elements == ElementLocations::matrix_columns ? attribute_columns(v.type) : 1;
+    return v.location < 0 ? -1 : GLint(v.location + int64_t(k) * per_element);
   };
   for (const wire::ProgramVariable& v : variables) {
     const bool listed_with_index = v.name.size() == base.size() + 3 && v.name.compare(0, base.size(), base) == 0 &&
                                    v.name.compare(base.size(), 3, "[0]") == 0;
     if (listed_with_index || (indexed && v.name == base && v.name.back() != ']')) return element(v);
   }
-  if (name.find_first_of(".[") != name.npos) return std::nullopt;
   // An identifier no active variable has, nor begins (a struct, an array of arrays): -1.
-  for (const wire::ProgramVariable& v : variables)
-    if (v.name.size() > name.size() && v.name.compare(0, name.size(), name) == 0 &&
-        (v.name[name.size()] == '[' || v.name[name.size()] == '.'))
-      return std::nullopt;
-  return -1;
+  return absent_identifier(variables, name) ? std::optional<GLint>(-1) : std::nullopt;
 }
 
 void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cache) {
@@ -405,6 +459,10 @@ void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cac
   self->glGetUniformBlockIndex = GetUniformBlockIndex;
   self->glGetActiveUniformsiv = GetActiveUniformsiv;
   self->glGetActiveUniformBlockName = GetActiveUniformBlockName;
+  self->glTransformFeedbackVaryings = TransformFeedbackVaryings;
+  self->glTransformFeedbackVaryingsEXT = TransformFeedbackVaryingsEXT;
+  self->glTransformFeedbackVaryingsNV = TransformFeedbackVaryingsNV;
+  install_resource_queries(self);
 }
 
 uint64_t program_cache_local_answers() { return local_answers.load(); }

@@ -34,6 +34,9 @@ class ProgramCache {
   const wire::ProgramInterface* find(GLuint program, const GlsDispatch& server);
   // The same for a shader.
   const wire::ProgramInterface* find_shader(GLuint shader, const GlsDispatch& server);
+  // `program`'s interface if it was fetched already (never fetches): for setters whose
+  // effect the cache follows (glUniformBlockBinding).
+  wire::ProgramInterface* fetched_interface(GLuint program);
 
  private:
   struct Entry {
@@ -47,7 +50,11 @@ class ProgramCache {
 // The location glGetUniformLocation / glGetAttribLocation answers for `name`, derived
 // from the active variables' names and locations (GL 4.6 §7.3.1), or nullopt where the
 // list cannot decide it exactly (the server is asked then).
-std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>& variables, std::string_view name);
+// Elements of an array count one location each (uniforms, outputs), or as many as their
+// matrix columns (attributes: `in mat2 m[2]`'s m[1] is two past m[0]).
+enum class ElementLocations { one, matrix_columns };
+std::optional<GLint> variable_location(const std::vector<wire::ProgramVariable>& variables, std::string_view name,
+                                       ElementLocations elements = ElementLocations::one);
 
 // Wraps the program setters and queries of `self` (the SPU's table with local state
 // answers installed): `cache` gives the calling thread's current context's cache, or

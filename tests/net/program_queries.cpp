@@ -3,7 +3,12 @@
 // a program never linked, a relinked, a validated and a separable program, and prints
 // what the program queries answer (glIsProgram, glGetProgramiv, glGetProgramInfoLog,
 // glGetActive{Attrib,Uniform}, glGetActiveUniformsiv, glGet{Attrib,Uniform}Location,
-// glGetUniformBlockIndex, glGetActiveUniformBlockName) and the shader queries (glIsShader, glGetShaderiv,
+// glGetUniformBlockIndex, glGetActiveUniformBlockName; record version 3: glGetAttachedShaders,
+// glGetActiveUniformBlockiv before and after glUniformBlockBinding, glGetUniformIndices,
+// glGetActiveUniformName, glGetFragData{Location,Index} of plain and dual-source outputs,
+// glGetTransformFeedbackVarying before and after glTransformFeedbackVaryings, the
+// transform feedback, binary hint and atomic counter pnames, and for GL the geometry and
+// compute pnames it refuses) and the shader queries (glIsShader, glGetShaderiv,
 // glGetShaderInfoLog, glGetShaderSource) of compiled, failed and recompiled shaders, one
 // line each. The oracle of net.send_answers_program_queries_locally (tests/net/net-scenario
 // program-queries):
@@ -52,7 +57,16 @@ namespace {
   X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                      \
   X(PFNGLGETSHADERSOURCEPROC, glGetShaderSource)                        \
   X(PFNGLDETACHSHADERPROC, glDetachShader)                              \
-  X(PFNGLGETACTIVEUNIFORMSIVPROC, glGetActiveUniformsiv)
+  X(PFNGLGETACTIVEUNIFORMSIVPROC, glGetActiveUniformsiv)                \
+  X(PFNGLGETATTACHEDSHADERSPROC, glGetAttachedShaders)                  \
+  X(PFNGLGETACTIVEUNIFORMBLOCKIVPROC, glGetActiveUniformBlockiv)        \
+  X(PFNGLUNIFORMBLOCKBINDINGPROC, glUniformBlockBinding)                \
+  X(PFNGLGETUNIFORMINDICESPROC, glGetUniformIndices)                    \
+  X(PFNGLGETACTIVEUNIFORMNAMEPROC, glGetActiveUniformName)              \
+  X(PFNGLGETFRAGDATALOCATIONPROC, glGetFragDataLocation)                \
+  X(PFNGLGETFRAGDATAINDEXPROC, glGetFragDataIndex)                      \
+  X(PFNGLTRANSFORMFEEDBACKVARYINGSPROC, glTransformFeedbackVaryings)    \
+  X(PFNGLGETTRANSFORMFEEDBACKVARYINGPROC, glGetTransformFeedbackVarying)
 APPS_GL_TABLE(FUNCTIONS);
 #undef FUNCTIONS
 Gl gl;
@@ -65,6 +79,7 @@ in vec4 position;
 in vec3 normal;
 in vec2 uv[2];
 in mat3 basis;
+in mat2 pair[2];
 uniform mat4 mvp;
 uniform float weights[4];
 struct Light { vec3 position; float intensity[2]; };
@@ -75,7 +90,8 @@ layout(std140) uniform Plain { vec4 tint; };
 layout(std140) uniform Inst { vec4 v; } inst[2];
 out vec4 c;
 void main() {
-  vec4 sum = vec4(normal, 1.0) + vec4(uv[0], uv[1]) + vec4(basis[2], 0.0) + aa[1][2] + aa[0][1];
+  vec4 sum = vec4(normal, 1.0) + vec4(uv[0], uv[1]) + vec4(basis[2], 0.0) + aa[1][2] + aa[0][1] +
+             vec4(pair[0][1], pair[1][0]);
   for (int i = 0; i < 4; ++i) sum += vec4(weights[i]);
   for (int i = 0; i < 2; ++i) sum += vec4(lights[i].position, lights[i].intensity[0] + lights[i].intensity[1]);
   sum += block.color + vec4(block.scales[2]) + tint + inst[1].v + inst[0].v;
@@ -87,7 +103,17 @@ in vec4 c;
 uniform sampler2D tex[2];
 uniform vec3 unused_uniform;
 out vec4 color;
-void main() { color = c * texture(tex[0], vec2(0.0)) + texture(tex[1], vec2(1.0)); })";
+layout(location = 2) out vec4 extra[2];
+void main() {
+  color = c * texture(tex[0], vec2(0.0)) + texture(tex[1], vec2(1.0));
+  extra[0] = c;
+  extra[1] = -c;
+})";
+// Dual-source outputs: glGetFragDataIndex 0 and 1.
+const char* kDualSource = R"(#version 430
+layout(location = 0, index = 0) out vec4 first;
+layout(location = 0, index = 1) out vec4 second;
+void main() { first = vec4(1.0); second = vec4(0.5); })";
 // Links (both compile) but fails: the fragment shader reads an input nothing writes.
 const char* kBadFragment = R"(#version 430
 in vec4 c;
@@ -110,15 +136,41 @@ GLuint shader(GLenum kind, const char* source) {
   return s;
 }
 
-GLuint program(const char* vertex, const char* fragment) {
+// `feedback`: the varyings captured (glTransformFeedbackVaryings before the link).
+GLuint program(const char* vertex, const char* fragment, const std::vector<const char*>& feedback = {}) {
   GLuint p = gl.glCreateProgram();
   GLuint vs = shader(GL_VERTEX_SHADER, vertex), fs = shader(GL_FRAGMENT_SHADER, fragment);
   last_shaders[0] = vs, last_shaders[1] = fs;
   gl.glAttachShader(p, vs);
   gl.glAttachShader(p, fs);
   gl.glBindAttribLocation(p, 3, "uv");
+  if (!feedback.empty())
+    gl.glTransformFeedbackVaryings(p, GLsizei(feedback.size()), feedback.data(), GL_INTERLEAVED_ATTRIBS);
   gl.glLinkProgram(p);
   return p;
+}
+
+// glGetAttachedShaders: the count and which slots GL wrote. (Not the names: GL writes the
+// server's, which differ from the application's once the server made a shader of its own;
+// names GL returns are not translated back yet, spu/send/README.md.)
+void print_attached(GLuint p) {
+  GLuint attached[4] = {7, 7, 7, 7};
+  GLsizei count = -7;
+  gl.glGetAttachedShaders(p, 4, &count, attached);
+  std::printf("  attached shaders (%d):", count);
+  for (GLuint s : attached) std::printf(" %s", s == 7 ? "untouched" : s == 0 ? "zero" : "written");
+  std::printf("\n");
+  attached[0] = 7;
+  gl.glGetAttachedShaders(p, 1, nullptr, attached);
+  std::printf("  attached shaders in 1 without count: %s\n", attached[0] == 7 ? "untouched" : "written");
+  gl.glGetAttachedShaders(p, 0, &count, attached);
+  std::printf("  attached shaders in 0: %d\n", count);
+  if (!local_only) {
+    count = -7;
+    gl.glGetAttachedShaders(p, -1, &count, attached);
+    std::printf("  attached shaders in -1: %d\n", count);
+  }
+  print_error("glGetAttachedShaders");
 }
 
 void print_parameters(GLuint p) {
@@ -131,8 +183,13 @@ void print_parameters(GLuint p) {
                           P(GL_ACTIVE_UNIFORM_BLOCKS, true, false),
                           P(GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH, true, false), P(GL_ATTACHED_SHADERS, true, true),
                           P(GL_DELETE_STATUS, true, true), P(GL_PROGRAM_SEPARABLE, true, true),
-                          P(GL_VALIDATE_STATUS, true, true), P(GL_PROGRAM_BINARY_RETRIEVABLE_HINT, false, false),
-                          P(GL_TRANSFORM_FEEDBACK_VARYINGS, false, false)};
+                          P(GL_VALIDATE_STATUS, true, true), P(GL_PROGRAM_BINARY_RETRIEVABLE_HINT, true, false),
+                          P(GL_TRANSFORM_FEEDBACK_VARYINGS, true, false),
+                          P(GL_TRANSFORM_FEEDBACK_BUFFER_MODE, true, false),
+                          P(GL_TRANSFORM_FEEDBACK_VARYING_MAX_LENGTH, true, false),
+                          P(GL_ACTIVE_ATOMIC_COUNTER_BUFFERS, true, false), P(GL_PROGRAM_BINARY_LENGTH, false, false),
+                          P(GL_GEOMETRY_VERTICES_OUT, false, false), P(GL_GEOMETRY_INPUT_TYPE, false, false),
+                          P(GL_COMPUTE_WORK_GROUP_SIZE, false, false)};
 #undef P
   std::printf("  glIsProgram: %d\n", gl.glIsProgram(p));
   GLint linked = 0;
@@ -140,9 +197,10 @@ void print_parameters(GLuint p) {
   for (const Pname& n : pnames) {
     // An unlinked program's interface is GL's (the cache keeps its status and log only).
     if (local_only && (!n.cached || (!linked && !n.status))) continue;
-    GLint v = -12345;
-    gl.glGetProgramiv(p, n.pname, &v);
-    std::printf("  glGetProgramiv %s: %d\n", n.name, v);
+    GLint v[3] = {-12345, -12345, -12345};
+    gl.glGetProgramiv(p, n.pname, v);
+    std::printf("  glGetProgramiv %s: %d %d %d\n", n.name, v[0], v[1], v[2]);
+    print_error(n.name);
   }
   print_error("glGetProgramiv");
   char log[4096];
@@ -229,29 +287,139 @@ void print_uniform_parameters(GLuint p) {
   }
 }
 
+// `query(program, name)` of each name (asked from zero-filled memory), one line each.
+template <class Query>
+void print_by_name(const char* what, GLuint p, const std::vector<const char*>& names, Query query) {
+  for (const char* name : names)
+    std::printf("  %s \"%s\": %lld\n", what, name, static_cast<long long>(query(p, PaddedName(name).bytes)));
+}
+
 void print_locations(GLuint p, bool uniforms, const std::vector<const char*>& names) {
-  for (const char* name : names) {
-    const GLint l = (uniforms ? gl.glGetUniformLocation : gl.glGetAttribLocation)(p, PaddedName(name).bytes);
-    std::printf("  %s location \"%s\": %d\n", uniforms ? "uniform" : "attribute", name, l);
-  }
+  print_by_name(uniforms ? "uniform location" : "attribute location", p, names,
+                uniforms ? gl.glGetUniformLocation : gl.glGetAttribLocation);
   print_error(uniforms ? "glGetUniformLocation" : "glGetAttribLocation");
+}
+
+// A name queried by index (`get(bufSize, length, name)`) into 64 bytes, into `small` and,
+// without a length, into `small_without_length` (0: not asked).
+template <class Get>
+void print_indexed_name(const char* what, GLint i, GLsizei small, GLsizei small_without_length, Get get) {
+  char name[64];
+  std::memset(name, '#', sizeof name);
+  GLsizei length = -7;
+  get(GLsizei(sizeof name), &length, name);
+  std::printf("  %s %d: %.*s (%d)\n", what, i, int(std::clamp<GLsizei>(length, 0, 60)), name, length);
+  std::memset(name, '#', 16);
+  get(small, &length, name);
+  std::printf("  %s %d in %d: %.*s (%d)\n", what, i, small, int(small) + 2, name, length);
+  if (small_without_length) {
+    std::memset(name, '#', 16);
+    get(small_without_length, nullptr, name);
+    std::printf("  %s %d in %d without length: %.16s\n", what, i, small_without_length, name);
+  }
 }
 
 void print_blocks(GLuint p, const std::vector<const char*>& names) {
   GLint count = 0;
   gl.glGetProgramiv(p, GL_ACTIVE_UNIFORM_BLOCKS, &count);
+  for (GLint i = 0; i < count + (local_only ? 0 : 1); ++i)
+    print_indexed_name("uniform block", i, 2, 0, [&](GLsizei n, GLsizei* l, GLchar* name) {
+      gl.glGetActiveUniformBlockName(p, GLuint(i), n, l, name);
+    });
+  print_by_name("uniform block index", p, names, gl.glGetUniformBlockIndex);
+  print_error("the uniform block queries");
+}
+
+// glGetActiveUniformBlockiv of every block and pname (and, for GL, a block out of range,
+// a pname it refuses); glUniformBlockBinding's effect is printed by the caller.
+void print_block_parameters(GLuint p) {
+  GLint count = 0;
+  gl.glGetProgramiv(p, GL_ACTIVE_UNIFORM_BLOCKS, &count);
+  struct Pname { GLenum pname; const char* name; };
+#define P(pname) {pname, #pname}
+  const Pname pnames[] = {P(GL_UNIFORM_BLOCK_BINDING), P(GL_UNIFORM_BLOCK_DATA_SIZE), P(GL_UNIFORM_BLOCK_NAME_LENGTH),
+                          P(GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS), P(GL_UNIFORM_BLOCK_REFERENCED_BY_VERTEX_SHADER),
+                          P(GL_UNIFORM_BLOCK_REFERENCED_BY_TESS_CONTROL_SHADER),
+                          P(GL_UNIFORM_BLOCK_REFERENCED_BY_TESS_EVALUATION_SHADER),
+                          P(GL_UNIFORM_BLOCK_REFERENCED_BY_GEOMETRY_SHADER),
+                          P(GL_UNIFORM_BLOCK_REFERENCED_BY_FRAGMENT_SHADER),
+                          P(GL_UNIFORM_BLOCK_REFERENCED_BY_COMPUTE_SHADER)};
+#undef P
+  for (GLint b = 0; b < count + (local_only ? 0 : 1); ++b) {
+    std::printf("  uniform block %d:", b);
+    for (const Pname& n : pnames) {
+      GLint v = -7;
+      gl.glGetActiveUniformBlockiv(p, GLuint(b), n.pname, &v);
+      std::printf(" %d", v);
+    }
+    GLint active = 0;
+    gl.glGetActiveUniformBlockiv(p, GLuint(b), GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &active);
+    std::vector<GLint> indices(size_t(std::max(active, 0)) + 1, -7);
+    gl.glGetActiveUniformBlockiv(p, GLuint(b), GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES, indices.data());
+    std::printf(" indices:");
+    for (GLint i : indices) std::printf(" %d", i);
+    std::printf("\n");
+  }
+  if (!local_only) {
+    GLint v = -7;
+    gl.glGetActiveUniformBlockiv(p, 0, GL_TEXTURE_2D, &v);
+    std::printf("  uniform block 0 GL_TEXTURE_2D: %d\n", v);
+  }
+  print_error("glGetActiveUniformBlockiv");
+}
+
+// glGetActiveUniformName of every uniform, and glGetUniformIndices of `names` one by one
+// and all at once.
+void print_uniform_names(GLuint p, const std::vector<const char*>& names) {
+  GLint count = 0;
+  gl.glGetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
+  for (GLint i = 0; i < count + (local_only ? 0 : 1); ++i)
+    print_indexed_name("uniform name", i, 3, 9, [&](GLsizei n, GLsizei* l, GLchar* name) {
+      gl.glGetActiveUniformName(p, GLuint(i), n, l, name);
+    });
+  print_error("glGetActiveUniformName");
+  std::vector<PaddedName> padded;
+  for (const char* n : names) padded.emplace_back(n);
+  std::vector<const GLchar*> all;
+  for (const PaddedName& n : padded) {
+    const GLchar* one = n.bytes;
+    GLuint index = 12345;
+    gl.glGetUniformIndices(p, 1, &one, &index);
+    std::printf("  uniform index \"%s\": %u\n", n.bytes, index);
+    all.push_back(n.bytes);
+  }
+  std::vector<GLuint> indices(all.size() + 1, 12345);
+  if (!all.empty()) gl.glGetUniformIndices(p, GLsizei(all.size()), all.data(), indices.data());
+  std::printf("  uniform indices of all:");
+  for (GLuint i : indices) std::printf(" %u", i);
+  std::printf("\n");
+  print_error("glGetUniformIndices");
+}
+
+// glGetFragDataLocation of `locations`, glGetFragDataIndex of `indices`.
+void print_fragment_data(GLuint p, const std::vector<const char*>& locations, const std::vector<const char*>& indices) {
+  print_by_name("fragment data location", p, locations, gl.glGetFragDataLocation);
+  print_by_name("fragment data index", p, indices, gl.glGetFragDataIndex);
+  print_error("glGetFragData{Location,Index}");
+}
+
+// glGetTransformFeedbackVarying of every varying (and, for GL, one past the last).
+void print_feedback_varyings(GLuint p) {
+  GLint count = 0;
+  gl.glGetProgramiv(p, GL_TRANSFORM_FEEDBACK_VARYINGS, &count);
   for (GLint i = 0; i < count + (local_only ? 0 : 1); ++i) {
     char name[64];
     std::memset(name, '#', sizeof name);
-    GLsizei length = -7;
-    gl.glGetActiveUniformBlockName(p, GLuint(i), sizeof name, &length, name);
-    std::printf("  uniform block %d: %.*s (%d)\n", i, int(std::clamp<GLsizei>(length, 0, 60)), name, length);
-    gl.glGetActiveUniformBlockName(p, GLuint(i), 2, &length, name);
-    std::printf("  uniform block %d in 2: %.4s (%d)\n", i, name, length);
+    GLsizei length = -7, size = -7;
+    GLenum type = 0;
+    gl.glGetTransformFeedbackVarying(p, GLuint(i), sizeof name, &length, &size, &type, name);
+    std::printf("  feedback varying %d: %.*s (%d) size %d type 0x%x", i, int(std::clamp<GLsizei>(length, 0, 60)), name,
+                length, size, type);
+    std::memset(name, '#', 8);
+    gl.glGetTransformFeedbackVarying(p, GLuint(i), 3, &length, nullptr, nullptr, name);
+    std::printf(" in 3: %.8s (%d)\n", name, length);
   }
-  for (const char* name : names)
-    std::printf("  uniform block index \"%s\": %u\n", name, gl.glGetUniformBlockIndex(p, PaddedName(name).bytes));
-  print_error("the uniform block queries");
+  print_error("glGetTransformFeedbackVarying");
 }
 
 // Names the cache answers, and (without --local) names it leaves to GL.
@@ -264,7 +432,7 @@ const std::vector<const char*> kUniformNamesForGl = {
     "weights[ 1]", "weights[]", "mvp[1]", "mvp.x", "gl_ModelViewMatrix", "block.color", "tex[2]", "Inst[1].v",
     "weights[0][0]", "weights[0][1]", "tex[0][1]", "lights[1].position.x", "nothere.x", "nothere[0]"};
 const std::vector<const char*> kAttributeNames = {"position", "normal", "uv", "uv[0]", "uv[1]", "basis", "nothere",
-                                                  "basis[0]", "position[0]"};
+                                                  "basis[0]", "position[0]", "pair", "pair[0]", "pair[1]"};
 const std::vector<const char*> kAttributeNamesForGl = {"uv[2]", "gl_Vertex", "", "normal ", "uv[0][0]", "position.x"};
 const std::vector<const char*> kBlockNames = {"Block", "Plain", "Inst[0]", "Inst[1]", "Nope"};
 const std::vector<const char*> kBlockNamesForGl = {"Inst", "Inst[2]", "block", "Block[0]", ""};
@@ -275,10 +443,26 @@ std::vector<const char*> names(const std::vector<const char*>& cached, const std
   return all;
 }
 
+// glGetUniformIndices: exact names and names no uniform begins (an array's base is GL's).
+const std::vector<const char*> kIndexNames = {"mvp", "weights[0]", "lights[1].position", "Block.color", "tint",
+                                              "tex[0]", "nothere", "unused_uniform", "Inst.v"};
+// (Not "aa": Mesa reads past its NUL there, PaddedName, and glGetUniformIndices' names
+// reach the server's GL without zero padding.)
+const std::vector<const char*> kIndexNamesForGl = {"weights", "weights[2]", "tex", "lights", "", "gl_Color",
+                                                   "mvp.x", "aa[1][2]"};
+// glGetFragDataLocation answers elements too; glGetFragDataIndex exact names and absent ones.
+const std::vector<const char*> kOutputNames = {"color", "extra", "extra[0]", "extra[1]", "nothere", "first", "second"};
+const std::vector<const char*> kOutputIndexNames = {"color", "extra[0]", "nothere", "first", "second"};
+const std::vector<const char*> kOutputNamesForGl = {"extra[2]", "color[0]", "color[1]", "extra.x", "gl_FragColor", "",
+                                                    "extra[01]", "gl_FragData"};
+
 struct Names {
   const std::vector<const char*>& attributes;
   const std::vector<const char*>& uniforms;
   const std::vector<const char*>& blocks;
+  const std::vector<const char*>& uniform_indices = kIndexNames;
+  const std::vector<const char*>& outputs = kOutputNames;
+  const std::vector<const char*>& output_indices = kOutputIndexNames;
 };
 const Names kFullNames{kAttributeNames, kUniformNames, kBlockNames};
 // The separable program's own names; the full program's have '.' or '[' and are not
@@ -286,12 +470,20 @@ const Names kFullNames{kAttributeNames, kUniformNames, kBlockNames};
 const std::vector<const char*> kSeparableUniformNames = {"offsets", "offsets[0]", "offsets[2]", "nothere", "mvp"};
 const std::vector<const char*> kSeparableAttributeNames = {"position", "nothere"};
 const std::vector<const char*> kSeparableBlockNames = {"Block", "Nope"};
-const Names kSeparableNames{kSeparableAttributeNames, kSeparableUniformNames, kSeparableBlockNames};
+const std::vector<const char*> kSeparableIndexNames = {"offsets[0]", "nothere", "mvp"};
+const std::vector<const char*> kSeparableOutputNames = {"color", "first", "second", "nothere"};
+const Names kSeparableNames{kSeparableAttributeNames, kSeparableUniformNames, kSeparableBlockNames,
+                            kSeparableIndexNames,     kSeparableOutputNames,  kSeparableOutputNames};
+// The dual-source program has no uniforms: "offsets[0]" is GL's to decide there.
+const std::vector<const char*> kDualSourceUniformNames = {"nothere", "mvp", "offsets"};
+const Names kDualSourceNames{kSeparableAttributeNames, kDualSourceUniformNames, kSeparableBlockNames,
+                             kDualSourceUniformNames,  kSeparableOutputNames,   kSeparableOutputNames};
 
 void print_program(const char* what, GLuint p, const Names& cached = kFullNames) {
   std::printf("program %s:\n", what);
   ++programs_queried;
   print_parameters(p);
+  print_attached(p);
   GLint linked = 0;
   gl.glGetProgramiv(p, GL_LINK_STATUS, &linked);
   if (!linked && local_only) return;
@@ -301,6 +493,10 @@ void print_program(const char* what, GLuint p, const Names& cached = kFullNames)
   print_locations(p, false, names(cached.attributes, kAttributeNamesForGl));
   print_locations(p, true, names(cached.uniforms, kUniformNamesForGl));
   print_blocks(p, names(cached.blocks, kBlockNamesForGl));
+  print_block_parameters(p);
+  print_uniform_names(p, names(cached.uniform_indices, kIndexNamesForGl));
+  print_fragment_data(p, names(cached.outputs, kOutputNamesForGl), names(cached.output_indices, kOutputNamesForGl));
+  print_feedback_varyings(p);
   if (&cached != &kFullNames && !local_only) {  // the full program's names, all GL's here
     print_locations(p, false, kAttributeNames);
     print_locations(p, true, kUniformNames);
@@ -426,6 +622,26 @@ int main(int argc, char** argv) {
   print_program("full, relinked with normal at 5", full);
   gl.glValidateProgram(full);
   print_program("full, validated", full);
+  // Block bindings set after the link: followed without a fetch (GL refuses a block or a
+  // binding out of range, which must leave the cached one).
+  gl.glUniformBlockBinding(full, 1, 5);
+  gl.glUniformBlockBinding(full, 2, 7);
+  if (!local_only) {
+    gl.glUniformBlockBinding(full, 0, 100000);
+    print_error("glUniformBlockBinding(binding 100000)");
+    gl.glUniformBlockBinding(full, 99, 1);
+    print_error("glUniformBlockBinding(block 99)");
+  }
+  --programs_queried;  // the same interface, no fetch
+  print_program("full, validated, blocks bound", full);
+  const GLuint feedback = program(kVertex, kFragment, {"c", "gl_Position"});
+  print_program("with transform feedback", feedback);
+  // Varyings given after the link change GL_TRANSFORM_FEEDBACK_VARYINGS (not the linked
+  // ones): the cache fetches anew.
+  const char* kOneVarying[] = {"c"};
+  gl.glTransformFeedbackVaryings(feedback, 1, kOneVarying, GL_SEPARATE_ATTRIBS);
+  print_program("with transform feedback, given other varyings", feedback);
+  print_program("dual source", gl.glCreateShaderProgramv(GL_FRAGMENT_SHADER, 1, &kDualSource), kDualSourceNames);
   print_program("failed link", program(kVertex, kBadFragment));
   const char* kBroken = "#version 430\nvoid main() { undefined_call(); }\n";
   const GLuint broken = shader(GL_FRAGMENT_SHADER, kBroken);

@@ -4,6 +4,10 @@
 // drops that connection and no other; a server that refuses leaves the socket path.
 // Real ZeroMQ sockets over ipc, a real memfd opened through /proc.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <linux/falloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -17,9 +21,10 @@
 #include "glstream/net/envelope.h"
 #include "glstream/net/handshake.h"
 #include "glstream/net/server_socket.h"
-#include "glstream/net/shared_copies.h"
 #include "glstream/net/shared_memory.h"
+#include "glstream/wire_decoder.h"
 #include "glstream/wire_format.h"
+#include "glstream/wire_pack_records.h"
 
 namespace {
 
@@ -261,62 +266,6 @@ TEST(SharedMemory, TheRingAllocatesInOrderAndWraps) {
   EXPECT_EQ(*ring.allocate(4096), net::kSharedHeaderBytes) << "all free again";
 }
 
-// The server's copies release block by block, in any order: a block released before an
-// older one keeps its space until the older one is released too.
-TEST(SharedMemory, TheRingReusesABlockReleasedOutOfOrderOnlyAfterTheOlderOnes) {
-  net::RingSpace ring(0, 3072);
-  auto a = ring.allocate(1000), b = ring.allocate(1000), c = ring.allocate(1000);
-  ASSERT_TRUE(a && b && c);
-  EXPECT_EQ(*b, 1024u);
-  EXPECT_TRUE(ring.release(*b));
-  EXPECT_FALSE(ring.release(*b)) << "released twice";
-  EXPECT_FALSE(ring.release(5)) << "no block there";
-  EXPECT_FALSE(ring.allocate(1)) << "b's space waits for a";
-  EXPECT_EQ(ring.live_blocks(), 3u);
-  EXPECT_TRUE(ring.release(*a));
-  EXPECT_EQ(ring.live_blocks(), 1u) << "a and b came back together";
-  auto d = ring.allocate(2048);
-  ASSERT_TRUE(d);
-  EXPECT_EQ(*d, 0u) << "a's and b's space, before c";
-  EXPECT_FALSE(ring.allocate(1));
-  EXPECT_TRUE(ring.release(*c));
-  EXPECT_TRUE(ring.release(*d));
-  EXPECT_EQ(ring.live_blocks(), 0u);
-  EXPECT_EQ(*ring.allocate(3072), 0u);
-}
-
-// Copies live in the reserved memory while it has room, stay as copied while their
-// messages live (whatever the source does afterwards), give their space back when the
-// messages are destroyed, and a message may outlive the copies' owner.
-TEST(SharedMemory, TheServersCopiesStayAsCopiedWhileTheirMessagesLive) {
-  auto created = net::SharedCopies::create(1u << 20);
-  ASSERT_TRUE(created) << created.error().message;
-  std::shared_ptr<net::SharedCopies> copies = created.value();
-  const size_t blob = 400u << 10;
-  std::vector<uint8_t> source = pattern(blob, 1);
-  std::vector<zmq::message_t> held;
-  for (uint32_t i = 1; i <= 3; ++i) {
-    source = pattern(blob, i);
-    held.push_back(copies->copy(source));
-  }
-  std::fill(source.begin(), source.end(), 0xEE);  // the client writes its segment again
-  EXPECT_EQ(copies->stats().reserved, 2u) << "two 400 KiB copies fit in 1 MiB";
-  EXPECT_EQ(copies->stats().heap, 1u) << "the third found no room and went to the heap";
-  held.erase(held.begin());  // message 1 executed
-  source = pattern(blob, 4);
-  held.push_back(copies->copy(source));
-  EXPECT_EQ(copies->stats().reserved, 3u) << "message 1's space came back";
-  copies.reset();  // the connection is gone; its messages are still queued
-  for (uint32_t i = 0; i < held.size(); ++i) {
-    auto expected = pattern(blob, i + 2);
-    ASSERT_EQ(held[i].size(), blob);
-    EXPECT_EQ(std::memcmp(held[i].data(), expected.data(), blob), 0) << "copy of message " << i + 2;
-  }
-  auto none = net::SharedCopies::create(0);
-  ASSERT_FALSE(none);
-  EXPECT_NE(none.error().message.find("copies of shared-memory blobs"), std::string::npos) << none.error().message;
-}
-
 TEST(SharedMemory, EnvelopeRecordsRoundTripAndRejectBadPartLists) {
   net::SharedMemoryOffer offer{42, 7, 1u << 20, {}};
   offer.nonce[3] = 9;
@@ -420,30 +369,97 @@ TEST(SharedMemory, AMalformedReferenceDropsThatConnectionAndTheServerServesOther
   expect_last_blob(server, 5);
 }
 
-// A client that writes its segment after the server received a message (or names the
-// same bytes in several messages) changes nothing the decoder sees: each message carries
-// the bytes as they were when it arrived.
-TEST(SharedMemory, AClientWritingItsSegmentAfterTheServerReceivedChangesNoMessage) {
-  Server server(ipc_address("rewritten"));
+// A hostile client: while the server decodes messages whose blobs lie in its segment, it
+// overwrites the whole ring again and again, punches a hole over it and tries to shrink
+// and to grow the segment.
+// The seals refuse every truncate (a shrunk segment would turn the server's reads into
+// SIGBUS); the server decodes every message (lengths come from the records, never from
+// the segment), hands glBufferData's bytes to GL in place (GL only copies them) and
+// glCallLists' names from a copy taken before decoding; it does not crash.
+GlsDispatch reading_dispatch() {
+  GlsDispatch d{};
+  static std::vector<uint8_t> storage;  // what GL would copy the bytes into
+  d.glBufferData = [](GLenum, GLsizeiptr size, const void* data, GLenum) {
+    storage.assign(static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + size);
+  };
+  d.glCallLists = [](GLsizei n, GLenum, const void* lists) {
+    storage.assign(static_cast<const uint8_t*>(lists), static_cast<const uint8_t*>(lists) + n);
+  };
+  return d;
+}
+
+TEST(SharedMemory, AClientWritingAndTruncatingItsSegmentCannotCrashTheServer) {
+  Server server(ipc_address("hostile"));
   RawClient raw(server.context, server.socket->endpoint());
   raw.attach(server);
+  const uint64_t ring = raw.segment->offer().size - net::kSharedHeaderBytes;
+  const int fd = static_cast<int>(raw.segment->offer().fd);
+  // Two blobs of 300 KiB: glBufferData's data, then glCallLists' names.
   const size_t blob = 300u << 10;
-  const uint64_t offset = net::kSharedHeaderBytes;
-  for (uint64_t sequence = 1; sequence <= 4; ++sequence) {
-    auto bytes = pattern(blob, static_cast<uint32_t>(sequence));
-    std::memcpy(raw.segment->at(offset), bytes.data(), blob);
-    raw.send_reference(offset, blob, sequence);  // the same bytes of the segment each time
+  wire::Writer writer;
+  auto bytes = pattern(blob, 1);
+  ASSERT_TRUE(wire::pack_glBufferData(writer, GL_ARRAY_BUFFER, GLsizeiptr(blob), bytes.data(), GL_STATIC_DRAW));
+  ASSERT_TRUE(wire::pack_glCallLists(writer, GLsizei(blob), GL_UNSIGNED_BYTE, bytes.data()));
+  wire::OutMessage records = writer.take_message();
+  ASSERT_EQ(records.part_count(), 3u);
+  const uint64_t offsets[2] = {net::kSharedHeaderBytes, net::kSharedHeaderBytes + blob};
+
+  std::atomic<bool> done{false};
+  std::atomic<uint64_t> scribbles{0}, truncates_refused{0}, truncates_allowed{0}, holes_punched{0};
+  std::thread hostile([&] {
+    for (uint8_t value = 0; !done; ++value) {
+      std::memset(raw.segment->at(net::kSharedHeaderBytes), value, ring);
+      ++scribbles;
+      for (off_t size : {off_t(net::kSharedHeaderBytes), off_t(0), off_t(raw.segment->offer().size * 2)})
+        (ftruncate(fd, size) == 0 ? truncates_allowed : truncates_refused)++;
+      // Punching a hole is allowed (only F_SEAL_WRITE would refuse it): the server then
+      // reads zeros there, no SIGBUS.
+      holes_punched += fallocate(fd, FALLOC_FL_PUNCH_HOLE | FALLOC_FL_KEEP_SIZE, off_t(net::kSharedHeaderBytes), off_t(ring)) == 0;
+    }
+  });
+  constexpr uint64_t kMessages = 20;
+  const GlsDispatch reading = reading_dispatch();
+  wire::Decoder decoder(reading);
+  uint64_t decoded = 0;
+  for (uint64_t sequence = 1; sequence <= kMessages; ++sequence) {
+    // At least one more round of scribbles and truncates before each message, and more
+    // while the server receives and decodes it.
+    const uint64_t rounds = scribbles.load();
+    for (auto deadline = Clock::now() + 5s; scribbles.load() == rounds && Clock::now() < deadline;) std::this_thread::yield();
+    ASSERT_GT(scribbles.load(), rounds) << "the hostile thread stopped";
+    std::vector<std::vector<uint8_t>> references;
+    for (int k = 0; k < 2; ++k) {
+      references.emplace_back(16);
+      wire::put_u64(&references.back()[0], offsets[k]);
+      wire::put_u64(&references.back()[8], blob);
+    }
+    raw.socket.send(zmq::buffer(net::encode_shared_token({sequence, {1, 2}})), zmq::send_flags::sndmore);
+    raw.socket.send(zmq::buffer(records.part(0).data, records.part(0).size), zmq::send_flags::sndmore);
+    raw.socket.send(zmq::buffer(references[0]), zmq::send_flags::sndmore);
+    raw.socket.send(zmq::buffer(references[1]));
     server.poll_until([&] { return server.count(net::ServerEvent::Kind::Message) == sequence; });
-    ASSERT_EQ(server.count(net::ServerEvent::Kind::Message), sequence);
+    ASSERT_EQ(server.count(net::ServerEvent::Kind::Message), sequence) << "message " << sequence << " never arrived";
+    const net::ServerEvent& e = server.events.back();
+    EXPECT_EQ(e.shared, (std::vector<uint8_t>{0, 1, 1})) << "the records travel on the socket, both blobs in the segment";
+    // The decoder needs part 0 8-aligned, as the server's own copy gives it.
+    std::vector<uint64_t> aligned((e.parts[0].size() + 7) / 8);
+    std::memcpy(aligned.data(), e.parts[0].data(), e.parts[0].size());
+    std::vector<std::span<const uint8_t>> parts{{reinterpret_cast<const uint8_t*>(aligned.data()), e.parts[0].size()}};
+    for (size_t i = 1; i < e.parts.size(); ++i) parts.emplace_back(e.parts[i].data<uint8_t>(), e.parts[i].size());
+    auto r = decoder.decode(wire::InMessage{parts, e.shared}, 0, nullptr, nullptr);
+    ASSERT_TRUE(r) << r.error().message;
+    decoded += r.value() == e.parts[0].size();
   }
-  std::memset(raw.segment->at(offset), 0xEE, blob);
-  for (const auto& e : server.events) {
-    if (e.kind != net::ServerEvent::Kind::Message) continue;
-    auto expected = pattern(blob, static_cast<uint32_t>(e.sequence));
-    ASSERT_EQ(e.parts.size(), 2u);
-    ASSERT_EQ(e.parts[1].size(), blob);
-    EXPECT_EQ(std::memcmp(e.parts[1].data(), expected.data(), blob), 0) << "message " << e.sequence;
-  }
+  done = true;
+  hostile.join();
+  EXPECT_EQ(decoded, kMessages);
+  EXPECT_EQ(decoder.shared_blobs_in_place(), kMessages) << "glBufferData's bytes straight from the segment";
+  EXPECT_EQ(decoder.shared_blobs_copied(), kMessages) << "glCallLists' names from a private copy";
+  EXPECT_GT(scribbles.load(), 0u);
+  EXPECT_EQ(truncates_allowed.load(), 0u) << "the seals refuse every truncate";
+  EXPECT_GT(truncates_refused.load(), 0u);
+  EXPECT_GT(holes_punched.load(), 0u);
+  EXPECT_EQ(server.count(net::ServerEvent::Kind::Closed), 0u) << "the hostile client stayed connected";
 }
 
 TEST(SharedMemory, AReferenceWithoutAMappedSegmentIsAProtocolError) {
@@ -527,6 +543,17 @@ TEST(SharedMemory, TheServerOpensOnlyASealedSegmentWithTheOfferedNonce) {
   auto wrong_pid = net::SharedMapping::open(offer, offer.pid + 1);
   ASSERT_FALSE(wrong_pid);
   EXPECT_NE(wrong_pid.error().message.find("socket's peer"), std::string::npos) << wrong_pid.error().message;
+  // A memfd without F_SEAL_SHRINK (its owner could truncate it under the mapping).
+  int unsealed = memfd_create("glstream-unsealed-test", MFD_CLOEXEC);
+  ASSERT_GE(unsealed, 0);
+  ASSERT_EQ(ftruncate(unsealed, off_t(offer.size)), 0);
+  ASSERT_EQ(pwrite(unsealed, offer.nonce.data(), offer.nonce.size(), 0), ssize_t(offer.nonce.size()));
+  auto not_sealed = offer;
+  not_sealed.fd = static_cast<uint32_t>(unsealed);
+  auto unsealed_refused = net::SharedMapping::open(not_sealed, offer.pid);
+  ASSERT_FALSE(unsealed_refused);
+  EXPECT_NE(unsealed_refused.error().message.find("F_SEAL_SHRINK"), std::string::npos) << unsealed_refused.error().message;
+  close(unsealed);
   int pipe_fds[2];
   ASSERT_EQ(pipe(pipe_fds), 0);
   auto not_memfd = offer;

@@ -35,7 +35,7 @@ const Pname kPnames[] = {
     P(GL_VIEWPORT, 4), P(GL_SCISSOR_BOX, 4), P(GL_COLOR_CLEAR_VALUE, 4), P(GL_DEPTH_CLEAR_VALUE, 1),
     P(GL_BLEND_SRC_RGB, 1), P(GL_BLEND_DST_ALPHA, 1), P(GL_BLEND_COLOR, 4), P(GL_DEPTH_FUNC, 1),
     P(GL_DEPTH_WRITEMASK, 1), P(GL_COLOR_WRITEMASK, 4), P(GL_CULL_FACE_MODE, 1), P(GL_FRONT_FACE, 1),
-    P(GL_LINE_WIDTH, 1), P(GL_POINT_SIZE, 1), P(GL_POLYGON_MODE, 2), P(GL_POLYGON_OFFSET_FACTOR, 1),
+    P(GL_LINE_WIDTH, 1), P(GL_POINT_SIZE, 1), P(GL_POLYGON_MODE, 2), P(GL_POLYGON_OFFSET_FACTOR, 1), P(GL_POLYGON_OFFSET_CLAMP, 1),
     P(GL_STENCIL_FUNC, 1), P(GL_STENCIL_REF, 1), P(GL_STENCIL_VALUE_MASK, 1), P(GL_STENCIL_WRITEMASK, 1),
     P(GL_UNPACK_ALIGNMENT, 1), P(GL_PACK_ROW_LENGTH, 1), P(GL_MATRIX_MODE, 1), P(GL_MODELVIEW_MATRIX, 16),
     P(GL_PROJECTION_MATRIX, 16), P(GL_MODELVIEW_STACK_DEPTH, 1), P(GL_CURRENT_COLOR, 4), P(GL_CURRENT_NORMAL, 3),
@@ -117,6 +117,16 @@ void set_state(int width, int height) {
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, 7);
   glDepthRange(0.1, 0.9);
+  // Raster position calls change only state the tracker leaves to GL (GL_CURRENT_RASTER_*,
+  // not asked here): the answers stay local after them.
+  glRasterPos3f(0.25f, 0.5f, -1.0f);
+  glBitmap(0, 0, 0.0f, 0.0f, 5.0f, 3.0f, nullptr);
+  apps::proc<void (*)(GLint, GLint)>("glWindowPos2i")(4, 6);
+  // An image unit (the 2D texture: layered and layer read back as GL_FALSE, 0) and the
+  // polygon offset clamp.
+  apps::proc<void (*)(GLuint, GLuint, GLint, GLboolean, GLint, GLenum, GLenum)>("glBindImageTexture")(
+      3, 7, 1, GL_TRUE, 2, GL_READ_WRITE, GL_RGBA8);
+  apps::proc<void (*)(GLfloat, GLfloat, GLfloat)>("glPolygonOffsetClamp")(1.5f, 2.0f, 0.125f);
   // Buffer objects (names never generated): data through a binding, immutable storage
   // by name. (No maps: the send SPU maps a client shadow, the server's buffer never, so
   // the server's own answers would differ from native ones.)
@@ -332,6 +342,13 @@ void print_queries() {
     std::printf("GL_VIEWPORT[%u]: %d %d %d %d / %.9g %.9g %.9g %.9g\n", index, v[0], v[1], v[2], v[3], f[0], f[1], f[2], f[3]);
     std::printf("glIsEnabledi(GL_SCISSOR_TEST, %u): %d\n", index, is_enabledi(GL_SCISSOR_TEST, index));
   }
+  for (GLenum pname : {GL_IMAGE_BINDING_NAME, GL_IMAGE_BINDING_LEVEL, GL_IMAGE_BINDING_LAYERED, GL_IMAGE_BINDING_LAYER,
+                       GL_IMAGE_BINDING_ACCESS, GL_IMAGE_BINDING_FORMAT})
+    for (GLuint unit : {0u, 3u}) {
+      GLint v = -1;
+      get_integeri_v(pname, unit, &v);
+      std::printf("glGetIntegeri_v(%#x, %u): %d\n", pname, unit, v);
+    }
   print_texture_queries();
   print_buffer_queries();
   print_vertex_array_queries();

@@ -11,6 +11,9 @@ add_executable(glstream_state_tests
   display_list_oracle.cpp
   display_lists_test.cpp
   legacy_oracle.cpp
+  legacy_array_oracle.cpp
+  legacy_arrays_test.cpp
+  values_by_pname_test.cpp
   render_modes_test.cpp
   attrib_stacks_test.cpp
   vertex_array_oracle.cpp
@@ -27,19 +30,20 @@ add_executable(glstream_state_tests
   indexed_state_test.cpp
   material_test.cpp
   server_strings_test.cpp
+  image_units_test.cpp
   texture_objects_test.cpp
   texture_levels_test.cpp)
 target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_osmesa_gl GTest::gtest_main)
 gtest_discover_tests(glstream_state_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
-# The long randomized variant: more sequences (48,000: sequence 48105 fails after the
-# inexact list sequence 48104 leaves a cube map's swizzle unequal; to be mended, then
-# 150,000 again, about 100 s of CPU on CI's 2-core VM). Not in sanitizer builds, where it takes over 5 minutes and exercises no code the
+# The long randomized variant: 150,000 sequences, each from state shown equal (a fresh Mesa
+# context after an uncompared one), about 160 s of CPU on the 2-core VM (1.05 ms a
+# sequence). Not in sanitizer builds, where it takes over 5 minutes and exercises no code the
 # quick variant misses.
 if(NOT GLS_SANITIZE)
   add_test(NAME state_differential_long COMMAND glstream_state_tests --gtest_filter=StateDifferential.*)
   # The suite's longest test: started first, so the others fill the other core meanwhile.
   set_tests_properties(state_differential_long PROPERTIES COST 10000)
-  set_tests_properties(state_differential_long PROPERTIES LABELS integration ENVIRONMENT GLS_STATE_SEQUENCES=48000
+  set_tests_properties(state_differential_long PROPERTIES LABELS integration ENVIRONMENT GLS_STATE_SEQUENCES=150000
     TIMEOUT 900)
 endif()
 glstream_sanitizer_test_environment(LOADS_MESA)

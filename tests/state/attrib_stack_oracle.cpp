@@ -2,7 +2,7 @@
 // glPushClientAttrib/glPopClientAttrib calls mixed into the random sequences (one call
 // in 12, random_call), with masks of every group but those whose every pop is flagged
 // inexact (take_inexact_pop: the send SPU stops answering locally there): GL_TEXTURE_BIT
-// and the vertex array bit restore objects the tracker does not hold, GL_COLOR_BUFFER_BIT
+// restores objects the tracker does not hold, GL_COLOR_BUFFER_BIT
 // and GL_PIXEL_MODE_BIT the draw and read buffers (StateAttribStacks.* checks that those
 // pops are flagged, and the blend restore). GL_CURRENT_BIT and GL_LIGHTING_BIT are in:
 // their pops are flagged only when current values or materials changed since the push
@@ -42,7 +42,9 @@ void random_attrib_stack_call(RandomArgs& r, const GlsDispatch* table) {
       table->glPopAttrib();
       return;
     case 6: {
-      const GLbitfield mask = r.below(2) ? GL_CLIENT_PIXEL_STORE_BIT : GLbitfield(0);
+      static const GLbitfield kClientMasks[] = {0, GL_CLIENT_PIXEL_STORE_BIT, GL_CLIENT_VERTEX_ARRAY_BIT,
+                                                GL_CLIENT_ALL_ATTRIB_BITS};
+      const GLbitfield mask = kClientMasks[r.below(4)];
       r.log("glPushClientAttrib", {r.show(GLuint(mask))});
       table->glPushClientAttrib(mask);
       return;

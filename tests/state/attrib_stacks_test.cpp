@@ -229,7 +229,7 @@ TEST(StateAttribStacks, PopsOfUntrackedObjectStateAreFlagged) {
                {GL_COLOR_BUFFER_BIT, false, true},  // draw buffers
                {GL_CURRENT_BIT, false, true},       // glIndexf after the push
                {GL_CLIENT_PIXEL_STORE_BIT, true, false},
-               {GL_CLIENT_VERTEX_ARRAY_BIT, true, true}};
+               {GL_CLIENT_VERTEX_ARRAY_BIT, true, false}};  // the VAO copy (StateLegacyArrays.Pop*)
   for (const Case& c : cases) {
     if (c.client) {
       s.table->glPushClientAttrib(c.mask);

@@ -1,7 +1,8 @@
 // Oracle: random sequences of setter calls go both into the tracker and into a real
 // Mesa compatibility context (through the tracking dispatch, whose child is Mesa);
 // glGetError is compared after every call, and every covered pname after each sequence.
-// GLS_STATE_SEQUENCES sets the number of sequences, GLS_STATE_SEED=N replays sequence N
+// GLS_STATE_SEQUENCES sets the number of sequences, GLS_STATE_FIRST_SEED=N starts them at
+// sequence N (each starts from equal state, so a range runs alone), GLS_STATE_SEED=N replays sequence N
 // alone on a fresh context; GLS_STATE_TRACE=1 prints every sequence's calls.
 #include <gtest/gtest.h>
 
@@ -26,6 +27,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   ASSERT_TRUE(open_real_gl(real, 1, error)) << error;
   const GlsDispatch& gl = real.mesa->gl();
   const long replay = env_or("GLS_STATE_SEED", -1);
+  const long first_seed = env_or("GLS_STATE_FIRST_SEED", 0);
   const long count = replay >= 0 ? 1 : env_or("GLS_STATE_SEQUENCES", kDefaultSequences);
   const Context defaults = fresh_context();
   ASSERT_EQ(compare_state(gl, defaults), "") << "a fresh Mesa context differs from the tracker's defaults";
@@ -36,13 +38,23 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   bool previous_inexact = false;  // the tracker lost the real context's values there
   BufferComparison buffers;
   long maps_forwarded = 0, selecting_sequences = 0;
+  long renewals = 0;
   for (long i = 0; i < count; ++i) {
-    const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(i);
+    const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(first_seed + i);
+    // Each sequence starts where both sides are known equal. After a compared sequence
+    // they were (every covered value and object compared), and the resets below act on
+    // both alike. After an uncompared one (an inexact pop, a list the tracker could not
+    // follow) Mesa may hold anything the tracker missed, objects included (a default
+    // texture's swizzle set by a listed call: seed 48105 once failed after 48104): Mesa
+    // gets a fresh context and the tracker a fresh Context, as a replayed seed starts.
+    const bool renewed = previous_inexact;
+    if (renewed) {
+      ASSERT_TRUE(renew_real_context(real, error)) << error;
+      previous = fresh_context();
+      ++renewals;
+    }
     // Back to defaults: the real context gets Switch(previous -> defaults).
     switch_context(previous, defaults, &gl);
-    // After an inexact pop the tracker does not know every value Mesa holds: all of them
-    // go back to the defaults (the matrix stacks are at depth 1 after the Switch).
-    if (previous_inexact) emit_full(defaults, &gl);
     GLfloat shininess = 0;  // applies the materials it emitted (RandomArgs::flush_material)
     gl.glGetMaterialfv(GL_FRONT, GL_SHININESS, &shininess);
     clear_unbound_object_state(gl, real.pools);
@@ -62,17 +74,17 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     t.copy_objects_from(previous);
     current_tracking() = {&t, &gl};
     reset_texture_objects(tracking_table(), real.pools, t);
-    tracking_table()->glDeleteLists(1, kPoolLists);  // display lists: each sequence makes its own
+    delete_all_lists(tracking_table(), t);  // display lists: each sequence makes its own
     // Buffers live on for 16 sequences (their data, storage and maps meet later calls),
     // then both delete them (a replayed seed starts with none).
-    if (i % 16 == 0) reset_buffer_objects(tracking_table(), real.pools);
+    if (i % 16 == 0 || renewed) reset_buffer_objects(tracking_table(), real.pools);
     // Vertex array objects: the pool's made again every sequence (the default one: above).
     ASSERT_TRUE(remake_pool_vertex_arrays(tracking_table(), real.pools, error)) << error;
     ASSERT_TRUE(remake_pool_framebuffers(gl, tracking_table(), real.pools, error)) << error;
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     t.get_error();
-    if (i % 64 == 0) {
+    if (i % 64 == 0 || renewed) {
       const std::string objects = compare_texture_objects(gl, t, real.pools);
       ASSERT_EQ(objects, "") << "the texture objects differ after their reset, sequence " << i;
     }
@@ -118,6 +130,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     if (diff.empty() && !lost_list) diff = compare_vertex_arrays(gl, t, real.pools);
     if (diff.empty() && !lost_list) diff = compare_framebuffer_objects(gl, t, real.pools);
     if (diff.empty() && !lost_list) diff = compare_legacy_state(gl, t, &maps_forwarded);
+    if (diff.empty() && !lost_list) diff = compare_lists(gl, t);
     selecting_sequences += t.render_mode_state().mode == GL_SELECT && t.render_mode_state().name_stack_depth > 0;
     if (!diff.empty()) FAIL() << diff << replay_text(seed, r, "GLS_STATE_SEED");
     previous = std::move(t);
@@ -125,7 +138,8 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   std::printf("%ld sequences, %ld calls, %d fields compared after each\n", count, calls, int(kFieldCount));
   // The pops flagged inexact (current values or materials changed under GL_CURRENT_BIT or
   // GL_LIGHTING_BIT, a pixel store buffer deleted) leave their sequence uncompared: few.
-  std::printf("sequences with an inexact pop (not compared): %ld\n", inexact_sequences);
+  std::printf("sequences with an inexact pop (not compared): %ld; fresh Mesa contexts after them: %ld\n",
+              inexact_sequences, renewals);
   EXPECT_LT(inexact_sequences, count / 5 + 1);
   // Buffers become opaque only through the element array buffer, a size that may not fit
   // in memory, or Mesa's pinned-memory target (GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD),

@@ -2,7 +2,10 @@
 // other random calls (GL_COMPILE and GL_COMPILE_AND_EXECUTE, and the errors: list 0, a
 // bad mode, a nested glNewList, glEndList outside a list), glCallList and glCallLists of
 // the pool lists (nested ones included: a list may call lists, itself too, up to Mesa's
-// nesting limit), unknown and deleted names, every glCallLists type, and glDeleteLists.
+// nesting limit), unknown and deleted names, every glCallLists type, glDeleteLists and
+// glGenLists; glIsList compared after each sequence.
+#include <vector>
+
 #include "state_oracle.h"
 
 namespace gls::state::test {
@@ -74,6 +77,16 @@ void random_list_call(RandomArgs& r, const GlsDispatch* table) {
       table->glCallLists(n, type, r.below(20) == 0 ? nullptr : bytes);
       return;
     }
+    case 10:
+      if (r.below(3) == 0) {
+        // glGenLists: Mesa's names (above the largest it ever held, never reused), empty
+        // lists for glIsList; a negative range GL_INVALID_VALUE, 0 nothing.
+        const GLsizei range = GLsizei(r.integer(-1, 3));
+        r.log("glGenLists", {r.show(range)});
+        table->glGenLists(range);
+        return;
+      }
+      [[fallthrough]];
     default: {
       const GLuint first = GLuint(r.below(int(kPoolLists) + 2));
       const GLsizei range = GLsizei(r.integer(-1, 3));
@@ -82,6 +95,29 @@ void random_list_call(RandomArgs& r, const GlsDispatch* table) {
       return;
     }
   }
+}
+
+void delete_all_lists(const GlsDispatch* table, const Context& t) {
+  table->glDeleteLists(1, kPoolLists);
+  std::vector<GLuint> names;
+  t.display_lists().for_each([&](GLuint name) { names.push_back(name); });
+  for (GLuint name : names) table->glDeleteLists(name, 1);
+}
+
+std::string compare_lists(const GlsDispatch& gl, const Context& t) {
+  std::vector<GLuint> names;
+  for (GLuint name = 0; name <= kPoolLists + 3; ++name) names.push_back(name);
+  t.display_lists().for_each([&](GLuint name) {
+    names.push_back(name);
+    names.push_back(name + 1);  // (a list Mesa made past the tracker's)
+  });
+  std::string out;
+  for (GLuint name : names) {
+    compare_answer<GLboolean>(gl, t, "glIsList(" + std::to_string(name) + ")", GLboolean(7),
+                              [&](GLboolean* v) { *v = gl.glIsList(name); },
+                              [&](GLboolean* v) { return t.is_list(name, v); }, out);
+  }
+  return out;
 }
 
 std::string end_list_compilation(const GlsDispatch& gl, Context& t, RandomArgs& r) {

@@ -181,6 +181,45 @@ TEST_F(StateDisplayLists, ErrorsAndListStateAsMesa) {
   EXPECT_EQ(compare_state(*gl, t), "");
 }
 
+// glGenLists's names are empty lists for glIsList (the tracker takes GL's names: Mesa's
+// are above the largest it ever held), a list glNewList compiles is one only at
+// glEndList, glGenLists executes at once while compiling, glDeleteLists removes both kinds.
+TEST_F(StateDisplayLists, GenListsAndIsListAsMesa) {
+  const auto expect_same_lists = [&](const std::string& step) {
+    expect_same_lists_state(step);
+    EXPECT_EQ(compare_lists(*gl, t), "") << step;
+    EXPECT_EQ(gl->glGetError(), t.get_error()) << step;
+  };
+  const GLuint first = track->glGenLists(3);
+  EXPECT_NE(first, 0u);
+  expect_same_lists("glGenLists(3)");
+  GLboolean mine = GL_FALSE;
+  EXPECT_TRUE(t.is_list(first + 2, &mine));
+  EXPECT_EQ(mine, GL_TRUE);  // (Mesa's answer too: compare_lists)
+  EXPECT_EQ(track->glGenLists(-1), 0u);
+  expect_same_lists("glGenLists(-1)");
+  EXPECT_EQ(track->glGenLists(0), 0u);
+  expect_same_lists("glGenLists(0)");
+  track->glNewList(first + 5, GL_COMPILE);
+  GLboolean compiling = GL_TRUE;
+  EXPECT_TRUE(t.is_list(first + 5, &compiling));
+  EXPECT_EQ(compiling, gl->glIsList(first + 5));  // (no list until glEndList)
+  const GLuint during = track->glGenLists(2);
+  EXPECT_NE(during, 0u);
+  expect_same_lists("glIsList and glGenLists while compiling");
+  track->glEndList();
+  expect_same_lists("glEndList");
+  track->glCallList(first + 1);  // an empty list: nothing
+  track->glCallList(first + 5);
+  expect_same_lists("the lists called");
+  track->glDeleteLists(first + 1, 5);
+  expect_same_lists("glDeleteLists of generated and compiled lists");
+  track->glGenLists(1);
+  expect_same_lists("glGenLists after glDeleteLists");
+  t.leave_objects_to_gl();  // a share group: GL answers
+  EXPECT_FALSE(t.is_list(first, &mine));
+}
+
 // Mesa executes 64 levels of nested lists (GL_MAX_LIST_NESTING) and ignores deeper calls;
 // each list translates the modelview once, so its translation counts the lists executed.
 TEST_F(StateDisplayLists, NestingLimitIsMesas) {

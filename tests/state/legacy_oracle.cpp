@@ -150,6 +150,7 @@ std::string compare_legacy_state(const GlsDispatch& gl, const Context& t, long* 
       if (real != mine) out += "glIsEnabled(" + n + "): mesa " + std::to_string(real) + " tracker " + std::to_string(mine) + "\n";
     }
   }
+  out += compare_legacy_pointers(gl, t);
   // Every map (and two that are none) through the three forms: values, what was written
   // past the map's size (nothing), errors.
   for (GLenum map = GL_PIXEL_MAP_I_TO_I - 1; map <= GL_PIXEL_MAP_A_TO_A + 1 && out.size() < 2000; ++map) {
@@ -194,8 +195,8 @@ void reset_legacy_state(const GlsDispatch& gl) {
   gl.glClientActiveTexture(GL_TEXTURE0);
   gl.glRenderMode(GL_RENDER);
   gl.glInitNames();
-  gl.glSelectBuffer(0, selection_buffer);
-  gl.glFeedbackBuffer(0, GL_2D, feedback_buffer);
+  gl.glSelectBuffer(0, nullptr);  // (null: a fresh tracker's glGetPointerv answers)
+  gl.glFeedbackBuffer(0, GL_2D, nullptr);
   const GLfloat zero = 0;
   for (GLenum map = GL_PIXEL_MAP_I_TO_I; map <= GL_PIXEL_MAP_A_TO_A; ++map) gl.glPixelMapfv(map, 1, &zero);
 }

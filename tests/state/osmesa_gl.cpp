@@ -33,7 +33,8 @@ std::unique_ptr<OsMesa> OsMesa::open(std::string& error) {
 OsMesa::~OsMesa() {
   if (!make_current_) return;
   make_current_(nullptr, nullptr, 0, 0, 0);
-  for (void* c : contexts_) destroy_(c);
+  for (void* c : contexts_)
+    if (c) destroy_(c);
   // The library stays loaded: Mesa's atexit handlers may still run.
 }
 
@@ -52,6 +53,12 @@ int OsMesa::create_context(std::string& error) {
 
 bool OsMesa::make_current(int context) {
   return make_current_(contexts_[context], buffers_[context].data(), GL_UNSIGNED_BYTE, kWidth, kHeight);
+}
+
+void OsMesa::destroy_context(int context) {
+  destroy_(contexts_[context]);
+  contexts_[context] = nullptr;
+  buffers_[context] = {};
 }
 
 }  // namespace gls::state::test

@@ -18,6 +18,8 @@ class OsMesa {
   // A 4.5 compatibility context (24-bit depth, 8-bit stencil); returns an index.
   int create_context(std::string& error);
   bool make_current(int context);
+  // Destroys a context that is not current (its index stays taken).
+  void destroy_context(int context);
   const GlsDispatch& gl() const { return table_; }
   static constexpr int kWidth = 64, kHeight = 48;
 

@@ -1,6 +1,8 @@
 // The render mode, selection and feedback buffers, name stack and pixel maps against Mesa
 // step by step (beyond the random differential, legacy_oracle.cpp): the cases whose
 // order of checks or limits a short random sequence rarely reaches.
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "tracked_mesa_test.h"
@@ -14,7 +16,7 @@ class StateRenderModes : public TrackedMesaTest {
     EXPECT_EQ(gl->glGetError(), t.get_error()) << step;
     long forwarded = 0;
     EXPECT_EQ(compare_legacy_state(*gl, t, &forwarded), "") << step;
-    EXPECT_EQ(forwarded, 1) << step;  // glGetPixelMapuiv(GL_PIXEL_MAP_I_TO_I): left to GL (pixel_maps.cpp)
+    EXPECT_EQ(forwarded, 0) << step;  // every map through every form answered
   }
   GLuint selection[8] = {};
   GLfloat feedback[8] = {};
@@ -104,6 +106,32 @@ TEST_F(StateRenderModes, PixelMapsAsMesa) {
   expect_same("glPixelMapfv(GL_RED, 3)");
   track->glPixelMapfv(GL_RED, 4, f.data());
   expect_same("glPixelMapfv(GL_RED, 4)");
+}
+
+// GL_PIXEL_MAP_I_TO_I keeps any float: glGetPixelMapuiv's FLOAT_TO_UINT of a value out of
+// GLuint's range is C's undefined behaviour, compiled by Mesa as x86-64's cvttsd2si (low 32
+// bits of the 64-bit conversion, 0 past it or for NaN), and glGetPixelMapusv's CLAMP lets
+// NaN through. Every power of two from 2^-24 to 2^80, its neighbours and their negatives,
+// the values next to 2^31 and 2^32 (the product with 4294967295.0 meets 2^63 there),
+// infinities and NaN, through the three forms.
+TEST_F(StateRenderModes, IndexMapConvertsAsMesa) {
+  std::vector<GLfloat> values;
+  for (int e = -24; e <= 80; ++e) {
+    const GLfloat p = std::ldexp(1.0f, e);
+    for (GLfloat v : {p, std::nextafter(p, 0.0f), std::nextafter(p, 1e30f), p * 1.5f}) {
+      values.push_back(v);
+      values.push_back(-v);
+    }
+  }
+  for (GLfloat v : {2147483520.0f, 2147483648.0f, 2147483904.0f, 4294967040.0f, 4294967296.0f, 0.0f, -0.0f,
+                    std::numeric_limits<GLfloat>::infinity(), -std::numeric_limits<GLfloat>::infinity(),
+                    std::numeric_limits<GLfloat>::quiet_NaN(), 123456.7f, 0.001f})
+    values.push_back(v);
+  for (size_t at = 0; at < values.size(); at += 256) {
+    const GLsizei size = GLsizei(std::min<size_t>(256, values.size() - at));
+    track->glPixelMapfv(GL_PIXEL_MAP_I_TO_I, size, values.data() + at);
+    expect_same("glPixelMapfv(GL_PIXEL_MAP_I_TO_I) of values across the float range");
+  }
 }
 
 TEST_F(StateRenderModes, PixelMapsThroughBuffersAreLeftToGl) {

@@ -168,47 +168,54 @@ void compare_indexed(const GlsDispatch& gl, const Context& t, const FieldInfo& f
   }
 }
 
+// A new context made current, with the test objects of `pools` made in it.
+int make_pool_context(OsMesa& mesa, NamePools& pools, std::string& error) {
+  const GlsDispatch& gl = mesa.gl();
+  const int id = mesa.create_context(error);
+  if (id < 0) return -1;
+  if (!mesa.make_current(id)) {
+    error = "OSMesaMakeCurrent failed";
+    return -1;
+  }
+  auto gen = [&](const char* pool, GLenum key, auto fn, int n) {
+    std::vector<GLuint> names(n);
+    fn(n, names.data());
+    pools[pool][key] = names;
+  };
+  gen("buffer", 0, gl.glGenBuffers, 3);
+  for (GLenum t : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_1D_ARRAY, GL_TEXTURE_2D_ARRAY,
+                   GL_TEXTURE_RECTANGLE, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_BUFFER,
+                   GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_MULTISAMPLE_ARRAY})
+    gen("texture", t, gl.glGenTextures, 2);
+  gen("sampler", 0, gl.glGenSamplers, 2);
+  gen("vertex_array", 0, gl.glGenVertexArrays, 2);
+  gen("pipeline", 0, gl.glGenProgramPipelines, 2);
+  gen("renderbuffer", 0, gl.glGenRenderbuffers, 2);
+  gen("framebuffer", 0, gl.glGenFramebuffers, 2);
+  gen("transform_feedback", 0, gl.glGenTransformFeedbacks, 2);
+  const GLuint program = make_program(gl);
+  if (!program) {
+    error = "could not link the test program";
+    return -1;
+  }
+  pools["program"][0] = {program};
+  if (gl.glGetError() != GL_NO_ERROR) {
+    error = "making the test objects raised a GL error";
+    return -1;
+  }
+  return id;
+}
+
 }  // namespace
 
 bool open_real_gl(RealGl& real, int count, std::string& error) {
   real.mesa = OsMesa::open(error);
   if (!real.mesa) return false;
-  const GlsDispatch& gl = real.mesa->gl();
   for (int c = 0; c < count; ++c) {
-    const int id = real.mesa->create_context(error);
-    if (id < 0) return false;
-    if (!real.mesa->make_current(id)) {
-      error = "OSMesaMakeCurrent failed";
-      return false;
-    }
-    real.contexts.push_back(id);
     NamePools pools;
-    auto gen = [&](const char* pool, GLenum key, auto fn, int n) {
-      std::vector<GLuint> names(n);
-      fn(n, names.data());
-      pools[pool][key] = names;
-    };
-    gen("buffer", 0, gl.glGenBuffers, 3);
-    for (GLenum t : {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_1D_ARRAY, GL_TEXTURE_2D_ARRAY,
-                     GL_TEXTURE_RECTANGLE, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_ARRAY, GL_TEXTURE_BUFFER,
-                     GL_TEXTURE_2D_MULTISAMPLE, GL_TEXTURE_2D_MULTISAMPLE_ARRAY})
-      gen("texture", t, gl.glGenTextures, 2);
-    gen("sampler", 0, gl.glGenSamplers, 2);
-    gen("vertex_array", 0, gl.glGenVertexArrays, 2);
-    gen("pipeline", 0, gl.glGenProgramPipelines, 2);
-    gen("renderbuffer", 0, gl.glGenRenderbuffers, 2);
-    gen("framebuffer", 0, gl.glGenFramebuffers, 2);
-    gen("transform_feedback", 0, gl.glGenTransformFeedbacks, 2);
-    const GLuint program = make_program(gl);
-    if (!program) {
-      error = "could not link the test program";
-      return false;
-    }
-    pools["program"][0] = {program};
-    if (gl.glGetError() != GL_NO_ERROR) {
-      error = "making the test objects raised a GL error";
-      return false;
-    }
+    const int id = make_pool_context(*real.mesa, pools, error);
+    if (id < 0) return false;
+    real.contexts.push_back(id);
     if (c == 0) real.pools = pools;
     else if (pools != real.pools) {
       error = "contexts got different object names";
@@ -216,6 +223,16 @@ bool open_real_gl(RealGl& real, int count, std::string& error) {
     }
   }
   real.mesa->make_current(real.contexts[0]);
+  return true;
+}
+
+bool renew_real_context(RealGl& real, std::string& error) {
+  NamePools pools;
+  const int id = make_pool_context(*real.mesa, pools, error);
+  if (id < 0) return false;
+  real.mesa->destroy_context(real.contexts[0]);
+  real.contexts[0] = id;
+  real.pools = std::move(pools);
   return true;
 }
 

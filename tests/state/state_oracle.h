@@ -21,6 +21,10 @@ struct RealGl {
 // (buffers, textures per target, samplers, VAOs, a linked program, pipelines,
 // renderbuffers, framebuffers, transform feedbacks). Leaves context 0 current.
 bool open_real_gl(RealGl& real, int count, std::string& error);
+// Context 0 replaced by a new one (its own share group, current, the objects made again:
+// `pools` takes their names) and destroyed: state that no reset can be shown to restore
+// starts from Mesa's defaults again.
+bool renew_real_context(RealGl& real, std::string& error);
 
 // Every covered pname read from the current real context (glGetBooleanv/Integerv/
 // Integer64v/Floatv/Doublev, glIsEnabled for caps) and from `t`; "" if all agree, else
@@ -145,6 +149,9 @@ void pop_attrib_stacks(const GlsDispatch& gl, Context& t, RandomArgs& r);
 void random_legacy_call(RandomArgs& r, const GlsDispatch* table);
 std::string compare_legacy_state(const GlsDispatch& gl, const Context& t, long* maps_forwarded);
 void reset_legacy_state(const GlsDispatch& gl);
+// The legacy client arrays (legacy_array_oracle.cpp): glGetPointerv of every
+// kLegacyPointerPnames pname from both sides (the formats and buffers are kLegacyPnames).
+std::string compare_legacy_pointers(const GlsDispatch& gl, const Context& t);
 // The generated random calls one command at a time (random_calls.inc): how many commands,
 // the name of each, one call of it.
 int random_call_kinds();
@@ -157,6 +164,11 @@ void random_call_of_kind(int kind, RandomArgs& r, const GlsDispatch* table);
 constexpr GLuint kPoolLists = 4;
 void random_list_call(RandomArgs& r, const GlsDispatch* table);
 std::string end_list_compilation(const GlsDispatch& gl, Context& t, RandomArgs& r);
+// Every list `t` holds (and the pool names) deleted through `table` (both sides), so that
+// a sequence's lists are its own; glIsList of the pool names, of every list `t` holds and
+// of the name after each, through both; "" if they agree.
+void delete_all_lists(const GlsDispatch* table, const Context& t);
+std::string compare_lists(const GlsDispatch& gl, const Context& t);
 // A table whose setter slots feed current_tracking() (the others are null).
 const GlsDispatch* tracking_table();
 // Runs random_calls through the tracking dispatch into `t` (and `child` if not null).

@@ -173,6 +173,10 @@ void reset_default_vertex_array(const GlsDispatch* d) {
     a.stride = -1;
   }
   for (VertexBufferBinding& b : unlike.bindings) b.buffer = ~0u;
+  for (VertexAttribArray& a : unlike.legacy) {  // the legacy arrays too (emit_legacy_arrays)
+    a.enabled = true;
+    a.stride = -1;
+  }
   unlike.element_array_buffer = ~0u;
   emit_vertex_array(unlike, VertexArrayObject{}, d);
 }

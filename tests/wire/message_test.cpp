@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -214,6 +215,71 @@ TEST(Messages, BadBlobReferencesAreProtocolErrors) {
     auto r = decode_buffer(m.bytes(), m.record_bytes, recording);
     ASSERT_FALSE(r);
     EXPECT_NE(r.error().message.find("names part 1"), std::string::npos) << r.error().message;
+  }
+}
+
+// Blobs flagged as shared memory (InMessage::shared, memory the client can still write):
+// the parameters wire.toml [opaque] lists reach the table in place, every other one as a
+// private copy taken before the record was decoded (the bytes as they were then).
+struct SeenBlob {
+  const void* data = nullptr;
+  std::vector<uint8_t> bytes;
+};
+SeenBlob seen;
+void remember(const void* data, size_t bytes) {
+  seen.data = data;
+  seen.bytes.assign(static_cast<const uint8_t*>(data), static_cast<const uint8_t*>(data) + bytes);
+}
+
+TEST(Decoder, SharedBlobsThatGlOnlyCopiesAreReadInPlaceTheOthersFromACopy) {
+  setup();
+  GlsDispatch seeing = recording;
+  seeing.glBufferData = [](GLenum, GLsizeiptr size, const void* data, GLenum) { remember(data, size_t(size)); };
+  seeing.glCallLists = [](GLsizei n, GLenum, const void* lists) { remember(lists, size_t(n)); };
+  seeing.glsPixelUpload = [](GLuint, GLuint, GLenum, GLint, GLint, GLint, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint,
+                             GLenum, GLenum, GLsizei, GLfloat, GLfloat, GLfloat, GLfloat, GLuint64, GLsizeiptr bytes,
+                             const void* pixels) { remember(pixels, size_t(bytes)); };
+  const auto image = pattern(256 * 256 * 4);
+  struct Case {
+    const char* call;
+    bool in_place;
+    std::function<bool(Writer&)> pack;
+  };
+  const Case cases[] = {
+      {"glBufferData", true,
+       [&](Writer& w) { return pack_glBufferData(w, GL_ARRAY_BUFFER, GLsizeiptr(image.size()), image.data(), GL_STATIC_DRAW); }},
+      {"glsPixelUpload(glTexImage2D)", true,
+       [&](Writer& w) {
+         return pack_glsPixelUpload(w, OP_glTexImage2D, 0, GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 0, 256, 256, 1, 0, GL_RGBA,
+                                    GL_UNSIGNED_BYTE, 0, 0, 0, 0, 0, 0, GLsizeiptr(image.size()), image.data());
+       }},
+      // Mesa decodes compressed blocks in software; list names are GL's to look up.
+      {"glsPixelUpload(glCompressedTexImage2D)", false,
+       [&](Writer& w) {
+         return pack_glsPixelUpload(w, OP_glCompressedTexImage2D, 0, GL_TEXTURE_2D, 0, GL_COMPRESSED_RGBA_S3TC_DXT5_EXT,
+                                    0, 0, 0, 256, 256, 1, 0, 0, 0, GLsizei(image.size()), 0, 0, 0, 0, 0,
+                                    GLsizeiptr(image.size()), image.data());
+       }},
+      {"glCallLists", false,
+       [&](Writer& w) { return pack_glCallLists(w, GLsizei(image.size()), GL_UNSIGNED_BYTE, image.data()); }},
+  };
+  for (const Case& c : cases) {
+    ASSERT_TRUE(c.pack(context().writer)) << c.call;
+    Message m = take(context().writer);
+    ASSERT_EQ(m.blobs.size(), 1u) << c.call;
+    std::vector<std::span<const uint8_t>> parts{{m.bytes(), m.record_bytes}, {m.blobs[0].data(), m.blobs[0].size()}};
+    for (const uint8_t shared : {0, 1}) {
+      const uint8_t flags[2] = {0, shared};
+      seen = {};
+      Decoder d(seeing);
+      auto r = d.decode(InMessage{parts, flags}, 0, nullptr, nullptr);
+      ASSERT_TRUE(r) << c.call << ": " << r.error().message;
+      EXPECT_EQ(seen.bytes, image) << c.call;
+      const bool read_in_place = seen.data == m.blobs[0].data();
+      EXPECT_EQ(read_in_place, !shared || c.in_place) << c.call << (shared ? " from shared memory" : " from the socket");
+      EXPECT_EQ(d.shared_blobs_in_place(), shared && c.in_place ? 1u : 0u) << c.call;
+      EXPECT_EQ(d.shared_blobs_copied(), shared && !c.in_place ? 1u : 0u) << c.call;
+    }
   }
 }
 

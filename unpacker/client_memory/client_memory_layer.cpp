@@ -14,6 +14,7 @@
 
 #include "glstream/array_layout.h"
 #include "glstream/gl_api_info.h"
+#include "glstream/legacy_arrays.h"
 #include "glstream/multi_draw.h"
 #include "glstream/pixel_layout.h"
 #include "glstream/pixel_readbacks.h"
@@ -85,8 +86,9 @@ bool default_store(bool pack, const char* record) {
 // ---------------------------------------------------------------- arrays
 
 // Copies of array data, per thread (each app thread of a loopback decodes on its own)
-// and per array slot: 0..7 fixed-function, 8.. texture units, then generic attributes.
-thread_local std::array<std::vector<uint8_t>, 8 + kTexUnits + kAttribs> array_copies;
+// and per array slot (slot_of).
+constexpr size_t kArraySlots = size_t(kLegacyArrayTexCoord0) + kTexUnits + kAttribs;
+thread_local std::array<std::vector<uint8_t>, kArraySlots> array_copies;
 
 // What each copy covers, so that a draw reading past the bytes a record sent is refused
 // instead of letting GL read past the copy (a hostile or broken client).
@@ -98,21 +100,15 @@ struct LiveCopy {
   uint64_t lo = 0, hi = 0;     // bytes [lo, hi) relative to base are in the copy
   uint64_t stride = 0, element = 0;
 };
-thread_local std::array<LiveCopy, 8 + kTexUnits + kAttribs> live_copies;
+thread_local std::array<LiveCopy, kArraySlots> live_copies;
 
+// The copy slot of a record's array: the legacy arrays' (glapi's legacy_array_slot, the
+// texture coordinates of unit `index`), then the generic attributes.
 int slot_of(GLenum array, GLuint index) {
   switch (array) {
-    case GL_VERTEX_ARRAY: return 0;
-    case GL_NORMAL_ARRAY: return 1;
-    case GL_COLOR_ARRAY: return 2;
-    case GL_SECONDARY_COLOR_ARRAY: return 3;
-    case GL_FOG_COORD_ARRAY: return 4;
-    case GL_INDEX_ARRAY: return 5;
-    case GL_EDGE_FLAG_ARRAY: return 6;
-    case GL_TEXTURE_COORD_ARRAY: return index < kTexUnits ? int(8 + index) : -1;
     case GLS_GENERIC_ARRAY: case GLS_GENERIC_INTEGER_ARRAY: case GLS_GENERIC_LONG_ARRAY:
-      return index < kAttribs ? int(8 + kTexUnits + index) : -1;
-    default: return -1;
+      return index < kAttribs ? int(kLegacyArrayTexCoord0 + kTexUnits + index) : -1;
+    default: return legacy_array_slot(array, index, kTexUnits);
   }
 }
 

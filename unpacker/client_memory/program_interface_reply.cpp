@@ -26,6 +26,11 @@ bool has_version(const GlsDispatch& gl, int desktop_major, int desktop_minor, in
 bool has_uniform_blocks(const GlsDispatch& gl) { return has_version(gl, 3, 1, 3, 0); }
 bool has_separate_shader_objects(const GlsDispatch& gl) { return has_version(gl, 4, 1, 3, 1); }
 bool has_atomic_counters(const GlsDispatch& gl) { return has_version(gl, 4, 2, 3, 1); }
+bool has_transform_feedback(const GlsDispatch& gl) { return has_version(gl, 3, 0, 3, 0); }
+bool has_binary_hint(const GlsDispatch& gl) { return has_version(gl, 4, 1, 3, 0); }
+// Program interface queries with glGetFragDataIndex: desktop 4.3 (ES 3.1 has the first,
+// not the second: EXT_blend_func_extended).
+bool has_resource_queries(const GlsDispatch& gl) { return has_version(gl, 4, 3, 99, 0); }
 
 // glGetActiveUniformsiv of every uniform, one call per pname.
 void uniform_values(const GlsDispatch& gl, GLuint program, wire::ProgramInterface& p) {
@@ -99,6 +104,86 @@ std::vector<wire::ProgramVariable> variables(GLint count, GLint max_length, GetA
   return out;
 }
 
+std::vector<uint32_t> attached_shaders(const GlsDispatch& gl, GLuint program, GLint count) {
+  std::vector<GLuint> shaders(size_t(std::max(count, 0)));
+  GLsizei written = 0;
+  if (count > 0) gl.glGetAttachedShaders(program, count, &written, shaders.data());
+  shaders.resize(size_t(std::clamp<GLsizei>(written, 0, count)));
+  return {shaders.begin(), shaders.end()};
+}
+
+// glGetActiveUniformBlockiv of every block: the scalar pnames the GL has, and each
+// block's active uniform indices (as many as its GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS).
+void block_values(const GlsDispatch& gl, GLuint program, wire::ProgramInterface& p) {
+  p.block_pnames.assign(std::begin(wire::kBlockPnames), std::end(wire::kBlockPnames));
+  auto add = [&](const auto& pnames) { p.block_pnames.insert(p.block_pnames.end(), std::begin(pnames), std::end(pnames)); };
+  if (has_version(gl, 3, 2, 3, 2)) add(wire::kGeometryBlockPnames);
+  if (has_version(gl, 4, 0, 3, 2)) add(wire::kTessellationBlockPnames);
+  if (has_version(gl, 4, 3, 3, 1)) add(wire::kComputeBlockPnames);
+  GLint max_bindings = 0;
+  gl.glGetIntegerv(GL_MAX_UNIFORM_BUFFER_BINDINGS, &max_bindings);
+  p.max_uniform_buffer_bindings = uint32_t(std::max(max_bindings, 0));
+  for (GLuint b = 0; b < p.uniform_blocks.size(); ++b) {
+    std::vector<int32_t> values;
+    for (uint32_t pname : p.block_pnames) {
+      GLint v = 0;
+      gl.glGetActiveUniformBlockiv(program, b, pname, &v);
+      values.push_back(v);
+    }
+    GLint active = 0;
+    gl.glGetActiveUniformBlockiv(program, b, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS, &active);
+    std::vector<GLint> indices(size_t(std::max(active, 0)));
+    if (active > 0) gl.glGetActiveUniformBlockiv(program, b, GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES, indices.data());
+    p.block_values.push_back(std::move(values));
+    p.block_uniform_indices.emplace_back(indices.begin(), indices.end());
+  }
+}
+
+// The active resources of `interface` (glGetProgramInterfaceiv, glGetProgramResourceName)
+// with their array size and type (glGetProgramResourceiv).
+std::vector<wire::ProgramVariable> resources_of(const GlsDispatch& gl, GLuint program, GLenum interface) {
+  GLint count = 0, max_length = 0;
+  gl.glGetProgramInterfaceiv(program, interface, GL_ACTIVE_RESOURCES, &count);
+  gl.glGetProgramInterfaceiv(program, interface, GL_MAX_NAME_LENGTH, &max_length);
+  std::vector<wire::ProgramVariable> out;
+  std::string name(size_t(std::max(max_length, 1)) + 1, '\0');
+  for (GLint i = 0; i < count; ++i) {
+    const GLenum props[] = {GL_ARRAY_SIZE, GL_TYPE};
+    GLint values[2] = {0, 0};
+    gl.glGetProgramResourceiv(program, interface, GLuint(i), 2, props, 2, nullptr, values);
+    GLsizei length = 0;
+    gl.glGetProgramResourceName(program, interface, GLuint(i), GLsizei(name.size()), &length, name.data());
+    wire::ProgramVariable v;
+    v.size = values[0], v.type = uint32_t(values[1]);
+    v.name.assign(name.data(), size_t(std::clamp<GLsizei>(length, 0, GLsizei(name.size()))));
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+// The program outputs with glGetFragDataLocation/Index of each name, and the transform
+// feedback varyings as glGetTransformFeedbackVarying writes them (the resources GL has:
+// GL_TRANSFORM_FEEDBACK_VARYINGS may count varyings given since the link).
+void resources(const GlsDispatch& gl, GLuint program, wire::ProgramInterface& p) {
+  p.has_resources = true;
+  p.outputs = resources_of(gl, program, GL_PROGRAM_OUTPUT);
+  for (wire::ProgramVariable& o : p.outputs) {
+    o.location = gl.glGetFragDataLocation(program, o.name.c_str());
+    p.output_indices.push_back(gl.glGetFragDataIndex(program, o.name.c_str()));
+  }
+  p.feedback_varyings = resources_of(gl, program, GL_TRANSFORM_FEEDBACK_VARYING);
+  for (GLuint i = 0; i < p.feedback_varyings.size(); ++i) {
+    wire::ProgramVariable& v = p.feedback_varyings[i];
+    std::string name(v.name.size() + 1, '\0');
+    GLsizei length = 0;
+    GLsizei size = 0;
+    GLenum type = 0;
+    gl.glGetTransformFeedbackVarying(program, i, GLsizei(name.size()), &length, &size, &type, name.data());
+    v.size = size, v.type = type, v.location = -1;
+    v.name.assign(name.data(), size_t(std::clamp<GLsizei>(length, 0, GLsizei(name.size()))));
+  }
+}
+
 }  // namespace
 
 wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint program) {
@@ -114,8 +199,15 @@ wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint prog
   p.info_log = string_of(*p.parameter(GL_INFO_LOG_LENGTH), [&](GLsizei n, GLsizei* l, GLchar* out) {
     gl.glGetProgramInfoLog(program, n, l, out);
   });
+  p.attached_shaders = attached_shaders(gl, program, *p.parameter(GL_ATTACHED_SHADERS));
   if (!p.linked) return p;  // the rest of an unlinked program's answers are left to GL
   for (uint32_t pname : wire::kLinkedProgramPnames) program_int(gl, program, pname, p);
+  if (has_transform_feedback(gl))
+    for (uint32_t pname : wire::kFeedbackPnames) program_int(gl, program, pname, p);
+  if (has_binary_hint(gl))
+    for (uint32_t pname : wire::kBinaryHintPnames) program_int(gl, program, pname, p);
+  if (has_atomic_counters(gl))
+    for (uint32_t pname : wire::kAtomicProgramPnames) program_int(gl, program, pname, p);
   p.attributes = variables(
       *p.parameter(GL_ACTIVE_ATTRIBUTES), *p.parameter(GL_ACTIVE_ATTRIBUTE_MAX_LENGTH),
       [&](GLuint i, GLsizei n, GLsizei* l, GLint* s, GLenum* t, GLchar* name) { gl.glGetActiveAttrib(program, i, n, l, s, t, name); },
@@ -134,7 +226,9 @@ wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint prog
       p.uniform_blocks.emplace_back(name.data(), size_t(std::clamp<GLsizei>(length, 0, GLsizei(name.size()))));
     }
     uniform_values(gl, program, p);
+    block_values(gl, program, p);
   }
+  if (has_resource_queries(gl)) resources(gl, program, p);
   return p;
 }
 

@@ -3,8 +3,8 @@
 // and cached by the send SPU until the program is linked again or deleted
 // (spu/send/program_cache.cpp; docs/wire-protocol.md §5c).
 //
-// Layout, little-endian, no padding: u32 version (2); u32 flags (bit 0: a program,
-// bit 1: linked, bit 2: a shader); u32 pname count, then (u32 pname, i32 value) pairs
+// Layout, little-endian, no padding: u32 version (3); u32 flags (bit 0: a program,
+// bit 1: linked, bit 2: a shader, bit 3: resources below); u32 pname count, then (u32 pname, i32 value) pairs
 // (glGetProgramiv's answers, a shader's glGetShaderiv's); string info log; u32 attribute
 // count, then variables; u32 uniform count, then variables; u32 uniform block count, then
 // strings; string source (a shader's glGetShaderSource; empty for a program); u32
@@ -13,6 +13,15 @@
 // nor for an unlinked program or a shader). A variable
 // is i32 size, u32 type, i32 location, string name; a string is u32 length, then its
 // bytes (no NUL). A shader has no variables, blocks or link status.
+//
+// Version 3 appends: u32 attached shader count, then the names (glGetAttachedShaders, as
+// the server's GL names them: what the forwarded call answers); u32 uniform block pname
+// count, then the pnames, and where there are any: u32 GL_MAX_UNIFORM_BUFFER_BINDINGS,
+// then per uniform block one i32 per pname and u32 count + u32 active uniform indices
+// (glGetActiveUniformBlockiv); where flags bit 3 (the server's GL has program interface
+// queries and glGetFragDataIndex: desktop 4.3): the program outputs as variables
+// (location: glGetFragDataLocation), one i32 glGetFragDataIndex each, then the transform
+// feedback varyings as variables (glGetTransformFeedbackVarying; location -1).
 //
 // The decoder takes the reply as untrusted: every count and length is checked against
 // the bytes left (overflow-checked), and a bad reply is an error with its reason.
@@ -50,9 +59,24 @@ struct ProgramInterface {
   // glGetActiveUniformsiv: the pnames fetched, and per uniform one value per pname.
   std::vector<uint32_t> uniform_pnames;
   std::vector<std::vector<int32_t>> uniform_values;
+  // Version 3.
+  std::vector<uint32_t> attached_shaders;  // glGetAttachedShaders (every program)
+  // glGetActiveUniformBlockiv: the scalar pnames fetched and per block one value each,
+  // and each block's GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES (linked, with uniform blocks).
+  std::vector<uint32_t> block_pnames;
+  std::vector<std::vector<int32_t>> block_values;
+  std::vector<std::vector<uint32_t>> block_uniform_indices;
+  uint32_t max_uniform_buffer_bindings = 0;  // glUniformBlockBinding's bound (with blocks)
+  bool has_resources = false;                // outputs and varyings fetched (desktop 4.3)
+  std::vector<ProgramVariable> outputs;      // location: glGetFragDataLocation of the name
+  std::vector<int32_t> output_indices;       // glGetFragDataIndex, one per output
+  std::vector<ProgramVariable> feedback_varyings;  // glGetTransformFeedbackVarying, by index
 
   // glGetProgramiv's cached answer for `pname`, or nullptr.
   const int32_t* parameter(uint32_t pname) const;
+  // glGetActiveUniformBlockiv's cached value of `pname` for `block`, or nullptr.
+  int32_t* block_value(uint32_t block, uint32_t pname);
+  const int32_t* block_value(uint32_t block, uint32_t pname) const;
 };
 
 // The glGetProgramiv pnames a reply carries (the server asks GL each; the client answers
@@ -75,7 +99,28 @@ inline constexpr uint32_t kLinkedProgramPnames[] = {GL_ACTIVE_ATTRIBUTES, GL_ACT
                                                     GL_ACTIVE_UNIFORMS, GL_ACTIVE_UNIFORM_MAX_LENGTH};
 inline constexpr uint32_t kUniformBlockPnames[] = {GL_ACTIVE_UNIFORM_BLOCKS, GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH};
 
-constexpr uint32_t kProgramInterfaceVersion = 2;
+// Of a linked program where the server's GL has transform feedback (3.0, ES 3.0), a
+// program binary hint (4.1, ES 3.0) and atomic counters (4.2, ES 3.1). (The geometry and
+// compute pnames are not fetched: GL raises GL_INVALID_OPERATION for a program without
+// that stage, and no error-free query tells a program's linked stages.)
+inline constexpr uint32_t kFeedbackPnames[] = {GL_TRANSFORM_FEEDBACK_BUFFER_MODE, GL_TRANSFORM_FEEDBACK_VARYINGS,
+                                               GL_TRANSFORM_FEEDBACK_VARYING_MAX_LENGTH};
+inline constexpr uint32_t kBinaryHintPnames[] = {GL_PROGRAM_BINARY_RETRIEVABLE_HINT};
+inline constexpr uint32_t kAtomicProgramPnames[] = {GL_ACTIVE_ATOMIC_COUNTER_BUFFERS};
+// glGetActiveUniformBlockiv's scalar pnames (GL_UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES is
+// the record's index lists), with uniform blocks (3.1, ES 3.0); the stages of later
+// versions where the server's GL has them: geometry (3.2, ES 3.2), tessellation (4.0,
+// ES 3.2), compute (4.3, ES 3.1).
+inline constexpr uint32_t kBlockPnames[] = {GL_UNIFORM_BLOCK_BINDING, GL_UNIFORM_BLOCK_DATA_SIZE,
+                                            GL_UNIFORM_BLOCK_NAME_LENGTH, GL_UNIFORM_BLOCK_ACTIVE_UNIFORMS,
+                                            GL_UNIFORM_BLOCK_REFERENCED_BY_VERTEX_SHADER,
+                                            GL_UNIFORM_BLOCK_REFERENCED_BY_FRAGMENT_SHADER};
+inline constexpr uint32_t kGeometryBlockPnames[] = {GL_UNIFORM_BLOCK_REFERENCED_BY_GEOMETRY_SHADER};
+inline constexpr uint32_t kTessellationBlockPnames[] = {GL_UNIFORM_BLOCK_REFERENCED_BY_TESS_CONTROL_SHADER,
+                                                        GL_UNIFORM_BLOCK_REFERENCED_BY_TESS_EVALUATION_SHADER};
+inline constexpr uint32_t kComputeBlockPnames[] = {GL_UNIFORM_BLOCK_REFERENCED_BY_COMPUTE_SHADER};
+
+constexpr uint32_t kProgramInterfaceVersion = 3;
 // The most a reply may hold (the client's second ask uses the size the server wrote).
 constexpr uint32_t kMaxProgramInterfaceBytes = 16u << 20;
 

@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "glstream/gl_api.h"
 #include "glstream/result.h"
@@ -30,6 +31,13 @@ struct InMessage {
   // parts[0]: the record buffer, 8-aligned (a transport copies it if its buffer is not);
   // parts[1..n]: blobs, any alignment.
   std::span<const std::span<const uint8_t>> parts;
+  // shared[i] != 0: parts[i] lies in memory the client can still write (its shared-memory
+  // segment, docs/network.md §2a). The decoder copies such a blob before a record uses
+  // it, unless the record's parameter is opaque (GL only copies its bytes): the decoder
+  // and GL must not read twice what the client may change in between. Shorter than
+  // parts (or empty): the parts after it are the receiver's own.
+  std::span<const uint8_t> shared = {};
+  bool is_shared(size_t part) const { return part < shared.size() && shared[part]; }
 };
 
 // Object names of one client process (all its connections): share groups and, per scope
@@ -75,6 +83,10 @@ class Decoder {
   // Probed queries that were run a second time (docs §3a) since construction.
   uint64_t probe_second_runs() const { return record_.second_runs; }
   const std::shared_ptr<NameSpaces>& names() const { return names_; }
+  // Blobs in shared memory (InMessage::shared) copied before their record was decoded,
+  // and those GL read in place (opaque parameters).
+  uint64_t shared_blobs_copied() const { return blobs_copied_; }
+  uint64_t shared_blobs_in_place() const { return blobs_in_place_; }
 
  private:
   const GlsDispatch* target_;
@@ -83,6 +95,13 @@ class Decoder {
   RecordContext record_;
   bool pause_requested_ = false;
   uint64_t records_ = 0;
+  // Bit k: blobs[k] of the record being gathered lies in shared memory.
+  uint32_t shared_blob_mask_ = 0;
+  // Private copies of the shared blobs a record interprets, one per parameter, reused
+  // (faulted in once, not per record).
+  std::vector<uint8_t> private_blobs_[kMaxBlobParams];
+  uint64_t blobs_copied_ = 0, blobs_in_place_ = 0;
+  void copy_shared_blobs(uint32_t opcode, const uint8_t* r, uint32_t len);
 
   // Expands the wire.Run record r (its header checked against the buffer) from call
   // `first`. Returns a protocol error's reason, or "" with *next = the index of the call

@@ -29,7 +29,6 @@ namespace gls::net {
 class SocketMonitor;
 class ZapHandler;
 class SharedMapping;
-class SharedCopies;
 
 struct ServerOptions {
   std::string address;                 // tcp://127.0.0.1:0 picks a free port; see endpoint()
@@ -57,6 +56,9 @@ struct ServerEvent {
   std::vector<zmq::message_t> parts;    // Message: part 0 (records) and the blobs
   std::string reason;                   // Closed
   bool goodbye = false;                 // Closed: the client said goodbye (a clean close)
+  // Message: shared[i] != 0 when parts[i] lies in the client's shared-memory segment,
+  // which it can still write (wire::InMessage::shared); empty when none does.
+  std::vector<uint8_t> shared;
 };
 
 class ServerSocket {
@@ -90,8 +92,10 @@ class ServerSocket {
   struct Peer;
   void answer_shared_memory(const PeerId& peer, Peer& p, std::span<const uint8_t> offer);
   // Turns the reference parts of a wire.SharedToken message (parts[3..] are its blobs)
-  // into spans of the peer's mapping; an error is the reason to drop the peer.
-  Result<TokenRecord> resolve_references(Peer& p, std::span<const uint8_t> envelope, std::vector<zmq::message_t>& parts);
+  // into messages over the peer's mapping, flagged in `shared` (one per part from the
+  // records on); an error is the reason to drop the peer.
+  Result<TokenRecord> resolve_references(Peer& p, std::span<const uint8_t> envelope, std::vector<zmq::message_t>& parts,
+                                         std::vector<uint8_t>& shared);
 
   struct Peer {
     Hello hello;
@@ -103,7 +107,6 @@ class ServerSocket {
     bool connected = false;  // the Connected event was reported
     bool offered = false;    // a shared-memory offer was answered
     std::shared_ptr<SharedMapping> shared;  // its segment, when mapped
-    std::shared_ptr<SharedCopies> copies;   // memory for the copies out of it (shared_copies.h)
   };
   std::vector<ServerEvent>* events_ = nullptr;  // during poll()
   ServerOptions options_;

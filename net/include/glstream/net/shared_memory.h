@@ -12,7 +12,9 @@
 //
 // The client may write into the segment at any time: the server takes no length, offset
 // or count from it, only from the message, and checks each reference against the size
-// it mapped (which the seals keep from shrinking under it).
+// it mapped (which the seals keep from shrinking under it). The decoder copies a blob out
+// before a record reads it, unless GL only copies its bytes (wire.toml [opaque]: texels,
+// buffer contents), which GL then reads from the segment (docs/network.md §2a).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -42,8 +44,7 @@ struct SharedMemoryOffer {
 // Space in [begin, end) handed out in order, in blocks of kSharedAlignment, and taken
 // back in order: a block's space is reused only once every older block was released
 // too, so one write position is enough. The client's segment releases by message
-// (acknowledgements come in sequence order); the server's copies release block by block
-// as their messages are destroyed, in any order (an early release waits for the older).
+// (acknowledgements come in sequence order).
 class RingSpace {
  public:
   RingSpace(uint64_t begin, uint64_t end) : begin_(begin), end_(end), head_(begin) {}
@@ -55,9 +56,6 @@ class RingSpace {
   void assign_to(uint64_t sequence);
   // Every message up to `sequence` was executed: its blocks are free again.
   void release_through(uint64_t sequence);
-  // The block allocated at `offset` is free again (false: no such live block).
-  bool release(uint64_t offset);
-  size_t live_blocks() const { return blocks_.size(); }
 
  private:
   struct Block {

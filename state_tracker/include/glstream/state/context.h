@@ -58,6 +58,7 @@ struct Limits {
   float max_shininess = 128.0f;   // GL_SHININESS is refused above it (Mesa's MaxShininess)
   int max_clip_planes = 8;
   int max_vertex_attribs = 16;
+  int max_image_units = 192;                     // GL_MAX_IMAGE_UNITS (at most kMaxImageUnits)
   int max_vertex_attrib_bindings = 16;           // at most kVertexAttribArrays
   int max_vertex_attrib_stride = 2048;           // GL_MAX_VERTEX_ATTRIB_STRIDE
   int max_vertex_attrib_relative_offset = 2047;  // GL_MAX_VERTEX_ATTRIB_RELATIVE_OFFSET
@@ -238,6 +239,8 @@ class Context {
   bool get_vertex_attrib_iuiv(GLuint index, GLenum pname, GLuint* out) const;
   bool get_vertex_attrib_ldv(GLuint index, GLenum pname, GLdouble* out) const;
   bool get_vertex_attrib_pointerv(GLuint index, GLenum pname, void** out) const;
+  // glGetPointerv of kLegacyPointerPnames (legacy_arrays.cpp); false for other pnames.
+  bool get_pointerv(GLenum pname, void** out) const;
   bool get_vertex_arrayiv(GLuint vaobj, GLenum pname, GLint* out) const;
   bool get_vertex_array_indexediv(GLuint vaobj, GLuint index, GLenum pname, GLint* out) const;
   bool get_vertex_array_indexed64iv(GLuint vaobj, GLuint index, GLenum pname, GLint64* out) const;
@@ -318,6 +321,9 @@ class Context {
   }
   // GL_LIST_INDEX, GL_LIST_MODE; false for other pnames.
   bool list_query(GLenum pname, double* value) const;
+  // glIsList: a list glEndList defined or glGenLists made (empty); false (GL answers)
+  // while objects are left to GL.
+  bool is_list(GLuint list, GLboolean* out) const;
   const DisplayLists& display_lists() const { return objects_.lists(); }
   // kLegacyPnames (render_modes.cpp, pixel_maps.cpp): the render mode, selection and
   // feedback buffer sizes and type, the name stack depth, the pixel map sizes; false
@@ -452,6 +458,10 @@ class Context {
   bool bind_texture_object(GLenum target, GLuint texture);
   void gen_textures(GLsizei n, const GLuint* textures);  // after GL wrote the names
   void delete_textures(GLsizei n, const GLuint* textures);
+  // Image units (image_units.cpp).
+  void bind_image_texture(GLuint unit, GLuint texture, GLint level, GLboolean layered, GLint layer, GLenum access,
+                          GLenum format);
+  void unbind_deleted_image_texture(GLuint texture);
   // glTextureView: the object becomes opaque (see TextureObject::opaque).
   void texture_storage_named(GLuint texture);
   // Level images (texture_levels.cpp): glTexImage{1,2,3}D (`dims`), glTexStorage* by
@@ -583,6 +593,9 @@ class Context {
   void delete_vertex_arrays(GLsizei n, const GLuint* arrays);
   void vertex_attrib_enable(VertexArrayObject* o, GLuint index, bool enabled);
   bool vertex_format_valid(VertexAttribKind kind, GLint size, GLenum type, bool normalized, GLuint relative_offset);
+  bool array_format_valid(const ArrayFormatRule& rule, GLint size, GLenum type, bool normalized,
+                          GLuint relative_offset);
+  void record_array_pointer_errors(GLsizei stride, const void* pointer);
   void set_vertex_format(VertexArrayObject& o, GLuint index, VertexAttribKind kind, GLint size, GLenum type,
                          GLboolean normalized, GLuint relative_offset);
   void vertex_attrib_pointer(GLuint index, VertexAttribKind kind, GLint size, GLenum type, GLboolean normalized,
@@ -653,6 +666,10 @@ class Context {
     GLbitfield old_pop_state = 0;  // Mesa's OldPopAttribStateMask
     bool texture_objects_untracked = false;
     std::shared_ptr<const Values> values;
+    // GL_CLIENT_VERTEX_ARRAY_BIT: the bound VAO's copy (Mesa's head->VAO), and whether a
+    // buffer one of its bindings names was deleted since (Mesa's copy keeps the object).
+    std::shared_ptr<const VertexArrayObject> vertex_array;
+    bool vertex_array_buffer_deleted = false;
   };
   std::vector<AttribFrame> attrib_stack_, client_attrib_stack_;
   // Mesa's ctx->PopAttribState (the groups changed since the last push or pop), kept as
@@ -667,11 +684,14 @@ class Context {
   void call_list(GLuint name);
   void call_lists(GLsizei n, GLenum type, const void* lists);
   void delete_lists(GLuint first, GLsizei range);
+  void gen_lists(GLsizei range, GLuint first);
   bool blend_func_per_buffer_ = false, blend_equation_per_buffer_ = false;  // Mesa's _Blend*PerBuffer
   void push_attrib(GLbitfield mask);
   void pop_attrib();
   void push_client_attrib(GLbitfield mask);
   void pop_client_attrib();
+  void restore_client_vertex_array(const AttribFrame& f);
+  void note_buffer_deleted_under_client_attribs(GLuint buffer);
   GLbitfield attrib_bits_changed_since_event() const;
   // A setter Mesa 22.3 lets mark its group changed for the next pop even when it stores
   // the same value (glClearDepth, glListBase...: the others mark only a change, which
@@ -690,7 +710,7 @@ class Context {
   std::array<PixelMap, kPixelMapCount> pixel_maps_;
   uint64_t pixel_map_calls_left_to_gl_ = 0;
   void render_mode(GLenum mode);
-  void select_buffer(GLsizei size);
+  void select_buffer(GLsizei size, const void* buffer);
   void feedback_buffer(GLsizei size, GLenum type, const void* buffer);
   void init_names();
   void push_name();
@@ -705,6 +725,11 @@ class Context {
   void client_state_unit(GLenum cap, GLuint unit, bool enabled);  // glEnableClientStateiEXT...
   void interleaved_arrays(GLenum format, GLsizei stride, const void* pointer);
   bool client_array_query(GLenum cap, double* value) const;
+  // Their formats, strides, pointers and buffers (legacy_arrays.cpp).
+  int legacy_array_slot_of(GLenum cap) const;
+  void legacy_array_pointer(GLenum cap, GLint size, GLenum type, GLsizei stride, const void* pointer);
+  bool legacy_array_query(GLenum pname, double* value) const;
+  bool legacy_array_stride_unwritten_as_int64(GLenum pname) const;
   const PixelMap* pixel_map_for_query(GLenum map) const;
   // The default framebuffer's draw and read buffers (Mesa's window-system framebuffer),
   // each known until a make-current may have changed it (made_current_again()).

@@ -30,8 +30,8 @@ struct DisplayList {
   bool followed = true;
 };
 
-// A share group's lists, by name (glNewList takes any name; glGenLists's empty lists are
-// GL's, and equal to no list for glCallList).
+// A share group's lists, by name (glNewList takes any name; glGenLists makes empty ones,
+// which glIsList counts and glCallList runs as nothing).
 class DisplayLists {
  public:
   const std::shared_ptr<const DisplayList>* find(GLuint name) const {

@@ -18,6 +18,9 @@ struct RenderModeState {
   GLsizei feedback_buffer_size = 0;
   GLenum feedback_buffer_type = GL_2D;
   GLint name_stack_depth = 0;
+  // The application's buffers (glGetPointerv's GL_SELECTION/FEEDBACK_BUFFER_POINTER).
+  const void* selection_buffer = nullptr;
+  const void* feedback_buffer = nullptr;
 };
 
 // Mesa's MAX_PIXEL_MAP_TABLE (the storage bound; Limits::max_pixel_map_table the count).
@@ -38,5 +41,9 @@ struct LegacyPname {
 };
 extern const LegacyPname kLegacyPnames[];
 extern const size_t kLegacyPnameCount;
+// The glGetPointerv pnames the tracker answers (legacy_arrays.cpp): the legacy arrays'
+// pointers of the bound VAO, the selection and feedback buffers.
+extern const LegacyPname kLegacyPointerPnames[];
+extern const size_t kLegacyPointerPnameCount;
 
 }  // namespace gls::state
