@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <atomic>
 #include <cstring>
 
@@ -24,8 +25,21 @@ using Clock = std::chrono::steady_clock;
 
 std::span<const uint8_t> bytes_of(const zmq::message_t& m) { return {m.data<uint8_t>(), m.size()}; }
 
+// A blocking send interrupted by a signal has sent nothing: it is made again.
+void send_retrying(zmq::socket_t& s, zmq::message_t& m, zmq::send_flags flags) {
+  for (;;) {
+    try {
+      s.send(m, flags);
+      return;
+    } catch (const zmq::error_t& e) {
+      if (e.num() != EINTR) throw;
+    }
+  }
+}
+
 void send_bytes(zmq::socket_t& s, const std::vector<uint8_t>& bytes, bool more) {
-  s.send(zmq::buffer(bytes), more ? zmq::send_flags::sndmore : zmq::send_flags::none);
+  zmq::message_t m(bytes.data(), bytes.size());
+  send_retrying(s, m, more ? zmq::send_flags::sndmore : zmq::send_flags::none);
 }
 
 }  // namespace
@@ -244,7 +258,14 @@ Result<bool> ClientConnection::wait_for(std::chrono::milliseconds timeout, const
     zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0},
                                {monitor_->socket().handle(), 0, ZMQ_POLLIN, 0},
                                {nullptr, borrowed_->wake, ZMQ_POLLIN, 0}};
-    zmq::poll(items, borrowed_->wake >= 0 ? 3 : 2, left);
+    try {
+      zmq::poll(items, borrowed_->wake >= 0 ? 3 : 2, left);
+    } catch (const zmq::error_t& e) {
+      // A signal the app handles (or the send SPU's SIGUSR1 for statistics) interrupts
+      // the wait: the loop takes up the time left.
+      if (e.num() != EINTR) throw;
+      continue;
+    }
     if (items[2].revents & ZMQ_POLLIN) borrowed_->drain_wake();
   }
 }
@@ -291,7 +312,7 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
       }
       p.release = nullptr;  // ZeroMQ owns it now
       zmq::message_t m(const_cast<void*>(p.data), p.size, release, owner);
-      socket_.send(m, i + 1 < message.parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
+      send_retrying(socket_, m, i + 1 < message.parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
     }
   } catch (const zmq::error_t& e) {
     fail(fmt::format("sending to {}: {}", describe_server(), e.what()));

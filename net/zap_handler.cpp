@@ -1,6 +1,7 @@
 #include "zap_handler.h"
 
 #include <atomic>
+#include <cerrno>
 #include <vector>
 
 #include <fmt/format.h>
@@ -36,7 +37,12 @@ ZapHandler::~ZapHandler() {
 void ZapHandler::serve() {
   zmq::pollitem_t items[] = {{handler_.handle(), 0, ZMQ_POLLIN, 0}, {stop_receiver_.handle(), 0, ZMQ_POLLIN, 0}};
   for (;;) {
-    zmq::poll(items, 2, std::chrono::milliseconds(-1));
+    try {
+      zmq::poll(items, 2, std::chrono::milliseconds(-1));
+    } catch (const zmq::error_t& e) {
+      if (e.num() != EINTR) throw;  // a signal for the process, taken by this thread
+      continue;
+    }
     if (items[1].revents & ZMQ_POLLIN) return;
     if (!(items[0].revents & ZMQ_POLLIN)) continue;
     std::vector<zmq::message_t> request;

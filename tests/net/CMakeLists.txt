@@ -20,6 +20,9 @@ if(TARGET gls_test_app_common)
   add_executable(list_queries list_queries.cpp)
   target_link_libraries(list_queries PRIVATE gls_test_app_common)
   set_target_properties(list_queries PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
+  add_executable(sync_waits sync_waits.cpp)
+  target_link_libraries(sync_waits PRIVATE gls_test_app_common)
+  set_target_properties(sync_waits PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
   add_executable(large_uploads large_uploads.cpp)
   target_link_libraries(large_uploads PRIVATE gls_test_app_common)
   set_target_properties(large_uploads PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
@@ -33,7 +36,7 @@ set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # interposer, the send and render SPUs and pngdiff.
 if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts
    AND TARGET state_queries AND TARGET buffer_errors AND TARGET program_queries AND TARGET refused_queries
-   AND TARGET list_queries)
+   AND TARGET list_queries AND TARGET sync_waits)
   set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
                --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
   add_test(NAME net.send_equals_native
@@ -51,6 +54,7 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
   add_test(NAME net.send_answers_program_queries_locally COMMAND ${harness}/with-xvfb ${scenario} program-queries)
   add_test(NAME net.send_answers_list_queries_locally COMMAND ${harness}/with-xvfb ${scenario} list-queries)
   add_test(NAME net.send_buffer_errors_as_native COMMAND ${harness}/with-xvfb ${scenario} buffer-errors)
+  add_test(NAME net.send_waits_for_syncs_as_native COMMAND ${harness}/with-xvfb ${scenario} sync-waits)
   add_test(NAME net.send_leaves_refused_outputs_alone COMMAND ${harness}/with-xvfb ${scenario} refused-queries)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
   add_test(NAME net.remote_server_through_ssh
@@ -65,7 +69,7 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
   endif()
   add_test(NAME net.kill_clients_barriers COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync barriers")
   add_test(NAME net.kill_clients_semaphores COMMAND ${harness}/with-xvfb ${scenario} kill-clients --app-args "--sync semaphores")
-  foreach(s kill-server stop-server default-loopback kill-client rank-never-connects two-jobs garbage mismatch curve)
+  foreach(s kill-server stop-server default-loopback statistics-on-signal kill-client rank-never-connects two-jobs garbage mismatch curve)
     add_test(NAME net.${s} COMMAND ${harness}/with-xvfb ${scenario} ${s})
   endforeach()
   get_property(net_tests DIRECTORY PROPERTY TESTS)
