@@ -164,8 +164,12 @@ int run(const RunArgs& args) {
   if (args.verbose)
     for (const auto& [k, v] : env) print_note(fmt::format("{}={}", k, k == "GLSTREAM_SET" ? joined(args.sets, "\\n") : v));
 
-  auto end = node.value()->count > 1 ? run_ranks(args.program, env, node.value()->count, signals)
-                                     : run_program(args.program, env, signals);
+  // A program that starts the ranks itself (mpirun, srun) runs once; its ranks find their
+  // rank in the MPI environment and the rank count here (the send SPU's read_rank).
+  const bool program_starts_ranks = node.value()->count > 1 && node.value()->ranks_started_by_program;
+  if (program_starts_ranks) env["GLSTREAM_RANKS"] = std::to_string(node.value()->count);
+  auto end = node.value()->count > 1 && !program_starts_ranks ? run_ranks(args.program, env, node.value()->count, signals)
+                                                              : run_program(args.program, env, signals);
   if (!end) {
     print_error(end.error().message);
     return kExitCannotRun;

@@ -150,6 +150,15 @@ class SchemaReader {
         } else {
           fail(location_of(value, file_), fmt::format("node 'count' must be an integer, not {}", a_type(value)));
         }
+      } else if (k == "start_ranks") {
+        if (auto s = string_field(value, "node 'start_ranks'")) {
+          if (s->get() == "launcher") spec.ranks_started_by_program = false;
+          else if (s->get() == "program") spec.ranks_started_by_program = true;
+          else
+            fail(location_of(value, file_),
+                 fmt::format("node start_ranks '{}' is not launcher or program (an mpirun/srun that starts the ranks)",
+                             s->get()));
+        }
       } else if (k == "host") {
         if (auto s = string_field(value, "node 'host'")) spec.host = s->get();
       } else if (k == "spus") {
@@ -157,7 +166,7 @@ class SchemaReader {
         read_spus(value, spec);
       } else {
         fail(location_of(key, file_),
-             fmt::format("unknown node key '{}' (expected name, kind, count, host, spus)", k));
+             fmt::format("unknown node key '{}' (expected name, kind, count, start_ranks, host, spus)", k));
       }
     }
     if (!has_name) {

@@ -59,23 +59,64 @@ const size_t kOptionCount = sizeof kOptions / sizeof kOptions[0];
 
 namespace {
 
+bool parse_number(const char* text, uint32_t& out) {
+  const char* end = text + std::strlen(text);
+  auto [at, ec] = std::from_chars(text, end, out);
+  return ec == std::errc() && at == end && at != text;
+}
+
+// The rank an MPI or Slurm launcher gave this process (rank variable, size variable or
+// null), for a job whose ranks the program started (start_ranks = "program").
+struct MpiRank {
+  const char* rank;
+  const char* size;
+};
+constexpr MpiRank kMpiRanks[] = {{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
+                                 {"PMI_RANK", "PMI_SIZE"},
+                                 {"PMIX_RANK", nullptr},
+                                 {"SLURM_PROCID", "SLURM_NTASKS"}};
+
+// GLSTREAM_RANK, else the first MPI/Slurm rank variable set, checked against its size
+// variable.
+Result<uint32_t> rank_of_process(uint32_t ranks) {
+  if (const char* rank = std::getenv("GLSTREAM_RANK")) {
+    uint32_t r = 0;
+    if (!parse_number(rank, r) || r >= ranks)
+      return Error{fmt::format("GLSTREAM_RANK='{}' is not a rank of the GLSTREAM_RANKS={} ranks (0..{})", rank, ranks,
+                               ranks - 1)};
+    return r;
+  }
+  for (const MpiRank& m : kMpiRanks) {
+    const char* rank = std::getenv(m.rank);
+    if (!rank) continue;
+    uint32_t r = 0, size = 0;
+    if (!parse_number(rank, r) || r >= ranks)
+      return Error{fmt::format("{}='{}' is not a rank of the GLSTREAM_RANKS={} ranks (0..{})", m.rank, rank, ranks,
+                               ranks - 1)};
+    const char* size_text = m.size ? std::getenv(m.size) : nullptr;
+    if (size_text && (!parse_number(size_text, size) || size != ranks))
+      return Error{fmt::format("{}='{}' differs from the app node's count (GLSTREAM_RANKS={}): start as many ranks as "
+                               "the config's count",
+                               m.size, size_text, ranks)};
+    return r;
+  }
+  return Error{fmt::format("GLSTREAM_RANKS={} is set but no rank: neither GLSTREAM_RANK nor an MPI/Slurm rank "
+                           "(OMPI_COMM_WORLD_RANK, PMI_RANK, PMIX_RANK, SLURM_PROCID) is in the environment",
+                           ranks)};
+}
+
 // A parallel job's rank, from what `glstream run` sets for an app node with count = N
-// (launcher/app_ranks.cpp); the Hello carries it so the server can wait for every rank.
+// (launcher/app_ranks.cpp), or from mpirun/srun when the program starts the ranks
+// (start_ranks = "program"); the Hello carries it so the server can wait for every rank.
 Result<void> read_rank(net::ClientOptions& c) {
   const char* ranks = std::getenv("GLSTREAM_RANKS");
   if (!ranks || !*ranks) return {};  // not part of a job
-  const char* rank = std::getenv("GLSTREAM_RANK");
-  auto number = [](const char* text, uint32_t& out) {
-    const char* end = text + std::strlen(text);
-    auto [at, ec] = std::from_chars(text, end, out);
-    return ec == std::errc() && at == end && at != text;
-  };
-  uint32_t r = 0, n = 0;
-  if (!number(ranks, n) || n == 0 || n > net::kMaxRanks)
+  uint32_t n = 0;
+  if (!parse_number(ranks, n) || n == 0 || n > net::kMaxRanks)
     return Error{fmt::format("GLSTREAM_RANKS='{}' is not a rank count (1..{})", ranks, net::kMaxRanks)};
-  if (!rank || !number(rank, r) || r >= n)
-    return Error{fmt::format("GLSTREAM_RANK='{}' is not a rank of the GLSTREAM_RANKS={} ranks (0..{})", rank ? rank : "",
-                             n, n - 1)};
+  auto rank = rank_of_process(n);
+  if (!rank) return rank.error();
+  const uint32_t r = *rank;
   c.rank = r;
   c.ranks = n;
   c.client_name += fmt::format(" rank {} of {}", r, n);

@@ -57,6 +57,9 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
   add_test(NAME net.send_waits_for_syncs_as_native COMMAND ${harness}/with-xvfb ${scenario} sync-waits)
   add_test(NAME net.send_leaves_refused_outputs_alone COMMAND ${harness}/with-xvfb ${scenario} refused-queries)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
+  add_test(NAME net.parallel_4_ranks_started_by_mpirun
+    COMMAND ${harness}/with-xvfb ${scenario} mpirun --app-args "--sync barriers --frames 5"
+            --reference-args "--all-ranks --ranks 4 --sync barriers --frames 5")
   add_test(NAME net.remote_server_through_ssh
     COMMAND ${harness}/with-xvfb ${scenario} remote-ssh
             ${CMAKE_CURRENT_SOURCE_DIR}/configs/remote-send.toml --app-args "--all-ranks --ranks 3 --frames 3")

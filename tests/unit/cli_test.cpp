@@ -156,7 +156,7 @@ TEST(Cli, ConfigCheckSchemaErrorNamesFileAndLine) {
   TempFile bad("[[nodes]]\nname = 'app'\ncolour = 'red'\n  [[nodes.spus]]\n  spu = 'render'\n");
   Outcome o = run_glstream({"config", "check", bad.str()});
   EXPECT_EQ(o.exit_code, 1);
-  EXPECT_EQ(o.err, bad.str() + ":3: unknown node key 'colour' (expected name, kind, count, host, spus)\n");
+  EXPECT_EQ(o.err, bad.str() + ":3: unknown node key 'colour' (expected name, kind, count, start_ranks, host, spus)\n");
   EXPECT_EQ(o.out, "");
 }
 

@@ -119,7 +119,7 @@ TEST(ConfigParse, UnknownTopLevelKey) {
 
 TEST(ConfigParse, UnknownNodeKey) {
   std::string e = parse_error("[[nodes]]\nname='a'\ncolour='red'\n[[nodes.spus]]\nspu='r'\n");
-  EXPECT_EQ(e, "t.toml:3: unknown node key 'colour' (expected name, kind, count, host, spus)");
+  EXPECT_EQ(e, "t.toml:3: unknown node key 'colour' (expected name, kind, count, start_ranks, host, spus)");
 }
 
 TEST(ConfigParse, MissingNodeName) {
@@ -145,6 +145,11 @@ TEST(ConfigParse, BadKind) {
 TEST(ConfigParse, CountBelowOne) {
   std::string e = parse_error("[[nodes]]\nname='a'\ncount=0\n[[nodes.spus]]\nspu='r'\n");
   EXPECT_EQ(e, "t.toml:3: node count 0 must be at least 1");
+}
+
+TEST(ConfigParse, StartRanksIsLauncherOrProgram) {
+  std::string e = parse_error("[[nodes]]\nname='a'\ncount=2\nstart_ranks='mpi'\n[[nodes.spus]]\nspu='r'\n");
+  EXPECT_EQ(e, "t.toml:4: node start_ranks 'mpi' is not launcher or program (an mpirun/srun that starts the ranks)");
 }
 
 TEST(ConfigParse, CountWrongType) {
@@ -194,8 +199,8 @@ TEST(ConfigParse, CycleIsRefused) {
 TEST(ConfigParse, ReportsAllErrorsSortedByLine) {
   std::string e = parse_error("[[nodes]]\nname='a'\nzzz=1\naaa=2\ncount=-1\n[[nodes.spus]]\nspu='r'\n");
   EXPECT_EQ(e,
-            "t.toml:3: unknown node key 'zzz' (expected name, kind, count, host, spus)\n"
-            "t.toml:4: unknown node key 'aaa' (expected name, kind, count, host, spus)\n"
+            "t.toml:3: unknown node key 'zzz' (expected name, kind, count, start_ranks, host, spus)\n"
+            "t.toml:4: unknown node key 'aaa' (expected name, kind, count, start_ranks, host, spus)\n"
             "t.toml:5: node count -1 must be at least 1");
 }
 

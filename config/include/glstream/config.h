@@ -56,6 +56,10 @@ struct NodeSpec {
   std::string name;
   NodeKind kind = NodeKind::App;
   int count = 1;
+  // Who starts an app node's `count` ranks: glstream run (count copies, GLSTREAM_RANK set),
+  // or the program itself (`start_ranks = "program"`: an mpirun/srun started once, whose
+  // ranks take their rank from the MPI environment; GLSTREAM_RANKS is set to count).
+  bool ranks_started_by_program = false;
   std::string host = "localhost";
   std::vector<SpuSpec> chain;  // first receives the stream; last is the end (render)
   Location where;
