@@ -4,6 +4,8 @@
 //   name = "app"            # unique
 //   kind = "app"            # "app" (runs the program) or "server"
 //   count = 1               # parallel clients (app) / identical servers
+//   start_ranks = "launcher" # app with count > 1: "launcher" (glstream run starts the ranks)
+//                           # or "program" (the program is an mpirun/srun that starts them)
 //   host = "localhost"      # where a server runs (network issue)
 //     [[nodes.spus]]
 //     spu = "wireframe"     # the SPU's name; every other key is one of its options
