@@ -35,6 +35,7 @@ import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import gen_glapi as model  # noqa: E402  (the one parser of gl.xml)
+import wire_names_out  # noqa: E402  (which query outputs are object names)
 
 CLASSES = ["sink", "get", "client", "create", "sync", "map", "unsupported"]
 # Opcodes 1..RESERVED are transport records (docs/wire-protocol.md §3); GL commands follow.
@@ -190,6 +191,7 @@ class Wire:
         # a returned name (the client's choice) in the record.
         self.create = None
         self.extra = None
+        self.names_out = []  # wire_names_out.NameOutput: outputs the server translates back
 
 
 class ExtraParam:
@@ -992,6 +994,7 @@ def emit_decode_function(w, o):
         o.append(f"      std::memcpy(gls_out, &gls_ret, {ri[1]});")
     else:
         o.append(f"      gls_d.{c.name}({c.args()});")
+    o += wire_names_out.emit_translation(w, "      ")
     o.append("      gls_rc.send_reply(gls_rep_at);")
     o.append("      return {};")
     o.append("}")
@@ -1019,7 +1022,12 @@ def emit_probed_call(w, o):
     else:
         o.append("      gls_call(gls_out);")
     o.append("      if (uint8_t* gls_again = gls_rc.probe_again(gls_probed)) gls_call(gls_again);")
-    o.append("      gls_rc.send_probed_reply(gls_rep_at, gls_probed);")
+    if w.names_out:
+        o.append("      const uint64_t gls_rep_n = gls_rc.finish_probe(gls_rep_at, gls_probed);")
+        o += wire_names_out.emit_translation(w, "      ")
+        o.append("      gls_rc.send_reply(gls_rep_n);")
+    else:
+        o.append("      gls_rc.send_probed_reply(gls_rep_at, gls_probed);")
     o.append("      return {};")
     o.append("}")
 
@@ -1178,7 +1186,7 @@ def emit_opaque_blobs(wires, ann):
     return o
 
 
-def emit_unpack(wires, opcode_count, parts, ann):
+def emit_unpack(wires, opcode_count, parts, ann, names_tables, enum_names):
     """The decoder as files: wire_unpack.cpp, opcode -> decoder tables; and `parts`
     files wire_unpack_part<k>.cpp holding one function per packable opcode (and one per
     command that forms runs). One function per opcode, several files: a single switch of
@@ -1205,6 +1213,8 @@ def emit_unpack(wires, opcode_count, parts, ann):
                     '#include "glstream/wire_unpack.h"', '#include "glstream/wire_sizes.h"',
                     '#include "unpack_helpers.h"', "#include <cstring>", "#include <vector>", "",
                     "namespace gls::wire::generated {", ""]
+        o += ["// Which pnames' answers are object names (wire.toml [names_out_tables], wire_unpack.cpp)."]
+        o += wire_names_out.emit_declarations(names_tables) + [""]
         for _, lines in part:
             # The emitters indent bodies as switch cases once were; functions need 4 less.
             o += [line[4:] if line.startswith("      ") else line for line in lines]
@@ -1246,6 +1256,7 @@ def emit_unpack(wires, opcode_count, parts, ann):
           "  return gls_first;",
           "}"]
     o += emit_opaque_blobs(wires, ann)
+    o += wire_names_out.emit_tables(names_tables, enum_names)
     o += ["", "}  // namespace gls::wire"]
     files["wire_unpack.cpp"] = "\n".join(o) + "\n"
     return files
@@ -1583,7 +1594,11 @@ def main():
     for name, text in emit_pack(wires, args.pack_parts).items():
         model.write(os.path.join(out, name), text)
     model.write(os.path.join(out, "glstream", "wire_pack_records.h"), emit_pack_declarations(wires))
-    for name, text in emit_unpack(wires, len(opcode_names) + 1, args.unpack_parts, ann).items():
+    names_tables = wire_names_out.load(ann, wires, enum_values, model.core_enum_set(gl), NAME_TYPES, name_type, fail)
+    enum_names = {}
+    for name in sorted(enum_values, key=lambda n: (bool(model.VENDOR_SUFFIX.search(n)), len(n), n)):
+        enum_names.setdefault(enum_values[name], name)
+    for name, text in emit_unpack(wires, len(opcode_names) + 1, args.unpack_parts, ann, names_tables, enum_names).items():
         model.write(os.path.join(out, name), text)
     model.write(os.path.join(out, "wire_test_cases.inc"), emit_tests(wires, tables, enum_values))
 

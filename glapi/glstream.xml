@@ -332,10 +332,32 @@
          answer (packer/include/glstream/program_interface.h: link status, info log,
          active attributes, uniforms and uniform blocks with their locations) into
          `data`; `written` is the serialization's size, also when it exceeds `bufSize`
-         (nothing is written then: the client asks again with that size). -->
+         (nothing is written then: the client asks again with that size). `stages`: the
+         GL_*_SHADER_BIT stages the client saw the last link link (0: not known); the
+         server asks the pnames of those stages only (GL refuses them for others). -->
     <command>
       <proto>void <name>glsGetProgramInterface</name></proto>
       <param class="program"><ptype>GLuint</ptype> <name>program</name></param>
+      <param><ptype>GLbitfield</ptype> <name>stages</name></param>
+      <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
+      <param len="1"><ptype>GLsizei</ptype> *<name>written</name></param>
+      <param len="bufSize">void *<name>data</name></param>
+    </command>
+    <!-- The format facts of one texture level image, renderbuffer or the default
+         framebuffer, for the send SPU's format cache (spu/send/format_cache.cpp): the
+         server asks its GL every pname whose value the driver's choice of a format decides
+         (packer/include/glstream/format_facts.h) of the object the application asked about
+         (`kind` GL_TEXTURE: level `level` of `texture`, or of the texture bound to `target`
+         where `texture` is 0; GL_RENDERBUFFER: `renderbuffer`, or the bound one where 0;
+         GL_FRAMEBUFFER: the bound draw framebuffer, the default one) and serializes the
+         answers into `data`; `written` is their size, also when it exceeds `bufSize`. -->
+    <command>
+      <proto>void <name>glsGetFormatFacts</name></proto>
+      <param><ptype>GLenum</ptype> <name>kind</name></param>
+      <param><ptype>GLenum</ptype> <name>target</name></param>
+      <param class="texture"><ptype>GLuint</ptype> <name>texture</name></param>
+      <param class="renderbuffer"><ptype>GLuint</ptype> <name>renderbuffer</name></param>
+      <param><ptype>GLint</ptype> <name>level</name></param>
       <param><ptype>GLsizei</ptype> <name>bufSize</name></param>
       <param len="1"><ptype>GLsizei</ptype> *<name>written</name></param>
       <param len="bufSize">void *<name>data</name></param>

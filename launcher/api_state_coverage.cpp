@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "commands.h"
 #include "glstream/gl_api_info.h"
+#include "glstream/format_facts.h"
 #include "glstream/program_interface.h"
 #include "glstream/state/context.h"
 #include "gl_constants_probe.h"
@@ -88,6 +90,28 @@ void print_lists(const FamilyCoverage& c, const char* extra_group) {
   std::printf("\n");
 }
 
+// The pnames the send SPU answers from its format cache (spu/send/format_cache.cpp), not
+// the tracker: taken out of `missing` (by value) and printed as their own list.
+void print_format_cache_pnames(std::vector<const char*>& missing, std::span<const uint32_t> pnames) {
+  const auto value_of = [](const char* name) {
+    for (size_t i = 0; i < gls_enum_count; ++i)
+      if (std::strcmp(gls_enum_table[i].name, name) == 0) return gls_enum_table[i].value;
+    return ~uint64_t{0};
+  };
+  std::printf("  answered by the send SPU's format cache (one round trip per format key):");
+  for (uint32_t pname : pnames) {
+    const char* name = nullptr;
+    for (size_t i = 0; i < gls_enum_count && !name; ++i)
+      if (gls_enum_table[i].value == pname) name = gls_enum_table[i].name;
+    std::printf(" %s", name ? name : "?");
+  }
+  std::printf("\n");
+  std::erase_if(missing, [&](const char* name) {
+    const uint64_t v = value_of(name);
+    return std::find(pnames.begin(), pnames.end(), v) != pnames.end();
+  });
+}
+
 // glGetTexParameter*/glGetTextureParameter*: the pnames answered per texture object
 // against gl.xml's GetTextureParameter group (and those answered outside it).
 void texture_parameter_coverage() {
@@ -115,16 +139,20 @@ void texture_level_coverage() {
               "levels 0-%d of images the tracker applied; proxies, buffer textures and formats it cannot match are "
               "forwarded): %zu pnames answered locally, %zu other pnames of gl.xml group GetTextureParameter\n",
               state::kKnownLevels - 1, c.covered.size(), c.missing.size());
+  print_format_cache_pnames(c.missing, wire::kTextureFormatPnames);
   print_lists(c, nullptr);
 }
 
 // One object family's pnames (a tracker table) against one gl.xml group: "`title`: N of
 // M pnames of gl.xml group G answered locally", then the lists.
+// `format_cache`: the family's pnames the send SPU's format cache answers (listed apart).
 template <class Pname>
-void table_coverage(const char* group, const Pname* table, size_t count, const char* title) {
-  const FamilyCoverage c = group_coverage({group}, [&](uint64_t value) { return in_table(table, count, value); });
+void table_coverage(const char* group, const Pname* table, size_t count, const char* title,
+                    std::span<const uint32_t> format_cache = {}) {
+  FamilyCoverage c = group_coverage({group}, [&](uint64_t value) { return in_table(table, count, value); });
   std::printf("\n%s: %zu of %zu pnames of gl.xml group %s answered locally\n", title, c.covered.size(),
               c.covered.size() + c.missing.size(), group);
+  if (!format_cache.empty()) print_format_cache_pnames(c.missing, format_cache);
   print_lists(c, nullptr);
 }
 
@@ -199,8 +227,9 @@ void framebuffer_attachment_coverage() {
 void renderbuffer_parameter_coverage() {
   table_coverage("RenderbufferParameterName", state::kRenderbufferParameterPnames,
                  state::kRenderbufferParameterPnameCount,
-                 "renderbuffer storage (glGet{,Named}RenderbufferParameteriv; the *_SIZE pnames, multisample "
-                 "storage and other formats are forwarded)");
+                 "renderbuffer storage (glGet{,Named}RenderbufferParameteriv; the *_SIZE pnames of a followed format "
+                 "from the send SPU's format cache, multisample storage and other formats are forwarded)",
+                 wire::kRenderbufferFormatPnames);
 }
 
 // glGetProgramiv: the pnames of glsGetProgramInterface's reply, answered by the send SPU's
@@ -213,15 +242,17 @@ void program_parameter_coverage() {
     return in(wire::kProgramStatusPnames, value) || in(wire::kLinkedProgramPnames, value) ||
            in(wire::kUniformBlockPnames, value) || in(wire::kSeparablePnames, value) ||
            in(wire::kFeedbackPnames, value) || in(wire::kBinaryHintPnames, value) ||
-           in(wire::kAtomicProgramPnames, value);
+           in(wire::kAtomicProgramPnames, value) || in(wire::kBinaryLengthPnames, value) ||
+           wire::stage_of_program_pname(uint32_t(value)) != 0;
   });
   std::printf("\nprograms (glGetProgramiv; not the tracker: the send SPU's program cache, one round trip per "
               "program linked and queried, which also answers glGetProgramInfoLog, glGetActive{Attrib,Uniform}, "
               "glGet{Attrib,Uniform}Location, glGetUniformBlockIndex, glGetActiveUniformBlockName, "
               "glGetAttachedShaders, glGetUniformIndices, glGetActiveUniformName, glGetFragData{Location,Index}, "
-              "glGetTransformFeedbackVarying; an unlinked program's status, log and attached shaders only; the "
-              "geometry and compute pnames are forwarded: GL refuses them for a program without that stage): %zu of "
-              "%zu pnames of gl.xml group ProgramPropertyARB answered locally\n",
+              "glGetTransformFeedbackVarying and the ARB_program_interface_query family; an unlinked program's "
+              "status, log and attached shaders only; the geometry, tessellation and compute pnames of the stages "
+              "the last link linked (followed from this context's calls; a stage the program lacks is GL's "
+              "error)): %zu of %zu pnames of gl.xml group ProgramPropertyARB answered locally\n",
               c.covered.size(), c.covered.size() + c.missing.size());
   print_lists(c, nullptr);
   // glGetActiveUniformBlockiv: the scalar pnames of the reply and the index lists.
@@ -313,6 +344,19 @@ int state_coverage(bool summary_only) {
               "other SPUs ask the real GL\n",
               constants.size());
   for (const GlsEnumInfo* e : constants) std::printf("  %s\n", e->name);
+  // The default framebuffer's visual: the send SPU's format cache (spu/send/format_cache.cpp).
+  std::vector<const GlsEnumInfo*> format_cache;
+  std::erase_if(forwarded, [&](const GlsEnumInfo* e) {
+    const bool cached = std::find(std::begin(wire::kDefaultFramebufferPnames), std::end(wire::kDefaultFramebufferPnames),
+                                  e->value) != std::end(wire::kDefaultFramebufferPnames);
+    if (cached) format_cache.push_back(e);
+    return cached;
+  });
+  std::printf("\nnot covered, answered by the send SPU's format cache (%zu): the default framebuffer's, one round "
+              "trip per drawable at the first query after a make-current; forwarded while a framebuffer object is bound "
+              "for drawing\n",
+              format_cache.size());
+  for (const GlsEnumInfo* e : format_cache) std::printf("  %s\n", e->name);
   std::printf("\nnot covered (%zu): forwarded to the real GL\n", forwarded.size());
   for (const GlsEnumInfo* e : forwarded) std::printf("  %s\n", e->name);
   texture_parameter_coverage();

@@ -37,6 +37,7 @@ add_custom_command(
   OUTPUT ${wire_outputs}
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --out-dir ${wire_gen_dir}
   DEPENDS ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
+          ${PROJECT_SOURCE_DIR}/glapi/wire_names_out.py
           ${wire_annotations} ${wire_opcodes} ${PROJECT_SOURCE_DIR}/glapi/glstream.xml ${GLS_GL_XML}
   COMMENT "Generating the wire protocol from gl.xml and glapi/annotations")
 add_custom_target(glstream_wire_generated DEPENDS ${wire_outputs})
@@ -45,11 +46,13 @@ add_custom_target(update-opcodes
   COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/glapi/gen_wire.py ${wire_gen_args} --update
   COMMENT "Appending new commands to glapi/annotations/opcodes.txt")
 
-add_library(glstream_wire_model STATIC names.cpp wire_run.cpp wire_written.cpp program_interface.cpp ${wire_gen_dir}/wire_model.cpp)
+add_library(glstream_wire_model STATIC names.cpp wire_run.cpp wire_written.cpp program_interface.cpp format_facts.cpp
+            ${wire_gen_dir}/wire_model.cpp)
 add_dependencies(glstream_wire_model glstream_wire_generated)
 target_include_directories(glstream_wire_model PUBLIC ${wire_gen_dir} ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glstream_wire_model PUBLIC glstream_glapi)
 # program_interface.cpp: glsGetProgramInterface's reply, encoded by the server, decoded by send.
+# format_facts.cpp: glsGetFormatFacts's reply, the same way.
 target_link_libraries(glstream_wire_model PUBLIC glstream_common PRIVATE fmt::fmt)
 
 add_library(glstream_packer STATIC writer.cpp part_pool.cpp ${wire_pack_sources})

@@ -105,6 +105,19 @@ Result<std::vector<T>> counted_words(ReplyReader& r, const char* what) {
   return words<T>(r, *n, what);
 }
 
+// A count of (u32 pname, i32 value) pairs, then the pairs.
+Result<std::vector<std::pair<uint32_t, int32_t>>> pairs(ReplyReader& r, const char* what) {
+  auto n = r.count(what, 8);
+  if (!n) return n.error();
+  std::vector<std::pair<uint32_t, int32_t>> out;
+  for (uint32_t k = 0; k < *n; ++k) {
+    auto pname = r.u32(what), value = pname ? r.u32(what) : pname;
+    if (!value) return value.error();
+    out.emplace_back(*pname, static_cast<int32_t>(*value));
+  }
+  return out;
+}
+
 // The fields version 3 appends: attached shaders, uniform block values, resources.
 Result<bool> read_version_3(ReplyReader& r, ProgramInterface& p) {
   auto attached = counted_words<uint32_t>(r, "attached shaders");
@@ -154,7 +167,92 @@ Result<bool> read_version_3(ReplyReader& r, ProgramInterface& p) {
   return true;
 }
 
+// The fields version 4 appends: linked stages, stage parameters, resource tables.
+Result<bool> read_version_4(ReplyReader& r, ProgramInterface& p) {
+  auto stages = r.u32("linked stages");
+  if (!stages) return stages.error();
+  if (*stages & ~kShaderStageBits)
+    return Error{fmt::format("glsGetProgramInterface reply: unknown linked stages {:#x}", *stages)};
+  p.linked_stages = *stages;
+  auto parameters = r.count("stage parameters", 8);
+  if (!parameters) return parameters.error();
+  for (uint32_t k = 0; k < *parameters; ++k) {
+    auto pname = r.u32("stage parameter name");
+    if (!pname) return pname.error();
+    auto values = counted_words<int32_t>(r, "stage parameter values");
+    if (!values) return values.error();
+    p.stage_parameters.emplace_back(*pname, std::move(*values));
+  }
+  if (!p.has_resources) return true;
+  // An interface is at least its enum and three counts; a resource its name's length.
+  auto interfaces = r.count("program interfaces", 16);
+  if (!interfaces) return interfaces.error();
+  for (uint32_t k = 0; k < *interfaces; ++k) {
+    ProgramInterface::Interface in;
+    auto which = r.u32("program interface");
+    if (!which) return which.error();
+    in.interface = *which;
+    for (const ProgramInterface::Interface& seen : p.interfaces)
+      if (seen.interface == in.interface)
+        return Error{fmt::format("glsGetProgramInterface reply: program interface {:#x} listed twice", in.interface)};
+    auto pnames = pairs(r, "program interface pnames");
+    if (!pnames) return pnames.error();
+    in.parameters = std::move(*pnames);
+    auto properties = counted_words<uint32_t>(r, "resource properties");
+    if (!properties) return properties.error();
+    in.properties = std::move(*properties);
+    // Each resource: a name length and one value count per property, at least.
+    const uint64_t min_resource_bytes = 4 + uint64_t(in.properties.size()) * 4;
+    auto resources = r.count("program resources", size_t(min_resource_bytes));
+    if (!resources) return resources.error();
+    in.resources.resize(*resources);
+    for (ProgramInterface::Resource& res : in.resources) {
+      auto name = r.string("program resource name");
+      if (!name) return name.error();
+      res.name = std::move(*name);
+      for (size_t i = 0; i < in.properties.size(); ++i) {
+        auto values = counted_words<int32_t>(r, "program resource values");
+        if (!values) return values.error();
+        res.values.push_back(std::move(*values));
+      }
+    }
+    for (const auto& [pname, value] : in.parameters)
+      if (pname == GL_ACTIVE_RESOURCES && uint64_t(uint32_t(value)) != in.resources.size())
+        return Error{fmt::format("glsGetProgramInterface reply: program interface {:#x} counts {} resources but lists {}",
+                                 in.interface, value, in.resources.size())};
+    p.interfaces.push_back(std::move(in));
+  }
+  return true;
+}
+
 }  // namespace
+
+uint32_t stage_of_program_pname(uint32_t pname) {
+  switch (pname) {
+    case GL_GEOMETRY_VERTICES_OUT: case GL_GEOMETRY_INPUT_TYPE: case GL_GEOMETRY_OUTPUT_TYPE:
+    case GL_GEOMETRY_SHADER_INVOCATIONS:
+      return GL_GEOMETRY_SHADER_BIT;
+    case GL_TESS_CONTROL_OUTPUT_VERTICES:
+      return GL_TESS_CONTROL_SHADER_BIT;
+    case GL_TESS_GEN_MODE: case GL_TESS_GEN_SPACING: case GL_TESS_GEN_VERTEX_ORDER: case GL_TESS_GEN_POINT_MODE:
+      return GL_TESS_EVALUATION_SHADER_BIT;
+    case GL_COMPUTE_WORK_GROUP_SIZE:
+      return GL_COMPUTE_SHADER_BIT;
+    default:
+      return 0;
+  }
+}
+
+const std::vector<int32_t>* ProgramInterface::stage_parameter(uint32_t pname) const {
+  for (const auto& [p, values] : stage_parameters)
+    if (p == pname) return &values;
+  return nullptr;
+}
+const ProgramInterface::Interface* ProgramInterface::resource_interface(uint32_t which) const {
+  for (const Interface& in : interfaces)
+    if (in.interface == which) return &in;
+  return nullptr;
+}
 
 const int32_t* ProgramInterface::parameter(uint32_t pname) const {
   for (const auto& [p, v] : parameters)
@@ -209,6 +307,36 @@ std::vector<uint8_t> encode_program_interface(const ProgramInterface& p) {
     for (int32_t index : p.output_indices) put_u32(out, static_cast<uint32_t>(index));
     put_variables(out, p.feedback_varyings);
   }
+  put_u32(out, p.linked_stages);
+  put_u32(out, static_cast<uint32_t>(p.stage_parameters.size()));
+  for (const auto& [pname, values] : p.stage_parameters) {
+    put_u32(out, pname);
+    put_u32(out, static_cast<uint32_t>(values.size()));
+    for (int32_t v : values) put_u32(out, static_cast<uint32_t>(v));
+  }
+  if (p.has_resources) {
+    put_u32(out, static_cast<uint32_t>(p.interfaces.size()));
+    for (const ProgramInterface::Interface& in : p.interfaces) {
+      put_u32(out, in.interface);
+      put_u32(out, static_cast<uint32_t>(in.parameters.size()));
+      for (const auto& [pname, value] : in.parameters) {
+        put_u32(out, pname);
+        put_u32(out, static_cast<uint32_t>(value));
+      }
+      put_u32(out, static_cast<uint32_t>(in.properties.size()));
+      for (uint32_t prop : in.properties) put_u32(out, prop);
+      put_u32(out, static_cast<uint32_t>(in.resources.size()));
+      for (const ProgramInterface::Resource& res : in.resources) {
+        put_string(out, res.name);
+        for (size_t i = 0; i < in.properties.size(); ++i) {
+          const std::vector<int32_t> none;
+          const std::vector<int32_t>& values = i < res.values.size() ? res.values[i] : none;
+          put_u32(out, static_cast<uint32_t>(values.size()));
+          for (int32_t v : values) put_u32(out, static_cast<uint32_t>(v));
+        }
+      }
+    }
+  }
   return out;
 }
 
@@ -230,13 +358,9 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
   p.linked = *flags & kLinkedFlag;
   p.is_shader = *flags & kShaderFlag;
   p.has_resources = *flags & kResourcesFlag;
-  auto parameters = r.count("parameters", 8);
+  auto parameters = pairs(r, "parameters");
   if (!parameters) return parameters.error();
-  for (uint32_t k = 0; k < *parameters; ++k) {
-    auto pname = r.u32("parameter name"), value = pname ? r.u32("parameter value") : pname;
-    if (!value) return value.error();
-    p.parameters.emplace_back(*pname, static_cast<int32_t>(*value));
-  }
+  p.parameters = std::move(*parameters);
   auto log = r.string("info log");
   if (!log) return log.error();
   p.info_log = std::move(*log);
@@ -277,8 +401,9 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
       values.push_back(static_cast<int32_t>(*v));
     }
   if (auto tail = read_version_3(r, p); !tail) return tail.error();
+  if (auto tail = read_version_4(r, p); !tail) return tail.error();
   if (r.left() != 0)
-    return Error{fmt::format("glsGetProgramInterface reply: {} bytes after the transform feedback varyings", r.left())};
+    return Error{fmt::format("glsGetProgramInterface reply: {} bytes after the program resources", r.left())};
   if (p.is_program && p.is_shader)
     return Error{"glsGetProgramInterface reply: a name that is both a program and a shader"};
   const bool has_variables = !p.attributes.empty() || !p.uniforms.empty() || !p.uniform_blocks.empty();
@@ -292,6 +417,8 @@ Result<ProgramInterface> decode_program_interface(std::span<const uint8_t> bytes
     return Error{"glsGetProgramInterface reply: attached shaders of a name that is not a program"};
   if (!p.linked && (!p.block_pnames.empty() || p.has_resources))
     return Error{"glsGetProgramInterface reply: uniform block values or resources of a program that is not linked"};
+  if (!p.linked && (p.linked_stages || !p.stage_parameters.empty()))
+    return Error{"glsGetProgramInterface reply: linked stages or their parameters of a program that is not linked"};
   return p;
 }
 

@@ -12,7 +12,7 @@ add_custom_command(
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/gen_state.py
           --items ${CMAKE_CURRENT_SOURCE_DIR}/state_items.py --out-dir ${state_gen_dir} --gl-xml ${GLS_GL_XML}
           --pack-records ${PROJECT_BINARY_DIR}/generated/wire/glstream/wire_pack_records.h
-  DEPENDS gen_state.py state_items.py display_lists.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
+  DEPENDS gen_state.py state_items.py display_lists.py current_attrib_variants.py ${PROJECT_SOURCE_DIR}/glapi/gen_glapi.py
           ${PROJECT_BINARY_DIR}/generated/wire/glstream/wire_pack_records.h
   COMMENT "Generating the state tracker from state_items.py")
 add_custom_target(glstream_state_generated DEPENDS ${state_gen_outputs})
@@ -37,6 +37,7 @@ add_library(glstream_state STATIC
   display_lists.cpp
   render_modes.cpp
   pixel_maps.cpp
+  raster_position.cpp
   client_arrays.cpp
   legacy_arrays.cpp
   vertex_arrays.cpp

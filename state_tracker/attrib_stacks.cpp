@@ -246,6 +246,7 @@ void Context::push_attrib(GLbitfield mask) {
   // Texture objects and their bindings: restored by Mesa's pop_texture_group from copies
   // of the objects, which the tracker does not make.
   f.texture_objects_untracked = (mask & GL_TEXTURE_BIT) != 0;
+  f.raster = raster_;  // (raster_position.cpp)
   attrib_event_values_ = f.values;
   attrib_event_bits_ = 0;
   attrib_stack_.push_back(std::move(f));
@@ -302,6 +303,10 @@ void Context::pop_attrib() {
   }
   // Flagged by the pushed mask, not the changed groups: the changes to objects and draw
   // buffers that make Mesa restore them are not in the values compared.
+  // The raster position is part of Mesa's gl_current_attrib: restored with it when
+  // GL_CURRENT_BIT changed since the push (every raster change sets it), so not after a
+  // change under a nested push that was popped since (Mesa's OldPopAttribStateMask).
+  if (mask & GL_CURRENT_BIT) raster_ = f.raster;
   if (f.texture_objects_untracked) inexact_pop_ = true;
   // Draw and read buffers (framebuffer_buffers.cpp): Mesa's pop applies the buffers
   // saved from the draw framebuffer of the push to the one bound now, through

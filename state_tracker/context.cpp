@@ -222,9 +222,11 @@ bool Context::read_components(GLenum pname, T* out, Convert convert) const {
   double derived[16];
   int count = 0;
   bool normalized = false;
-  if (derived_query(pname, derived, &count, &normalized)) {
-    const FieldInfo as = {"(derived)", pname, normalized ? Type::Float : Type::Int, uint16_t(count), normalized,
-                          false, 0, 0, 0, 0, 0, true, 0, normalized};
+  // The raster position (raster_position.cpp): floats, as Mesa's TYPE_FLOAT(N)_4.
+  const bool raster = raster_query(pname, derived, &count, &normalized);
+  if (raster || derived_query(pname, derived, &count, &normalized)) {
+    const FieldInfo as = {"(derived)", pname, raster || normalized ? Type::Float : Type::Int, uint16_t(count),
+                          normalized, false, 0, 0, 0, 0, 0, true, 0, normalized && !raster};
     for (int i = 0; i < count; ++i) out[i] = convert(as, derived[i]);
     return true;
   }

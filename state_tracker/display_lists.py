@@ -78,6 +78,9 @@ RECORDED_AS = {
     'glTexParameterf': ('glTexParameterfv', '{0}, {1}, std::array<GLfloat, 4>{{{2}, 0, 0, 0}}.data()'),
     'glTexParameteri': ('glTexParameterfv', '{0}, {1}, std::array<GLfloat, 4>{{GLfloat({2}), 0, 0, 0}}.data()'),
     'glTexParameteriv': ('glTexParameterfv', '{0}, {1}, std::array<GLfloat, 4>{{GLfloat({2}[0]), 0, 0, 0}}.data()'),
+    # save_PointParameteriv: {params[0], 0, 0} for every pname (executed: three values for
+    # GL_POINT_DISTANCE_ATTENUATION).
+    'glPointParameteriv': ('glPointParameterfv', '{0}, std::array<GLfloat, 3>{{GLfloat({1}[0]), 0, 0}}.data()'),
 }
 
 # Compiled by Mesa, but executed at once when this condition on the arguments holds (Mesa
@@ -91,6 +94,10 @@ EXECUTED_AT_ONCE_IF = {
     'glVertexAttrib4fv': 'GLuint({0}) >= 16u',
     'glVertexAttrib4d': 'GLuint({0}) >= 16u',
 }
+# ... and every other form of glVertexAttrib (current_attrib_variants.py).
+import current_attrib_variants  # noqa: E402
+for _name in current_attrib_variants.vertex_attrib_forms():
+    EXECUTED_AT_ONCE_IF.setdefault(_name, 'GLuint({0}) >= 16u')
 
 # Compiled by Mesa; when this condition holds while compiling, what Mesa does is not known
 # to the tracker, which loses its state (Context::take_lost_list()): glDrawBuffers of more
@@ -98,6 +105,10 @@ EXECUTED_AT_ONCE_IF = {
 # GL_INVALID_VALUE of the same call outside a list.
 LOST_IF = {
     'glDrawBuffers': '{0} > 8',
+    # save_Bitmap copies the image: a null bitmap raises GL_OUT_OF_MEMORY, and the call is
+    # neither compiled nor executed (tested against OSMesa; a pixel unpack buffer's offset 0
+    # too, untested).
+    'glBitmap': '{6} == nullptr',
 }
 
 # Compiled by Mesa and not executed in GL_COMPILE_AND_EXECUTE (dlist.c's save function has

@@ -398,7 +398,8 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
             ['%s a%d' % (CTYPE[f.type], n) for n, (f, k) in enumerate(comps)]
         ref = (lambda f, k: 'v.%s[unit][%d]' % (f.id, k)) if it.units else (lambda f, k: 'v.%s[%d]' % (f.id, k))
         g.append('void Context::set_%s(%s) {' % (it.name, ', '.join(args)))
-        g.append('  if (%s) return;' % ' && '.join('%s == a%d' % (ref(f, k), n) for n, (f, k) in enumerate(comps)))
+        same = 'same_bits(%s, a%d)' if it.bitwise else '%s == a%d'
+        g.append('  if (%s) return;' % ' && '.join(same % (ref(f, k), n) for n, (f, k) in enumerate(comps)))
         for n, (f, k) in enumerate(comps):
             g.append('  %s = a%d;' % (ref(f, k), n))
         u = 'unit' if it.units else '0'
@@ -618,9 +619,10 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
         return 'const void* %s = nullptr;' % name
     if kind == 'texture_unit':
         return '%s %s = rnd_.texture_unit();' % (base, name)
-    if kind in ('fv', 'iv', 'dv', 'intptrv'):  # intptrv: GLintptr values (offsets)
+    if kind in ('fv', 'iv', 'sv', 'ubv', 'dv', 'intptrv'):  # intptrv: GLintptr values (offsets)
         n, lo, hi = rest
-        elem = {'fv': 'GLfloat', 'iv': 'GLint', 'dv': 'GLdouble', 'intptrv': 'GLintptr'}[kind]
+        elem = {'fv': 'GLfloat', 'iv': 'GLint', 'sv': 'GLshort', 'ubv': 'GLubyte', 'dv': 'GLdouble',
+                'intptrv': 'GLintptr'}[kind]
         fill = 'rnd_.real(%s, %s)' % (lo, hi) if kind in ('fv', 'dv') else 'rnd_.integer(%s, %s)' % (lo, hi)
         return ('%s %s_store[%s]; for (auto& e : %s_store) e = %s(%s); const %s* %s = %s_store;'
                 % (elem, name, n, name, elem, fill, elem, name, name))

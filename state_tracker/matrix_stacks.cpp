@@ -147,16 +147,20 @@ void Context::matrix_rotate(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) {
     const GLfloat length = std::sqrt(x * x + y * y + z * z);
     if (length <= 1.0e-4f) return;
     x /= length, y /= length, z /= length;
+    // Mesa's operand order (the products of the axis first), bit-exact against OSMesa
+    // (the raster position, raster_position.cpp, is computed from these matrices).
     const GLfloat one_c = 1.0f - cosine;
-    at(r, 0, 0) = one_c * x * x + cosine;
-    at(r, 0, 1) = one_c * x * y - z * sine;
-    at(r, 0, 2) = one_c * z * x + y * sine;
-    at(r, 1, 0) = one_c * x * y + z * sine;
-    at(r, 1, 1) = one_c * y * y + cosine;
-    at(r, 1, 2) = one_c * y * z - x * sine;
-    at(r, 2, 0) = one_c * z * x - y * sine;
-    at(r, 2, 1) = one_c * y * z + x * sine;
-    at(r, 2, 2) = one_c * z * z + cosine;
+    const GLfloat xx = x * x, yy = y * y, zz = z * z, xy = x * y, yz = y * z, zx = z * x;
+    const GLfloat xs = x * sine, ys = y * sine, zs = z * sine;
+    at(r, 0, 0) = one_c * xx + cosine;
+    at(r, 0, 1) = one_c * xy - zs;
+    at(r, 0, 2) = one_c * zx + ys;
+    at(r, 1, 0) = one_c * xy + zs;
+    at(r, 1, 1) = one_c * yy + cosine;
+    at(r, 1, 2) = one_c * yz - xs;
+    at(r, 2, 0) = one_c * zx - ys;
+    at(r, 2, 1) = one_c * yz + xs;
+    at(r, 2, 2) = one_c * zz + cosine;
   }
   multiply(s.top, r);
   matrix_changed(s);

@@ -130,4 +130,13 @@ bool Context::get_named_renderbuffer_parameteriv(GLuint renderbuffer, GLenum pna
   return read_renderbuffer_parameter(*rb, pname, out);
 }
 
+// The lookups of the two queries above, without their errors.
+const RenderbufferObject* Context::queried_renderbuffer(GLenum target, GLuint renderbuffer) const {
+  if (objects_left_to_gl_ || (!renderbuffer && target != GL_RENDERBUFFER)) return nullptr;
+  const GLuint name = renderbuffer ? renderbuffer : v.renderbuffer_binding[0];
+  const RenderbufferObject* rb =
+      name ? const_cast<FramebufferObjects&>(framebuffer_objects_).renderbuffer_object(name) : nullptr;
+  return rb && !rb->opaque ? rb : nullptr;
+}
+
 }  // namespace gls::state

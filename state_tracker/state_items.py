@@ -26,7 +26,7 @@
 #   int:lo:hi  uint:lo:hi  float:lo:hi  double:lo:hi  bool   name:POOL (objects the test made)
 #   any_name:POOL (of any key)  names:POOL (a pointer to 4)  texparam_value / texparam_vector (one or 4
 #   values for the previous argument, a glTexParameter pname; RandomArgs::tex_param_value)
-#   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi / intptrv:N:lo:hi  a pointer to N values.
+#   A|B  either form.  none: the command is left out of the random tests (say why).  fv:N:lo:hi / iv:N:lo:hi / intptrv:N:lo:hi  a pointer to N values (sv, ubv: GLshort, GLubyte).
 #   enums:N:LIST  a pointer to N enums, mostly members of LIST.
 
 class F:
@@ -53,8 +53,13 @@ class F:
 
 
 class Item:
-    def __init__(self, name, group, fields, emit, units=None, invalidates=None, broadcast=None, manual=False):
+    def __init__(self, name, group, fields, emit, units=None, invalidates=None, broadcast=None, manual=False,
+                 bitwise=False):
         self.name, self.group, self.fields, self.emit, self.units = name, group, fields, emit, units
+        # bitwise: GL stores every value its setters get (the current attributes), so -0
+        # after +0 is a change; other setters skip a value equal (==) to the current one,
+        # as Mesa's do.
+        self.bitwise = bitwise
         # manual: changed in place by hand-written Context code, which calls mark_<name>().
         self.manual = manual
         # invalidates: the item (all units) whose destination value emitting this one changes.
@@ -149,10 +154,10 @@ commands = []
 group_order = []
 
 
-def item(name, group, fields, emit, units=None, invalidates=None, broadcast=None, manual=False):
+def item(name, group, fields, emit, units=None, invalidates=None, broadcast=None, manual=False, bitwise=False):
     if group not in group_order:
         group_order.append(group)
-    items.append(Item(name, group, fields, emit, units, invalidates, broadcast, manual))
+    items.append(Item(name, group, fields, emit, units, invalidates, broadcast, manual, bitwise))
 
 
 def cmd(name, params, gen, body, child_first=False, returns=None):
@@ -515,6 +520,10 @@ cmd('glPointParameteri', 'GLenum pname, GLint param_',
 cmd('glPointParameterfv', 'GLenum pname, const GLfloat * params', 'enum:point_param_vector fv:4:-1:4', '''
   GLfloat p[3] = {params[0], 0, 0};
   if (pname == GL_POINT_DISTANCE_ATTENUATION) p[1] = params[1], p[2] = params[2];''' + POINT_PARAM_BODY)
+# (In a display list Mesa records {params[0], 0, 0}: display_lists.py RECORDED_AS.)
+cmd('glPointParameteriv', 'GLenum pname, const GLint * params', 'enum:point_param_vector iv:4:-1:4', '''
+  GLfloat p[3] = {GLfloat(params[0]), 0, 0};
+  if (pname == GL_POINT_DISTANCE_ATTENUATION) p[1] = GLfloat(params[1]), p[2] = GLfloat(params[2]);''' + POINT_PARAM_BODY)
 
 # --- Multisample ----------------------------------------------------------------------
 item('sample_coverage', 'multisample', [F('GL_SAMPLE_COVERAGE_VALUE', 'float', 1, 1),
@@ -655,6 +664,11 @@ cmd('glMapGrid2f', 'GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfl
   if (un < 1 || vn < 1) return error(GL_INVALID_VALUE);
   attrib_group_set(GL_EVAL_BIT);
   set_map2_grid(u1, u2, v1, v2, un, vn);''')
+# Mesa's double forms convert and call the float ones.
+cmd('glMapGrid1d', 'GLint un, GLdouble u1, GLdouble u2', 'int:-1:20 double:-2:2 double:-2:2', 'glMapGrid1f(un, GLfloat(u1), GLfloat(u2));')
+cmd('glMapGrid2d', 'GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2',
+    'int:-1:20 double:-2:2 double:-2:2 int:-1:20 double:-2:2 double:-2:2',
+    'glMapGrid2f(un, GLfloat(u1), GLfloat(u2), vn, GLfloat(v1), GLfloat(v2));')
 
 # --- Fog ------------------------------------------------------------------------------
 item('fog_mode', 'fog', [F('GL_FOG_MODE', 'enum', 1, 'GL_EXP')], 'glFogi(GL_FOG_MODE, *)')
@@ -745,6 +759,13 @@ cmd('glLightModeli', 'GLenum pname, GLint param', 'enum:light_model_scalar bool|
 cmd('glLightModelfv', 'GLenum pname, const GLfloat * params', 'enum:light_model_vector fv:4:-1.5:1.5', '''
   GLfloat p[4] = {params[0], 0, 0, 0};
   if (pname == GL_LIGHT_MODEL_AMBIENT) for (int i = 1; i < 4; ++i) p[i] = params[i];''' + LIGHT_MODEL_BODY)
+# Mesa's glLightModeliv reads four values for the ambient color, one for the scalars and
+# none for another pname.
+cmd('glLightModeliv', 'GLenum pname, const GLint * params', 'enum:light_model_vector iv:4:-3:3', '''
+  GLfloat p[4] = {0, 0, 0, 0};
+  if (pname == GL_LIGHT_MODEL_AMBIENT) for (int i = 0; i < 4; ++i) p[i] = int_to_float_norm(params[i]);
+  else if (pname == GL_LIGHT_MODEL_LOCAL_VIEWER || pname == GL_LIGHT_MODEL_TWO_SIDE ||
+           pname == GL_LIGHT_MODEL_COLOR_CONTROL) p[0] = GLfloat(params[0]);''' + LIGHT_MODEL_BODY)
 
 # --- Color material ---------------------------------------------------------------------
 # glColorMaterial while GL_COLOR_MATERIAL is on copies the current color into the
@@ -898,6 +919,10 @@ cmd('glTexGeni', 'GLenum coord, GLenum pname, GLint param', 'inverse_guard enum:
 cmd('glTexGenf', 'GLenum coord, GLenum pname, GLfloat param', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname enum:tex_gen_mode|float:-2:2', '''
   const GLfloat p[4] = {param, 0, 0, 0};
   tex_gen(coord, pname, p);''')
+cmd('glTexGend', 'GLenum coord, GLenum pname, GLdouble param',
+    'inverse_guard enum:tex_gen_coord enum:tex_gen_pname enum:tex_gen_mode|double:-2:2', '''
+  const GLfloat p[4] = {GLfloat(param), 0, 0, 0};
+  tex_gen(coord, pname, p);''')
 # The vector forms read 4 values for the planes only (as Mesa's glTexGeniv; another pname's
 # array may hold one: StateValuesByPname).
 cmd('glTexGenfv', 'GLenum coord, GLenum pname, const GLfloat * params', 'inverse_guard enum:tex_gen_coord enum:tex_gen_pname fv:4:-2:2', '''
@@ -960,6 +985,10 @@ cmd('glMultMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_mul
 cmd('glMultMatrixd', 'const GLdouble * m', 'matrix_guard dv:16:-2:2', 'matrix_multiply(to_float_matrix(m).data());')
 cmd('glLoadTransposeMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_load(transposed(m).data());')
 cmd('glMultTransposeMatrixf', 'const GLfloat * m', 'matrix_guard fv:16:-2:2', 'matrix_multiply(transposed(m).data());')
+cmd('glLoadTransposeMatrixd', 'const GLdouble * m', 'matrix_guard dv:16:-2:2',
+    'matrix_load(transposed(to_float_matrix(m).data()).data());')
+cmd('glMultTransposeMatrixd', 'const GLdouble * m', 'matrix_guard dv:16:-2:2',
+    'matrix_multiply(transposed(to_float_matrix(m).data()).data());')
 cmd('glTranslatef', 'GLfloat x, GLfloat y, GLfloat z', 'matrix_guard float:-3:3 float:-3:3 float:-3:3',
     'matrix_translate(x, y, z);')
 cmd('glTranslated', 'GLdouble x, GLdouble y, GLdouble z', 'matrix_guard double:-3:3 double:-3:3 double:-3:3',
@@ -1023,11 +1052,13 @@ cmd('glPatchParameterfv', 'GLenum pname, const GLfloat * values', 'enum:patch_fl
 # off in the destination (see "Materials" below); the setters call color_material_follow().
 item('current_color', 'current', [F('GL_CURRENT_COLOR', 'float', 4, 1, norm=True)],
      'code:d->glDisable(GL_COLOR_MATERIAL); d->glColor4f(v.current_color[0], v.current_color[1], '
-     'v.current_color[2], v.current_color[3]);', invalidates='enable_color_material')
+     'v.current_color[2], v.current_color[3]);', invalidates='enable_color_material', bitwise=True)
 item('current_secondary_color', 'current', [F('GL_CURRENT_SECONDARY_COLOR', 'float', 4, [0, 0, 0, 1], norm=True)],
-     'glSecondaryColor3f(v.current_secondary_color[0], v.current_secondary_color[1], v.current_secondary_color[2])')
-item('current_normal', 'current', [F('GL_CURRENT_NORMAL', 'float', 3, [0, 0, 1], norm=True)], 'glNormal3f(*)')
-item('current_fog_coord', 'current', [F('GL_CURRENT_FOG_COORD', 'float', 1, 0)], 'glFogCoordf(*)')
+     'glSecondaryColor3f(v.current_secondary_color[0], v.current_secondary_color[1], v.current_secondary_color[2])',
+     bitwise=True)
+item('current_normal', 'current', [F('GL_CURRENT_NORMAL', 'float', 3, [0, 0, 1], norm=True)], 'glNormal3f(*)',
+     bitwise=True)
+item('current_fog_coord', 'current', [F('GL_CURRENT_FOG_COORD', 'float', 1, 0)], 'glFogCoordf(*)', bitwise=True)
 cmd('glColor4f', 'GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha',
     'flush_after float:-2:2 float:-2:2 float:-2:2 float:-2:2', 'set_current_color(red, green, blue, alpha); color_material_follow();')
 # Not in the random tests: after a 4-component color, Mesa 22's glColor3f leaves alpha
@@ -1044,7 +1075,7 @@ cmd('glNormal3f', 'GLfloat nx, GLfloat ny, GLfloat nz', 'float:-2:2 float:-2:2 f
     'set_current_normal(nx, ny, nz);')
 cmd('glFogCoordf', 'GLfloat coord', 'float:-2:2', 'set_current_fog_coord(coord);')
 
-item('current_index', 'current', [F('GL_CURRENT_INDEX', 'float', 1, 1)], 'glIndexf(*)')
+item('current_index', 'current', [F('GL_CURRENT_INDEX', 'float', 1, 1)], 'glIndexf(*)', bitwise=True)
 item('edge_flag', 'current', [F('GL_EDGE_FLAG', 'bool', 1, 1)], 'glEdgeFlag(*)')
 cmd('glIndexf', 'GLfloat c', 'float:-3:300', 'set_current_index(c);')
 # Mesa keeps the flag as a float attribute and reads it back as (value == 1.0).
@@ -1054,7 +1085,7 @@ cmd('glEdgeFlag', 'GLboolean flag', 'bool', 'set_edge_flag(flag == 1);')
 # low three bits (`target & 7`), so any target is accepted.
 item('current_texture_coords', 'current_texture', [F('GL_CURRENT_TEXTURE_COORDS', 'float', 4, [0, 0, 0, 1],
                                                      fixed_function_unit='invalid_operation')],
-     'glMultiTexCoord4fv(GL_TEXTURE0 + %unit, &current_texture_coords)', units='texture_coord')
+     'glMultiTexCoord4fv(GL_TEXTURE0 + %unit, &current_texture_coords)', units='texture_coord', bitwise=True)
 cmd('glTexCoord4f', 'GLfloat s_, GLfloat t_, GLfloat r_, GLfloat q_', 'float:-3:3 float:-3:3 float:-3:3 float:-3:3',
     'set_current_texture_coords(0, s_, t_, r_, q_);')
 # Not in the random tests, like glColor3f: the spec (and the tracker) fill r, q with 0, 1;
@@ -1067,6 +1098,53 @@ cmd('glMultiTexCoord2f', 'GLenum target, GLfloat s_, GLfloat t_', 'none',
     'set_current_texture_coords(target & 7u, s_, t_, 0, 1);')
 cmd('glMultiTexCoord4fv', 'GLenum target, const GLfloat * v_', 'texture_unit fv:4:-3:3',
     'set_current_texture_coords(target & 7u, v_[0], v_[1], v_[2], v_[3]);')
+
+# --- Current raster position (hand-written, raster_position.cpp) ----------------------
+# glWindowPos{2,3}{s,i,f,d}{,v}, GL_MESA_window_pos's glWindowPos4*MESA (the ARB and MESA
+# 2/3-component forms are gl.xml aliases), glRasterPos{2,3,4}{s,i,f,d}{,v}, glBitmap's
+# move; GL_CURRENT_RASTER_* answered from it (Diff/Switch leave it to the stream). One
+# form of each kind is in the random tests (the others are the same setter with another
+# argument type: every form in them would crowd out the other commands).
+RASTER_TYPES = [('s', 'GLshort'), ('i', 'GLint'), ('f', 'GLfloat'), ('d', 'GLdouble')]
+RANDOM_RASTER_FORMS = {'glWindowPos2i', 'glWindowPos3f', 'glWindowPos3dv', 'glWindowPos2sv', 'glWindowPos4fMESA',
+                       'glRasterPos2f', 'glRasterPos3f', 'glRasterPos4f', 'glRasterPos3iv', 'glRasterPos4dv'}
+
+
+def raster_command(name, n, suffix, ctype, vector, setter, padding, window):
+    # Window coordinates past the 64 x 48 drawable, z around [0, 1]; object coordinates
+    # within [-2, 2], w near 1 (a vector form: every component in the x range).
+    xy = '-20:80' if window else '-2:2'
+    integer = suffix in ('s', 'i')
+    ranges = [xy, xy] + (['0:1', '1:1'] if integer else ['-0.5:1.5' if window else '-2:2', '0.5:1.5'])
+    coords = ['x', 'y', 'z', 'w'][:n]
+    args = ['GLfloat(%s)' % ('v_[%d]' % i if vector else c) for i, c in enumerate(coords)] + padding
+    if vector:
+        params, gen = 'const %s * v_' % ctype, '%sv:%d:%s' % (suffix, n, xy)
+    else:
+        kind = 'int' if integer else 'float' if suffix == 'f' else 'double'
+        params, gen = ', '.join('%s %s' % (ctype, c) for c in coords), ' '.join('%s:%s' % (kind, r) for r in ranges[:n])
+    cmd(name, params, gen if name in RANDOM_RASTER_FORMS else 'none', '%s(%s);' % (setter, ', '.join(args)))
+
+
+for n in (2, 3):
+    for suffix, ctype in RASTER_TYPES:
+        for vector in (False, True):
+            name = 'glWindowPos%d%s%s' % (n, suffix, 'v' if vector else '')
+            raster_command(name, n, suffix, ctype, vector, 'window_pos', ['0.0f', '1.0f'][n - 2:], True)
+for suffix, ctype in RASTER_TYPES:
+    for vector in (False, True):
+        name = 'glWindowPos4%s%sMESA' % (suffix, 'v' if vector else '')
+        raster_command(name, 4, suffix, ctype, vector, 'window_pos', [], True)
+for n in (2, 3, 4):
+    for suffix, ctype in RASTER_TYPES:
+        for vector in (False, True):
+            name = 'glRasterPos%d%s%s' % (n, suffix, 'v' if vector else '')
+            raster_command(name, n, suffix, ctype, vector, 'raster_pos', ['0.0f', '1.0f'][n - 2:], False)
+# Widths and heights of 0 or -1 (GL_INVALID_VALUE): the move without drawing (a bitmap
+# given: a null one in a display list is Mesa's GL_OUT_OF_MEMORY, display_lists.py).
+cmd('glBitmap', 'GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove, '
+    'const GLubyte * bitmap_', 'int:-1:0 int:-1:0 float:-2:2 float:-2:2 float:-8:8 float:-8:8 ubv:1:0:255',
+    'bitmap(width, height, xmove, ymove); (void)xorig; (void)yorig; (void)bitmap_;')
 
 item('list_base', 'lists', [F('GL_LIST_BASE', 'int')], 'glListBase(*)')  # Mesa reads it as a signed int
 cmd('glListBase', 'GLuint base', 'uint:0:4294967295', 'set_list_base(GLint(base)); attrib_group_set(GL_LIST_BIT);')
@@ -1779,7 +1857,7 @@ cmd('glTexEnviv', 'GLenum target, GLenum pname, const GLint * params',
 item('current_vertex_attrib', 'vertex_attrib', [F('GL_CURRENT_VERTEX_ATTRIB', 'float', 4, [0, 0, 0, 1],
                                                   id='current_vertex_attrib', plain=False, query='vertex_attrib')],
      'code:(void)cursor; if (unit != 0) d->glVertexAttrib4fv(unit, v.current_vertex_attrib[unit]);',
-     units='vertex_attrib')
+     units='vertex_attrib', bitwise=True)
 VERTEX_ATTRIB_CHECK = '''
   if (index >= GLuint(limits_.max_vertex_attribs)) return error(GL_INVALID_VALUE);
   if (index == 0) return;  // glVertex: a vertex, no current value
@@ -1798,6 +1876,10 @@ cmd('glVertexAttrib4fv', 'GLuint index, const GLfloat * v_', 'uint:1:17 fv:4:-2:
 cmd('glVertexAttrib4d', 'GLuint index, GLdouble x, GLdouble y, GLdouble z, GLdouble w',
     'uint:1:17 double:-2:2 double:-2:2 double:-2:2 double:-2:2',
     VERTEX_ATTRIB_CHECK + 'set_current_vertex_attrib(index, GLfloat(x), GLfloat(y), GLfloat(z), GLfloat(w));')
+
+# Every other form of the current-attribute setters above (current_attrib_variants.py).
+import current_attrib_variants  # noqa: E402
+current_attrib_variants.add_current_attrib_variants(cmd, {c.name for c in commands})
 
 # Enables last: they refer to every enable item above.
 ENABLE_SWITCH = '\n'.join(['    case %s: set_enable_%s(VALUE);%s return;' %

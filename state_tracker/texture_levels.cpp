@@ -178,7 +178,16 @@ void Context::tex_image(int dims, GLenum target, GLint level, GLint internalform
     return;
   }
   if (o->immutable) return error(GL_INVALID_OPERATION);
-  o->levels[texture_level_key(face_of(target), level)] = {true, width, height, depth, GLenum(internalformat)};
+  TextureLevel image{true, width, height, depth, GLenum(internalformat), format, type};
+  // Mesa reuses the format of the level below for the same internal format.
+  if (level > 0)
+    if (auto below = o->levels.find(texture_level_key(face_of(target), level - 1));
+        below != o->levels.end() && (!below->second.known || (below->second.width > 0 &&
+                                                              below->second.internal_format == image.internal_format))) {
+      image.format = below->second.format, image.type = below->second.type;
+      image.format_key_known = below->second.known && below->second.format_key_known;
+    }
+  o->levels[texture_level_key(face_of(target), level)] = image;
 }
 
 void Context::tex_storage(int dims, TextureObject* o, GLenum target, GLsizei levels, GLenum internalformat,
@@ -307,6 +316,30 @@ bool Context::tex_level_parameter(GLenum target, GLuint texture, bool dsa, GLint
   if (!o) return false;
   *object_found = true;
   return read_tex_level_parameter(*o, target, level, pname, out);
+}
+
+// The lookup of tex_level_parameter and read_tex_level_parameter, without their errors.
+QueriedTexLevel Context::queried_tex_level(GLenum target, GLuint texture, bool dsa, GLint level) const {
+  if (objects_left_to_gl_) return {};
+  const TextureObject* o = nullptr;
+  if (dsa) {
+    o = texture ? objects_.textures().find(texture) : nullptr;
+    if (!o) return {};
+    target = o->target;
+  }
+  if (is_proxy(target) || target == GL_TEXTURE_BUFFER || !is_level_query_target(target, dsa)) return {};
+  const GLenum object_target = is_cube_face(target) ? GL_TEXTURE_CUBE_MAP : target;
+  if (!dsa) {
+    const int index = texture_target_index(object_target);
+    const GLuint name = bound_texture(active_unit(), index);
+    o = name ? objects_.textures().find(name) : &objects_.textures().default_object(index);
+  }
+  const GLint count = query_level_count(target);
+  if (!o || level < 0 || (count > 0 && level >= count) || level >= kKnownLevels || o->opaque || o->levels_unknown)
+    return {};
+  const auto it = o->levels.find(texture_level_key(face_of(target), level));
+  if (it == o->levels.end() || !it->second.known) return {};
+  return {object_target, &it->second};
 }
 
 bool Context::get_tex_level_parameteriv(GLenum target, GLint level, GLenum pname, GLint* out) const {

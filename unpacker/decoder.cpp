@@ -81,6 +81,10 @@ uint8_t* RecordContext::probe_again(std::span<const ProbedOutput> outputs) {
 }
 
 void RecordContext::send_probed_reply(uint64_t payload, std::span<const ProbedOutput> outputs) {
+  send_reply(finish_probe(payload, outputs));
+}
+
+uint64_t RecordContext::finish_probe(uint64_t payload, std::span<const ProbedOutput> outputs) {
   auto* out = reinterpret_cast<uint8_t*>(reply_.data());
   const auto* second = second_used_ ? reinterpret_cast<const uint8_t*>(second_.data()) : nullptr;
   const uint64_t map_bytes = written_map_size(outputs);
@@ -94,7 +98,7 @@ void RecordContext::send_probed_reply(uint64_t payload, std::span<const ProbedOu
   // written after both runs, and the bytes between the payload and the map are zeroed.
   if (map_bytes) std::memset(out + payload, 0, size_t(align8(payload) - payload));
   second_used_ = false;
-  send_reply(probed_reply_size(payload, map_bytes));
+  return probed_reply_size(payload, map_bytes);
 }
 
 Decoder::Decoder(const GlsDispatch& target, std::shared_ptr<NameSpaces> names, DecodeLimits limits)

@@ -1,6 +1,8 @@
 // Server-side object names: translation of client names (docs/decisions.md "Object names").
 #include "glstream/wire_decoder.h"
 
+#include <type_traits>
+
 namespace gls::wire {
 
 uint32_t NameSpaces::to_server(uint32_t context, NameType type, uint32_t client) const {
@@ -12,16 +14,36 @@ uint32_t NameSpaces::to_server(uint32_t context, NameType type, uint32_t client)
   return it == scope->second.end() ? client : it->second;
 }
 
+uint32_t NameSpaces::to_client(uint32_t context, NameType type, uint32_t server) const {
+  if (server == 0 || !any_renamed_.load(std::memory_order_relaxed)) return server;
+  std::lock_guard lock(mutex_);
+  const auto key = std::make_pair(groups_.scope(context, type), type);
+  auto back = client_of_.find(key);
+  if (back != client_of_.end()) {
+    auto it = back->second.find(server);
+    if (it != back->second.end()) return it->second;
+  }
+  // Not GL's answer for any renamed client name: the same number on both sides, unless
+  // the client's object of that number lives under another server name.
+  auto scope = renamed_.find(key);
+  return scope != renamed_.end() && scope->second.count(server) ? 0 : server;
+}
+
 void NameSpaces::bind(uint32_t context, NameType type, uint32_t client, uint32_t server) {
   std::lock_guard lock(mutex_);
   auto key = std::make_pair(groups_.scope(context, type), type);
-  if (client == server) {
-    // Identity: forget an older renaming of this name, if any.
-    auto scope = renamed_.find(key);
-    if (scope != renamed_.end()) scope->second.erase(client);
-    return;
+  auto& forward = renamed_[key];
+  auto& back = client_of_[key];
+  // An older renaming of this client name, and an older client of this server name (an
+  // object GL deleted, whose name it handed out again), no longer hold.
+  if (auto old = forward.find(client); old != forward.end()) {
+    if (auto b = back.find(old->second); b != back.end() && b->second == client) back.erase(b);
+    forward.erase(old);
   }
-  renamed_[key][client] = server;
+  back.erase(server);
+  if (client == server) return;  // identity: nothing stored
+  forward[client] = server;
+  back[server] = client;
   any_renamed_.store(true, std::memory_order_relaxed);
 }
 
@@ -56,6 +78,47 @@ const GLuint* RecordContext::names_array(NameType type, const GLuint* client, ui
 GLsync RecordContext::sync(uint64_t id) const {
   if (!names) return reinterpret_cast<GLsync>(static_cast<uintptr_t>(id));
   return names->sync(id);
+}
+
+namespace {
+// A name as GL converts it to T, and back (names are far below 2^24: floats hold them).
+template <typename T>
+bool as_name(T v, uint32_t* name) {
+  if constexpr (std::is_integral_v<T>) {
+    if constexpr (std::is_signed_v<T>)
+      if (v < 0) return false;
+    if (static_cast<uint64_t>(v) > 0xFFFFFFFFu) return false;
+  } else {
+    if (!(v >= 0 && v <= T(4294967295.0)) || T(static_cast<uint32_t>(v)) != v) return false;
+  }
+  *name = static_cast<uint32_t>(v);
+  return true;
+}
+
+template <typename T>
+void translate_back(const NameSpaces* names, uint32_t context, NameType type, T* values, uint64_t count) {
+  if (!names || !values) return;
+  for (uint64_t i = 0; i < count; ++i) {
+    uint32_t server;
+    if (as_name(values[i], &server)) values[i] = static_cast<T>(names->to_client(context, type, server));
+  }
+}
+}  // namespace
+
+void RecordContext::names_to_client(NameType type, GLuint* values, uint64_t count) const {
+  translate_back(names, current_context, type, values, count);
+}
+void RecordContext::names_to_client(NameType type, GLint* values, uint64_t count) const {
+  translate_back(names, current_context, type, values, count);
+}
+void RecordContext::names_to_client(NameType type, GLint64* values, uint64_t count) const {
+  translate_back(names, current_context, type, values, count);
+}
+void RecordContext::names_to_client(NameType type, GLfloat* values, uint64_t count) const {
+  translate_back(names, current_context, type, values, count);
+}
+void RecordContext::names_to_client(NameType type, GLdouble* values, uint64_t count) const {
+  translate_back(names, current_context, type, values, count);
 }
 
 void RecordContext::created(NameType type, const GLuint* client, const GLuint* server, uint64_t count) {

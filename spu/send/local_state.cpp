@@ -11,6 +11,7 @@
 
 #include "glstream/gl_api_info.h"
 #include "glstream/state/context.h"
+#include "format_cache.h"
 #include "program_cache.h"
 
 namespace gls::send {
@@ -30,6 +31,7 @@ struct AppContext {
   // creating a sharing context; the owning thread then leaves the objects to GL.
   std::atomic<bool> shares_objects{false};
   ProgramCache programs;  // its programs' interfaces (program_cache.h), unless it shares objects
+  FormatCache formats;    // driver-chosen format facts (format_cache.h)
 };
 
 const GlsHost* host = nullptr;
@@ -43,6 +45,7 @@ std::function<uint64_t()> round_trips_of_thread;
 std::mutex mutex;  // contexts and window_sizes (contexts are used by one thread at a time)
 std::map<GLuint, std::unique_ptr<AppContext>> contexts;
 std::map<GLuint, std::pair<GLint, GLint>> window_sizes;
+std::map<GLuint, DrawableVisual> window_visuals;  // (format_cache.h; under `mutex` too)
 std::atomic<uint64_t> local_answers{0}, untracked{0}, lost_sync{0};
 std::atomic<const char*> first_lost_sync{nullptr};
 thread_local AppContext* current = nullptr;
@@ -210,6 +213,12 @@ void GLAPIENTRY make_current(GLuint draw, GLuint read, GLuint context) {
   if (a && a->started && a->state && !(a == current && a->draw == draw && a->read == read))
     a->state->made_current_again();
   if (a && !a->started) start(a, draw);
+  if (a) {  // its default framebuffer's facts: the drawable's visual, the rest fetched again when asked
+    DrawableVisual visual;
+    std::lock_guard lock(mutex);
+    if (auto it = window_visuals.find(draw); it != window_visuals.end()) visual = it->second;
+    a->formats.drawable_changed(visual);
+  }
   if (a) a->draw = draw, a->read = read;
   current = a;
   point_tracking();
@@ -224,6 +233,7 @@ void GLAPIENTRY window_create(GLuint id, GLuint64 native, const GLchar* display,
   {
     std::lock_guard lock(mutex);
     window_sizes[id] = size;
+    window_visuals[id] = drawable_visual(attribs);
   }
   forward.glsWindowCreate(id, native, display, attribs);
 }
@@ -240,6 +250,7 @@ void GLAPIENTRY window_destroy(GLuint id) {
   {
     std::lock_guard lock(mutex);
     window_sizes.erase(id);
+    window_visuals.erase(id);
   }
   forward.glsWindowDestroy(id);
 }
@@ -280,6 +291,11 @@ void answer(F ask) {
   if (a->state)
     if (GLenum e = a->state->get_error(); e != GL_NO_ERROR && a->query_error == GL_NO_ERROR) a->query_error = e;
   if (round_trips_of_thread() == before) local_answers++;
+}
+
+GlsDispatch direct_entries{};  // the tracker's query entries answer_directly() calls
+void answer_directly(void*, const GlsCall* call) {
+  answer([&] { host->forward(&direct_entries, call); });
 }
 
 #define GLS_QUERY(Name, Params, Args) \
@@ -446,13 +462,17 @@ std::string family(const std::string& name) {
 
 // Untracked commands that change state the tracker answers: untracked variants of a
 // tracked setter (same family), and these, which change tracked state as a side effect.
+// Deleting a shader, program, sync or query object changes none (a program deleted while
+// in use stays GL_CURRENT_PROGRAM; the program cache follows the deletion itself).
 const std::regex kSideEffects(
     "gl(ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
-    "Delete.*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
+    "Delete(?!(Shader|Program|ObjectARB|Sync|Queries|QueriesARB)$).*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
     "BindImageTextures?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
     "Framebuffer(Draw|Read)Buffers?EXT|(Named)?RenderbufferStorage.*(EXT|AMD|NV)|"
     "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
     "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax|"
+    // current attributes the tracker does not store: integer and double generic ones, packed forms
+    "VertexAttrib[IL][1-4].*|(Color|SecondaryColor|Normal|TexCoord|MultiTexCoord|VertexAttrib)P[1-4].*|"
     // other extensions' forms of the legacy array pointers (legacy_arrays.cpp follows the core and EXT ones)
     "(Vertex|Normal|Color|SecondaryColor|FogCoord|Index|EdgeFlag|TexCoord)Pointer(ListIBM|vINTEL)|"
     // texture and buffer objects made or given storage by calls the tracker does not follow
@@ -515,7 +535,12 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glMapBufferARB = map_MapBufferARB;  // (the tracking follows gl.xml's aliases)
   self->glUnmapBufferARB = map_UnmapBufferARB;
   state::install_local_queries(&local_entries);
-  // Queries the tracker answers that are not wrapped below are answered by it directly.
+  // Format pnames the driver's choice decides: the tracker's errors, then a cache per format.
+  install_format_cache(&local_entries, &forward, [] {
+    AppContext* a = current;
+    return a && a->state && a->in_sync ? FormatCacheUse{a->state.get(), &a->formats} : FormatCacheUse{};
+  });
+  // Queries the tracker answers that are not wrapped below: answer_directly() (the end).
   state::install_local_queries(self);
   self->glGetBooleanv = query_GetBooleanv;
   self->glGetIntegerv = query_GetIntegerv;
@@ -582,7 +607,17 @@ Result<void> install_local_state(const GlsHost* h, GlsDispatch* self, std::funct
   self->glsWindowCreate = window_create;
   self->glsWindowSize = window_size;
   self->glsWindowDestroy = window_destroy;
-  // Program queries (over every entry above: glDeleteProgram's loss of sync included).
+  // The tracker's other query entries (glGetTexGenfv, glGetMaterialfv, glGetClipPlane...):
+  // through answer() too, by a generic closure, so their errors are kept and they count.
+  std::vector<const char*> direct;
+  auto* mine = reinterpret_cast<void* const*>(self);
+  auto* tracker_entries = reinterpret_cast<void* const*>(&local_entries);
+  for (int fn = 0; fn < GLS_FUNCTION_COUNT; ++fn)
+    if (tracker_entries[fn] && mine[fn] == tracker_entries[fn]) direct.push_back(gls_function_table[fn].name);
+  direct.push_back(nullptr);
+  if (direct.size() > 1 && host->intercept(self, direct.data(), answer_directly, nullptr, &direct_entries) < 0)
+    return Error{"cannot intercept the state tracker's query entries"};
+  // Program queries (over every entry above).
   install_program_cache(self, [] {
     AppContext* a = current;
     return a && !a->shares_objects.load() ? &a->programs : nullptr;

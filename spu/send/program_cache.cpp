@@ -85,13 +85,18 @@ bool active_variable(const std::vector<wire::ProgramVariable>* variables, GLuint
 
 // A plain identifier (no '.', '[' or "gl_") that no variable is, nor begins at '[' or
 // '.' (a struct, an array): GL finds nothing for it.
-bool absent_identifier(const std::vector<wire::ProgramVariable>& variables, std::string_view name) {
+bool absent_identifier(const std::vector<std::string_view>& names, std::string_view name) {
   if (!plain_name(name) || name.rfind("gl_", 0) == 0 || name.find_first_of(".[") != name.npos) return false;
-  for (const wire::ProgramVariable& v : variables)
-    if (v.name == name || (v.name.size() > name.size() && v.name.compare(0, name.size(), name) == 0 &&
-                           (v.name[name.size()] == '[' || v.name[name.size()] == '.')))
+  for (std::string_view v : names)
+    if (v == name ||
+        (v.size() > name.size() && v.compare(0, name.size(), name) == 0 && (v[name.size()] == '[' || v[name.size()] == '.')))
       return false;
   return true;
+}
+bool absent_identifier(const std::vector<wire::ProgramVariable>& variables, std::string_view name) {
+  std::vector<std::string_view> names;
+  for (const wire::ProgramVariable& v : variables) names.push_back(v.name);
+  return absent_identifier(names, name);
 }
 
 }  // namespace program_cache_detail
@@ -99,17 +104,24 @@ bool absent_identifier(const std::vector<wire::ProgramVariable>& variables, std:
 namespace {
 using namespace program_cache_detail;
 
-constexpr GLsizei kFirstAsk = 4096;  // most programs' interfaces fit: one round trip
+constexpr GLsizei kFirstAsk = 16384;  // most programs' interfaces (resource tables included) fit: one round trip
 
 // --- the setters that make a program's cached answers stale ---
 GLuint GLAPIENTRY CreateProgram() {
   GLuint p = server.glCreateProgram();
-  if (ProgramCache* c = cache()) c->created(p);
+  if (ProgramCache* c = cache()) {
+    c->created(p);
+    c->stages().program_created(p);
+  }
   return p;
 }
+// GL makes the program, attaches a shader of `type`, links it and detaches the shader.
 GLuint GLAPIENTRY CreateShaderProgramv(GLenum type, GLsizei count, const GLchar* const* strings) {
   GLuint p = server.glCreateShaderProgramv(type, count, strings);
-  if (ProgramCache* c = cache()) c->created(p);
+  if (ProgramCache* c = cache()) {
+    c->created(p);
+    c->stages().linked_as(p, ProgramStages::stage_bit(type));
+  }
   return p;
 }
 #define GLS_CHANGES(Name, Params, Args, program, effect)  \
@@ -117,11 +129,24 @@ GLuint GLAPIENTRY CreateShaderProgramv(GLenum type, GLsizei count, const GLchar*
     server.gl##Name Args;                                 \
     if (ProgramCache* c = cache()) c->effect(program);    \
   }
-GLS_CHANGES(LinkProgram, (GLuint p), (p), p, changed)
-GLS_CHANGES(LinkProgramARB, (GLhandleARB p), (p), p, changed)
+// The stages followed (program_stages.h): what is attached at the link, the shaders made.
+#define GLS_STAGES(Name, Params, Args, effect)  \
+  void GLAPIENTRY Name Params {                 \
+    server.gl##Name Args;                       \
+    if (ProgramCache* c = cache()) effect;      \
+  }
+GLS_STAGES(LinkProgram, (GLuint p), (p), (c->stages().linking(p), c->changed(p)))
+GLS_STAGES(LinkProgramARB, (GLhandleARB p), (p), (c->stages().linking(p), c->changed(p)))
+GLS_STAGES(ProgramBinary, (GLuint p, GLenum f, const void* b, GLsizei n), (p, f, b, n),
+           (c->stages().linked_as(p, 0), c->changed(p)))
+GLS_STAGES(AttachShader, (GLuint p, GLuint s), (p, s), (c->stages().attached(p, s), c->changed(p)))
+GLS_STAGES(AttachObjectARB, (GLhandleARB p, GLhandleARB s), (p, s), (c->stages().attached(p, s), c->changed(p)))
+GLS_STAGES(DetachShader, (GLuint p, GLuint s), (p, s), (c->stages().detached(p, s), c->changed(p)))
+GLS_STAGES(DetachObjectARB, (GLhandleARB p, GLhandleARB s), (p, s), (c->stages().detached(p, s), c->changed(p)))
+GLS_STAGES(DeleteProgram, (GLuint p), (p), (c->stages().program_deleted(p), c->deleted(p)))
+#undef GLS_STAGES
 GLS_CHANGES(ValidateProgram, (GLuint p), (p), p, changed)  // may rewrite the info log
 GLS_CHANGES(ValidateProgramARB, (GLhandleARB p), (p), p, changed)
-GLS_CHANGES(ProgramBinary, (GLuint p, GLenum f, const void* b, GLsizei n), (p, f, b, n), p, changed)
 GLS_CHANGES(ProgramParameteri, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
 GLS_CHANGES(ProgramParameteriARB, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
 GLS_CHANGES(ProgramParameteriEXT, (GLuint p, GLenum n, GLint v), (p, n, v), p, changed)
@@ -131,13 +156,8 @@ GLS_CHANGES(TransformFeedbackVaryings, (GLuint p, GLsizei n, const GLchar* const
 GLS_CHANGES(TransformFeedbackVaryingsEXT, (GLuint p, GLsizei n, const GLchar* const* v, GLenum m), (p, n, v, m), p,
             changed)
 GLS_CHANGES(TransformFeedbackVaryingsNV, (GLuint p, GLsizei n, const GLint* l, GLenum m), (p, n, l, m), p, changed)
-GLS_CHANGES(DeleteProgram, (GLuint p), (p), p, deleted)
 GLS_CHANGES(DeleteObjectARB, (GLhandleARB p), (p), p, deleted)
 // GL_ATTACHED_SHADERS.
-GLS_CHANGES(AttachShader, (GLuint p, GLuint s), (p, s), p, changed)
-GLS_CHANGES(AttachObjectARB, (GLhandleARB p, GLhandleARB s), (p, s), p, changed)
-GLS_CHANGES(DetachShader, (GLuint p, GLuint s), (p, s), p, changed)
-GLS_CHANGES(DetachObjectARB, (GLhandleARB p, GLhandleARB s), (p, s), p, changed)
 // Shaders: a source (GL_SHADER_SOURCE_LENGTH), a compile or specialization (status, log).
 GLS_CHANGES(ShaderSource, (GLuint s, GLsizei n, const GLchar* const* t, const GLint* l), (s, n, t, l), s, changed)
 GLS_CHANGES(ShaderSourceARB, (GLhandleARB s, GLsizei n, const GLcharARB** t, const GLint* l), (s, n, t, l), s, changed)
@@ -153,7 +173,10 @@ GLS_CHANGES(DeleteShader, (GLuint s), (s), s, deleted)
 #undef GLS_CHANGES
 GLuint GLAPIENTRY CreateShader(GLenum type) {
   GLuint s = server.glCreateShader(type);
-  if (ProgramCache* c = cache()) c->created(s);
+  if (ProgramCache* c = cache()) {
+    c->created(s);
+    c->stages().shader_created(s, type);
+  }
   return s;
 }
 void GLAPIENTRY ShaderBinary(GLsizei count, const GLuint* shaders, GLenum format, const void* binary, GLsizei length) {
@@ -186,8 +209,18 @@ bool cached_string(const wire::ProgramInterface* p, std::string wire::ProgramInt
   return true;
 }
 
+// A stage's pname (or GL_COMPUTE_WORK_GROUP_SIZE's three values) where the record has
+// it: the program's last link linked that stage. Without the stage GL raises an error.
+bool cached_stage_parameter(const wire::ProgramInterface* p, GLenum pname, GLint* params) {
+  const std::vector<int32_t>* values = p && params && p->linked ? p->stage_parameter(pname) : nullptr;
+  if (!values) return false;
+  std::copy(values->begin(), values->end(), params);
+  local_answers++;
+  return true;
+}
 void GLAPIENTRY GetProgramiv(GLuint program, GLenum pname, GLint* params) {
-  if (!cached_parameter(params ? interface_of(program) : nullptr, pname, params))
+  const wire::ProgramInterface* p = params ? interface_of(program) : nullptr;
+  if (!cached_parameter(p, pname, params) && !cached_stage_parameter(p, pname, params))
     server.glGetProgramiv(program, pname, params);
 }
 GLboolean GLAPIENTRY IsProgram(GLuint program) {
@@ -303,13 +336,13 @@ void GLAPIENTRY GetShaderSource(GLuint shader, GLsizei buf_size, GLsizei* length
 }
 
 // The interface from the server: one round trip, two for one over kFirstAsk bytes.
-std::optional<wire::ProgramInterface> fetch(GLuint program, const GlsDispatch& gl) {
+std::optional<wire::ProgramInterface> fetch(GLuint program, GLbitfield stages, const GlsDispatch& gl) {
   std::vector<uint8_t> reply(static_cast<size_t>(kFirstAsk), 0);
   GLsizei written = 0;
-  gl.glsGetProgramInterface(program, GLsizei(reply.size()), &written, reply.data());
+  gl.glsGetProgramInterface(program, stages, GLsizei(reply.size()), &written, reply.data());
   if (written > kFirstAsk && uint32_t(written) <= wire::kMaxProgramInterfaceBytes) {
     reply.assign(size_t(written), 0);
-    gl.glsGetProgramInterface(program, written, &written, reply.data());
+    gl.glsGetProgramInterface(program, stages, written, &written, reply.data());
   }
   Result<wire::ProgramInterface> p =
       written >= 0 && size_t(written) <= reply.size()
@@ -349,7 +382,7 @@ const wire::ProgramInterface* ProgramCache::fetched(GLuint name, const GlsDispat
   Entry& e = it->second;
   if (!e.fetched) {
     e.fetched = true;
-    e.interface = fetch(name, gl);
+    e.interface = fetch(name, stages_.linked(name), gl);
   }
   return e.interface ? &*e.interface : nullptr;
 }
@@ -463,6 +496,7 @@ void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cac
   self->glTransformFeedbackVaryingsEXT = TransformFeedbackVaryingsEXT;
   self->glTransformFeedbackVaryingsNV = TransformFeedbackVaryingsNV;
   install_resource_queries(self);
+  install_interface_queries(self);
 }
 
 uint64_t program_cache_local_answers() { return local_answers.load(); }

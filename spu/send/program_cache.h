@@ -17,6 +17,7 @@
 
 #include "glstream/gl_api.h"
 #include "glstream/program_interface.h"
+#include "program_stages.h"
 
 namespace gls::send {
 
@@ -37,6 +38,8 @@ class ProgramCache {
   // `program`'s interface if it was fetched already (never fetches): for setters whose
   // effect the cache follows (glUniformBlockBinding).
   wire::ProgramInterface* fetched_interface(GLuint program);
+  // The stages each program's last link linked (told to the server at the fetch).
+  ProgramStages& stages() { return stages_; }
 
  private:
   struct Entry {
@@ -45,6 +48,7 @@ class ProgramCache {
   };
   const wire::ProgramInterface* fetched(GLuint name, const GlsDispatch& server);
   std::map<GLuint, Entry> programs_;  // and shaders
+  ProgramStages stages_;
 };
 
 // The location glGetUniformLocation / glGetAttribLocation answers for `name`, derived

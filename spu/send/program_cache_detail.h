@@ -30,12 +30,14 @@ void copy_string(const std::string& s, GLsizei buf_size, GLsizei* length, GLchar
 bool plain_name(std::string_view name);
 // Whether GL finds no variable of `variables` for `name`, decided from the names alone.
 bool absent_identifier(const std::vector<wire::ProgramVariable>& variables, std::string_view name);
+bool absent_identifier(const std::vector<std::string_view>& names, std::string_view name);
 // A listed variable's name (and size, type) by index as glGetActiveUniform writes it;
 // false where GL must answer (an error, a NULL name, bufSize 0).
 bool active_variable(const std::vector<wire::ProgramVariable>* variables, GLuint index, GLsizei buf_size,
                      GLsizei* length, GLint* size, GLenum* type, GLchar* name);
 
-// Installs program_resource_queries.cpp's wrappers.
+// Installs program_resource_queries.cpp's wrappers, and program_interface_queries.cpp's.
 void install_resource_queries(GlsDispatch* self);
+void install_interface_queries(GlsDispatch* self);
 
 }  // namespace gls::send::program_cache_detail

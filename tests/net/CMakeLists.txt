@@ -6,7 +6,8 @@ if(TARGET gls_test_app_common)
   target_link_libraries(parallel_parts PRIVATE gls_test_app_common)
   set_target_properties(parallel_parts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
   # The oracles' apps (net-scenario runs them natively and through send).
-  foreach(app state_queries program_queries buffer_errors refused_queries list_queries sync_waits large_uploads)
+  foreach(app state_queries program_queries program_resources buffer_errors refused_queries list_queries sync_waits large_uploads setter_forms
+              format_queries name_queries)
     add_executable(${app} ${app}.cpp)
     target_link_libraries(${app} PRIVATE gls_test_app_common)
     set_target_properties(${app} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
@@ -20,8 +21,8 @@ set_target_properties(net_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 # Integration scenarios (net-scenario documents each). They need the launcher, the
 # interposer, the send and render SPUs and pngdiff.
 if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render AND TARGET pngdiff AND TARGET parallel_parts
-   AND TARGET state_queries AND TARGET buffer_errors AND TARGET program_queries AND TARGET refused_queries
-   AND TARGET list_queries AND TARGET sync_waits)
+   AND TARGET state_queries AND TARGET buffer_errors AND TARGET program_queries AND TARGET program_resources AND TARGET refused_queries
+   AND TARGET list_queries AND TARGET sync_waits AND TARGET format_queries)
   set(scenario ${CMAKE_CURRENT_SOURCE_DIR}/net-scenario --bin $<TARGET_FILE_DIR:glstream>
                --tests-bin ${PROJECT_BINARY_DIR}/tests/bin --configs ${PROJECT_SOURCE_DIR}/configs)
   add_test(NAME net.send_equals_native
@@ -37,10 +38,15 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
             --reference-args "--all-ranks --ranks 4 --sync barriers --frames 5")
   add_test(NAME net.send_answers_queries_locally COMMAND ${harness}/with-xvfb ${scenario} local-queries)
   add_test(NAME net.send_answers_program_queries_locally COMMAND ${harness}/with-xvfb ${scenario} program-queries)
+  add_test(NAME net.send_answers_program_resource_queries_locally
+           COMMAND ${harness}/with-xvfb ${scenario} program-resources)
   add_test(NAME net.send_answers_list_queries_locally COMMAND ${harness}/with-xvfb ${scenario} list-queries)
+  add_test(NAME net.send_answers_setter_forms_locally COMMAND ${harness}/with-xvfb ${scenario} setter-forms)
+  add_test(NAME net.send_answers_format_queries_locally COMMAND ${harness}/with-xvfb ${scenario} format-queries)
   add_test(NAME net.send_buffer_errors_as_native COMMAND ${harness}/with-xvfb ${scenario} buffer-errors)
   add_test(NAME net.send_waits_for_syncs_as_native COMMAND ${harness}/with-xvfb ${scenario} sync-waits)
   add_test(NAME net.send_leaves_refused_outputs_alone COMMAND ${harness}/with-xvfb ${scenario} refused-queries)
+  add_test(NAME net.send_translates_returned_names COMMAND ${harness}/with-xvfb ${scenario} returned-names)
   add_test(NAME net.parallel_picture_depends_on_order COMMAND ${harness}/with-xvfb ${scenario} order-matters)
   add_test(NAME net.parallel_4_ranks_started_by_mpirun
     COMMAND ${harness}/with-xvfb ${scenario} mpirun --app-args "--sync barriers --frames 5"

@@ -117,8 +117,8 @@ void set_state(int width, int height) {
   glActiveTexture(GL_TEXTURE2);
   glBindTexture(GL_TEXTURE_2D, 7);
   glDepthRange(0.1, 0.9);
-  // Raster position calls change only state the tracker leaves to GL (GL_CURRENT_RASTER_*,
-  // not asked here): the answers stay local after them.
+  // Raster position calls (tracked: raster_position.cpp; GL_CURRENT_RASTER_* not asked
+  // here): the answers stay local after them.
   glRasterPos3f(0.25f, 0.5f, -1.0f);
   glBitmap(0, 0, 0.0f, 0.0f, 5.0f, 3.0f, nullptr);
   apps::proc<void (*)(GLint, GLint)>("glWindowPos2i")(4, 6);

@@ -15,6 +15,7 @@ add_executable(glstream_state_tests
   legacy_arrays_test.cpp
   values_by_pname_test.cpp
   render_modes_test.cpp
+  raster_position_test.cpp
   attrib_stacks_test.cpp
   vertex_array_oracle.cpp
   framebuffer_oracle.cpp
@@ -32,8 +33,11 @@ add_executable(glstream_state_tests
   server_strings_test.cpp
   image_units_test.cpp
   texture_objects_test.cpp
-  texture_levels_test.cpp)
-target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_osmesa_gl GTest::gtest_main)
+  texture_levels_test.cpp
+  current_attrib_variants_test.cpp)
+target_link_libraries(glstream_state_tests PRIVATE glstream_state glstream_osmesa_gl glstream_spu_loader GTest::gtest_main)
+# current_attrib_variants_test.cpp calls commands generically (forward_call, loader_internal.h).
+target_include_directories(glstream_state_tests PRIVATE ${PROJECT_SOURCE_DIR}/spu/loader)
 gtest_discover_tests(glstream_state_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS quick ${GLS_MESA_GTEST_PROPERTIES})
 # The long randomized variant: 150,000 sequences, each from state shown equal (a fresh Mesa
 # context after an uncompared one), about 160 s of CPU on the 2-core VM (1.05 ms a

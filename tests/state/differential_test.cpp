@@ -37,7 +37,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   long calls = 0, inexact_sequences = 0;
   bool previous_inexact = false;  // the tracker lost the real context's values there
   BufferComparison buffers;
-  long maps_forwarded = 0, selecting_sequences = 0;
+  long maps_forwarded = 0, selecting_sequences = 0, raster_unknown = 0, raster_moved = 0;
   long renewals = 0;
   for (long i = 0; i < count; ++i) {
     const uint64_t seed = replay >= 0 ? uint64_t(replay) : uint64_t(first_seed + i);
@@ -61,10 +61,11 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     reset_default_vertex_array(&gl);  // object state Switch leaves alone
     reset_window_buffers(gl);
     reset_legacy_state(gl);  // render mode, name stack, pixel maps: object-like, left alone too
+    gl.glWindowPos3f(0, 0, 0);  // the raster position's defaults, from the current values Switch restored
     while (gl.glGetError() != GL_NO_ERROR) {
     }
     if (i % 64 == 0 || previous_inexact) {
-      const std::string reset = compare_state(gl, defaults);
+      const std::string reset = compare_state(gl, defaults) + compare_raster_position(gl, defaults);
       ASSERT_EQ(reset, "") << "Switch back to the defaults failed after sequence " << i - 1;
     }
     // Texture objects are the real context's, kept from sequence to sequence: the
@@ -92,8 +93,9 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     const int length = 1 + r.below(24);
     bool inexact = false;  // a pop the tracker cannot follow (the send SPU stops there)
     bool lost_list = false;
+    const uint64_t validations = t.framebuffer_validations();
     for (int k = 0; k < length; ++k) {
-      const uint64_t maps_left = t.pixel_map_calls_left_to_gl();
+      const uint64_t maps_left = t.pixel_map_calls_left_to_gl(), raster_left = t.raster_calls_left_to_gl();
       random_call(r, tracking_table());
       ++calls;
       inexact = t.take_inexact_pop() || inexact;
@@ -102,8 +104,8 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
       inexact = lost_list || inexact;
       const GLenum real_error = gl.glGetError(), mine = t.get_error();
       if (lost_list) continue;
-      // (A pixel map through an unpack buffer: its errors are GL's.)
-      if (real_error != mine && t.pixel_map_calls_left_to_gl() == maps_left) {
+      // (A pixel map through an unpack buffer, a glBitmap under a program: their errors are GL's.)
+      if (real_error != mine && t.pixel_map_calls_left_to_gl() == maps_left && t.raster_calls_left_to_gl() == raster_left) {
         current_tracking() = {};
         FAIL() << "glGetError after the last call: mesa " << real_error << ", tracker " << mine << "\n"
                << replay_text(seed, r, "GLS_STATE_SEED");
@@ -120,11 +122,14 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     if (diff.empty() && !lost_list && pop_error != mine_pop_error)
       diff = "glGetError after the pops: mesa " + std::to_string(pop_error) + ", tracker " + std::to_string(mine_pop_error) + "\n";
     inexact = t.take_inexact_pop() || inexact;
+    // A framebuffer object Mesa validated (see Context::framebuffer_validations()).
+    inexact = t.framebuffer_validations() != validations || inexact;
     // An inexact pop: the tracker's values are not Mesa's (the send SPU forwards every
     // query from there on), so only the depths and errors above are compared.
     previous_inexact = inexact;
     inexact_sequences += inexact;
     if (diff.empty() && !inexact) diff = compare_state(gl, t);
+    if (diff.empty() && !inexact) diff = compare_raster_position(gl, t);
     if (diff.empty() && !lost_list) diff = compare_texture_objects(gl, t, real.pools);
     if (diff.empty() && !lost_list) diff = compare_buffer_objects(gl, t, real.pools, &buffers);
     if (diff.empty() && !lost_list) diff = compare_vertex_arrays(gl, t, real.pools);
@@ -132,6 +137,9 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     if (diff.empty() && !lost_list) diff = compare_legacy_state(gl, t, &maps_forwarded);
     if (diff.empty() && !lost_list) diff = compare_lists(gl, t);
     selecting_sequences += t.render_mode_state().mode == GL_SELECT && t.render_mode_state().name_stack_depth > 0;
+    raster_unknown += !t.raster_position().known;  // (raster_position.cpp: its queries GL's)
+    const RasterPosition& raster = t.raster_position();
+    raster_moved += raster.known && (raster.position[0] != 0 || raster.position[1] != 0 || !raster.valid);
     if (!diff.empty()) FAIL() << diff << replay_text(seed, r, "GLS_STATE_SEED");
     previous = std::move(t);
   }
@@ -150,6 +158,14 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
   // Sequences that end in GL_SELECT with names on the stack (legacy_oracle.cpp's weights).
   std::printf("sequences ending in GL_SELECT with names pushed: %ld; pixel map queries left to GL: %ld\n",
               selecting_sequences, maps_forwarded);
+  // The raster position: compared after every sequence but those ending with it unknown
+  // (a glRasterPos under lighting, texgen, clip planes or a program; few).
+  std::printf("sequences ending with the raster position unknown (not compared): %ld, moved by their calls: %ld\n",
+              raster_unknown, raster_moved);
+  EXPECT_LT(raster_unknown * 10, count + 10);
+  if (count >= 1000) {
+    EXPECT_GT(raster_moved * 20, count);
+  }
   if (count >= 1000) {
     EXPECT_GT(selecting_sequences * 400, count);  // 138 of 30,000 (display lists take their share)
   }

@@ -150,7 +150,9 @@ TEST(StateQueries, UncoveredPnamesAreNotAnswered) {
   GLint v[4] = {7, 7, 7, 7};
   EXPECT_FALSE(c.get_integerv(GL_MAX_TEXTURE_SIZE, v));
   EXPECT_EQ(v[0], 7);
-  EXPECT_FALSE(c.get_integerv(GL_CURRENT_RASTER_POSITION, v));  // the raster position: not tracked
+  c.glEnable(GL_LIGHTING);
+  c.raster_pos(0, 0, 0, 1);  // a glRasterPos under lighting: the raster position is GL's
+  EXPECT_FALSE(c.get_integerv(GL_CURRENT_RASTER_POSITION, v));
   EXPECT_EQ(v[0], 7);
   EXPECT_EQ(Context::component_count(GL_VIEWPORT), 4);
   EXPECT_EQ(Context::component_count(GL_MAX_TEXTURE_SIZE), 0);

@@ -46,6 +46,7 @@ class StateDisplayLists : public TrackedMesaTest {
   // Everything the random differential compares: values, then objects.
   std::string compare_everything() {
     std::string diff = compare_state(*gl, t);
+    if (diff.empty()) diff = compare_raster_position(*gl, t);
     if (diff.empty()) diff = compare_texture_objects(*gl, t, real.pools);
     if (diff.empty()) diff = compare_buffer_objects(*gl, t, real.pools);
     if (diff.empty()) diff = compare_vertex_arrays(*gl, t, real.pools);

@@ -276,6 +276,23 @@ void compare_derived(const GlsDispatch& gl, const Context& t, std::string& out) 
   }
 }
 
+std::string compare_raster_position(const GlsDispatch& gl, const Context& t) {
+  std::string out;
+  if (!t.raster_position().known) return out;
+  for (size_t k = 0; k < kRasterPnameCount; ++k) {
+    FieldInfo f{};
+    f.pname_name = kRasterPnames[k].name;
+    f.pname = kRasterPnames[k].pname;
+    f.count = uint16_t(f.pname == GL_CURRENT_RASTER_DISTANCE || f.pname == GL_CURRENT_RASTER_INDEX ||
+                               f.pname == GL_CURRENT_RASTER_POSITION_VALID
+                           ? 1
+                           : 4);
+    compare_plain(gl, t, f, out);
+    compare_errors(gl, t, [&f] { return std::string(f.pname_name); }, out);
+  }
+  return out;
+}
+
 // Every light parameter of every light through glGetLightfv/glGetLightiv (positions and
 // directions, transformed by the tracker, within the matrix tolerance), and the first
 // light past GL_MAX_LIGHTS (GL_INVALID_ENUM).

@@ -95,6 +95,10 @@ bool remake_pool_framebuffers(const GlsDispatch& gl, const GlsDispatch* table, N
 // counted in `*forwarded`, the others in `*compared`.
 std::string compare_framebuffer_attachments(const GlsDispatch& gl, const Context& t, const NamePools& pools, bool all,
                                             long* compared = nullptr, long* forwarded = nullptr);
+// The current raster position (kRasterPnames, raster_position.cpp) through the five
+// glGet*v, while the tracker knows it (after a glRasterPos it does not mirror, GL answers);
+// "" if all agree. Not in compare_state: Diff and Switch leave it to the stream.
+std::string compare_raster_position(const GlsDispatch& gl, const Context& t);
 // The tracked values of two contexts, field by field (all units); "" if equal.
 std::string compare_values(const Context& a, const Context& b);
 

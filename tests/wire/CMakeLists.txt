@@ -16,7 +16,8 @@ else()
 endif()
 
 add_executable(glstream_wire_tests roundtrip_test.cpp decoder_test.cpp message_test.cpp names_test.cpp run_test.cpp
-               program_interface_test.cpp)
+               program_interface_test.cpp returned_names_test.cpp
+               format_facts_test.cpp)
 target_link_libraries(glstream_wire_tests PRIVATE glstream_packer glstream_unpacker glstream_wire_test_cases
                       GTest::gtest_main)
 gtest_discover_tests(glstream_wire_tests PROPERTIES LABELS quick DISCOVERY_TIMEOUT 30)

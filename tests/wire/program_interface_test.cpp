@@ -35,6 +35,22 @@ ProgramInterface sample() {
   p.outputs = {{1, 0x8B52, 0, "color"}, {2, 0x8B52, 1, "extra[0]"}};
   p.output_indices = {0, 1};
   p.feedback_varyings = {{1, 0x8B52, -1, "c"}};
+  // Version 4: a vertex, geometry and fragment program's geometry pnames, and two
+  // interfaces' resource tables (uniforms with names, an unnamed atomic counter buffer
+  // with an array property).
+  p.linked_stages = GL_VERTEX_SHADER_BIT | GL_GEOMETRY_SHADER_BIT | GL_FRAGMENT_SHADER_BIT;
+  p.stage_parameters = {{GL_GEOMETRY_VERTICES_OUT, {3}}, {GL_GEOMETRY_INPUT_TYPE, {GL_TRIANGLES}}};
+  ProgramInterface::Interface uniforms;
+  uniforms.interface = GL_UNIFORM;
+  uniforms.parameters = {{GL_ACTIVE_RESOURCES, 2}, {GL_MAX_NAME_LENGTH, 11}};
+  uniforms.properties = {GL_NAME_LENGTH, GL_LOCATION};
+  uniforms.resources = {{"mvp", {{4}, {0}}}, {"weights[0]", {{11}, {4}}}};
+  ProgramInterface::Interface counters;
+  counters.interface = GL_ATOMIC_COUNTER_BUFFER;
+  counters.parameters = {{GL_ACTIVE_RESOURCES, 1}, {GL_MAX_NUM_ACTIVE_VARIABLES, 2}};
+  counters.properties = {GL_NUM_ACTIVE_VARIABLES, GL_ACTIVE_VARIABLES};
+  counters.resources = {{"", {{2}, {0, 1}}}};
+  p.interfaces = {uniforms, counters};
   return p;
 }
 
@@ -43,7 +59,16 @@ size_t version_3_bytes(const ProgramInterface& p) {
   ProgramInterface v2 = p;
   v2.attached_shaders.clear(), v2.block_pnames.clear(), v2.block_values.clear(), v2.block_uniform_indices.clear();
   v2.has_resources = false, v2.outputs.clear(), v2.output_indices.clear(), v2.feedback_varyings.clear();
-  return gls::wire::encode_program_interface(p).size() - gls::wire::encode_program_interface(v2).size() + 8;
+  v2.linked_stages = 0, v2.stage_parameters.clear(), v2.interfaces.clear();
+  // (v2 keeps version 3's two counts and version 4's stages and count: 16 bytes.)
+  return gls::wire::encode_program_interface(p).size() - gls::wire::encode_program_interface(v2).size() + 16;
+}
+// The bytes version 4 appends to `p`'s record.
+size_t version_4_bytes(const ProgramInterface& p) {
+  ProgramInterface v3 = p;
+  v3.linked_stages = 0, v3.stage_parameters.clear(), v3.interfaces.clear();
+  const size_t empty = 8 + (p.has_resources ? 4 : 0);  // stages, count, interface count
+  return gls::wire::encode_program_interface(p).size() - gls::wire::encode_program_interface(v3).size() + empty;
 }
 
 // A compiled shader: its glGetShaderiv answers, log and source (version 2).
@@ -87,9 +112,31 @@ void expect_same(const ProgramInterface& a, const ProgramInterface& b) {
   expect_same_variables(a.outputs, b.outputs);
   EXPECT_EQ(a.output_indices, b.output_indices);
   expect_same_variables(a.feedback_varyings, b.feedback_varyings);
+  EXPECT_EQ(a.linked_stages, b.linked_stages);
+  EXPECT_EQ(a.stage_parameters, b.stage_parameters);
+  ASSERT_EQ(a.interfaces.size(), b.interfaces.size());
+  for (size_t i = 0; i < a.interfaces.size(); ++i) {
+    EXPECT_EQ(a.interfaces[i].interface, b.interfaces[i].interface);
+    EXPECT_EQ(a.interfaces[i].parameters, b.interfaces[i].parameters);
+    EXPECT_EQ(a.interfaces[i].properties, b.interfaces[i].properties);
+    ASSERT_EQ(a.interfaces[i].resources.size(), b.interfaces[i].resources.size());
+    for (size_t r = 0; r < a.interfaces[i].resources.size(); ++r) {
+      EXPECT_EQ(a.interfaces[i].resources[r].name, b.interfaces[i].resources[r].name);
+      EXPECT_EQ(a.interfaces[i].resources[r].values, b.interfaces[i].resources[r].values);
+    }
+  }
 }
 
 void put_u32(std::vector<uint8_t>& bytes, size_t at, uint32_t v) { std::memcpy(&bytes[at], &v, 4); }
+
+// `p` encoded decodes to an error with its reason (`why`: what is wrong with it).
+void refused(const ProgramInterface& p, const char* why) {
+  auto r = gls::wire::decode_program_interface(gls::wire::encode_program_interface(p));
+  EXPECT_FALSE(r.ok()) << why;
+  if (!r.ok()) {
+    EXPECT_NE(r.error().message.find("glsGetProgramInterface reply"), std::string::npos);
+  }
+}
 
 TEST(ProgramInterfaceReply, DecodesWhatTheServerEncodes) {
   const ProgramInterface p = sample();
@@ -121,11 +168,11 @@ TEST(ProgramInterfaceReply, EveryTruncatedShaderIsRefused) {
     std::vector<uint8_t> prefix(bytes.begin(), bytes.begin() + std::ptrdiff_t(n));
     EXPECT_FALSE(gls::wire::decode_program_interface(prefix).ok()) << "a shader cut to " << n << " bytes was accepted";
   }
-  // The source's length past the end (the last field but three counts of 0: uniform
-  // pnames, attached shaders, uniform block pnames).
+  // The source's length past the end (the last field but five words of 0: uniform
+  // pnames, attached shaders, uniform block pnames, linked stages, stage parameters).
   const ProgramInterface s = shader_sample();
   std::vector<uint8_t> bad = bytes;
-  put_u32(bad, bad.size() - 12 - s.source.size() - 4, uint32_t(s.source.size() + 13));
+  put_u32(bad, bad.size() - 20 - s.source.size() - 4, uint32_t(s.source.size() + 21));
   EXPECT_FALSE(gls::wire::decode_program_interface(bad).ok());
 }
 
@@ -205,7 +252,7 @@ TEST(ProgramInterfaceReply, OversizedVersionsFlagsAndTrailingBytesAreRefused) {
   trailing.push_back(0);
   auto r = gls::wire::decode_program_interface(trailing);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("bytes after the transform feedback varyings"), std::string::npos)
+  EXPECT_NE(r.error().message.find("bytes after the program resources"), std::string::npos)
       << r.error().message;
 
   std::vector<uint8_t> version = bytes;
@@ -226,13 +273,6 @@ TEST(ProgramInterfaceReply, OversizedVersionsFlagsAndTrailingBytesAreRefused) {
 }
 
 TEST(ProgramInterfaceReply, Version3FieldsAreChecked) {
-  auto refused = [](const ProgramInterface& p, const char* why) {
-    auto r = gls::wire::decode_program_interface(gls::wire::encode_program_interface(p));
-    EXPECT_FALSE(r.ok()) << why;
-    if (!r.ok()) {
-      EXPECT_NE(r.error().message.find("glsGetProgramInterface reply"), std::string::npos);
-    }
-  };
   ProgramInterface p = sample();
   p.block_uniform_indices[0] = {3};  // the sample has uniforms 0-2
   refused(p, "a block listing a uniform past the last");
@@ -244,6 +284,7 @@ TEST(ProgramInterfaceReply, Version3FieldsAreChecked) {
   refused(p, "a negative active uniform count");
   p = sample();
   p.linked = false, p.uniform_pnames.clear(), p.uniform_values.clear();
+  p.linked_stages = 0, p.stage_parameters.clear();
   refused(p, "block values of an unlinked program");
   p.block_pnames.clear(), p.block_values.clear(), p.block_uniform_indices.clear();
   refused(p, "resources of an unlinked program");
@@ -268,6 +309,84 @@ TEST(ProgramInterfaceReply, Version3FieldsAreChecked) {
   p = sample();
   p.output_indices.pop_back();  // encoded as one fewer: the varyings' count is read from an index
   EXPECT_FALSE(gls::wire::decode_program_interface(gls::wire::encode_program_interface(p)).ok());
+}
+
+TEST(ProgramInterfaceReply, Version4FieldsAreChecked) {
+  const ProgramInterface good = sample();
+  auto decoded = gls::wire::decode_program_interface(gls::wire::encode_program_interface(good));
+  ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+  ASSERT_NE(decoded->stage_parameter(GL_GEOMETRY_VERTICES_OUT), nullptr);
+  EXPECT_EQ(*decoded->stage_parameter(GL_GEOMETRY_VERTICES_OUT), std::vector<int32_t>{3});
+  EXPECT_EQ(decoded->stage_parameter(GL_COMPUTE_WORK_GROUP_SIZE), nullptr);
+  ASSERT_NE(decoded->resource_interface(GL_ATOMIC_COUNTER_BUFFER), nullptr);
+  EXPECT_EQ(decoded->resource_interface(GL_ATOMIC_COUNTER_BUFFER)->resources[0].values[1],
+            (std::vector<int32_t>{0, 1}));
+  EXPECT_EQ(decoded->resource_interface(GL_PROGRAM_INPUT), nullptr);
+  EXPECT_EQ(gls::wire::stage_of_program_pname(GL_TESS_GEN_MODE), uint32_t(GL_TESS_EVALUATION_SHADER_BIT));
+  EXPECT_EQ(gls::wire::stage_of_program_pname(GL_LINK_STATUS), 0u);
+
+  ProgramInterface p = good;
+  p.linked_stages = 0x40;  // no such stage bit
+  refused(p, "an unknown stage bit");
+  p = good;
+  p.interfaces.push_back(p.interfaces[0]);
+  refused(p, "an interface listed twice");
+  p = good;
+  p.interfaces[0].parameters[0].second = 3;  // lists 2
+  refused(p, "GL_ACTIVE_RESOURCES other than the resources listed");
+  p = good;
+  p.interfaces[0].resources[1].values.pop_back();  // encoded as an empty list: one per property
+  auto padded = gls::wire::decode_program_interface(gls::wire::encode_program_interface(p));
+  ASSERT_TRUE(padded.ok()) << padded.error().message;
+  ASSERT_EQ(padded->interfaces[0].resources[1].values.size(), 2u);
+  EXPECT_TRUE(padded->interfaces[0].resources[1].values[1].empty());
+  p = sample();
+  p.linked = false, p.uniform_pnames.clear(), p.uniform_values.clear(), p.block_pnames.clear();
+  p.block_values.clear(), p.block_uniform_indices.clear(), p.has_resources = false, p.outputs.clear();
+  p.output_indices.clear(), p.feedback_varyings.clear(), p.interfaces.clear();
+  refused(p, "stages and stage parameters of an unlinked program");
+  p.linked_stages = 0, p.stage_parameters.clear();
+  EXPECT_TRUE(gls::wire::decode_program_interface(gls::wire::encode_program_interface(p)).ok());
+
+  // A version 3 record is refused whole (its layout ends before version 4's fields).
+  const std::vector<uint8_t> bytes = gls::wire::encode_program_interface(good);
+  std::vector<uint8_t> v3 = bytes;
+  put_u32(v3, 0, 3);
+  auto old = gls::wire::decode_program_interface(v3);
+  ASSERT_FALSE(old.ok());
+  EXPECT_NE(old.error().message.find("version 3"), std::string::npos) << old.error().message;
+
+  // Every count of version 4 past the end: the stage parameters', the interfaces', an
+  // interface's pnames', properties' and resources', a name's, a value list's.
+  const size_t v4_at = bytes.size() - version_4_bytes(good);
+  const size_t stage_count_at = v4_at + 4;
+  size_t at = stage_count_at + 4;
+  for (const auto& [pname, values] : good.stage_parameters) at += 8 + 4 * values.size();
+  const size_t interface_count_at = at;
+  const size_t pnames_at = interface_count_at + 8;
+  const size_t properties_at = pnames_at + 4 + 8 * good.interfaces[0].parameters.size();
+  const size_t resources_at = properties_at + 4 + 4 * good.interfaces[0].properties.size();
+  const size_t name_at = resources_at + 4;
+  const size_t values_at = name_at + 4 + good.interfaces[0].resources[0].name.size();
+  for (size_t where : {stage_count_at, stage_count_at + 8, interface_count_at, pnames_at, properties_at, resources_at,
+                       name_at, values_at}) {
+    for (uint32_t bad : {0xFFFFFFFFu, 0x40000000u, uint32_t(bytes.size())}) {
+      std::vector<uint8_t> b = bytes;
+      put_u32(b, where, bad);
+      EXPECT_FALSE(gls::wire::decode_program_interface(b).ok()) << "count " << bad << " at byte " << where;
+    }
+  }
+  // The offsets above are right: the counts they name read back as the sample's.
+  auto word = [&](size_t where) {
+    uint32_t v;
+    std::memcpy(&v, &bytes[where], 4);
+    return v;
+  };
+  EXPECT_EQ(word(v4_at), good.linked_stages);
+  EXPECT_EQ(word(stage_count_at), good.stage_parameters.size());
+  EXPECT_EQ(word(interface_count_at), good.interfaces.size());
+  EXPECT_EQ(word(resources_at), good.interfaces[0].resources.size());
+  EXPECT_EQ(word(values_at), 1u);
 }
 
 }  // namespace

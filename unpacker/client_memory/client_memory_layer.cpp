@@ -19,6 +19,7 @@
 #include "glstream/pixel_layout.h"
 #include "glstream/pixel_readbacks.h"
 #include "glstream/wire_model.h"
+#include "format_facts_reply.h"
 #include "program_interface_reply.h"
 
 namespace gls::client_memory {
@@ -814,8 +815,13 @@ class Layer final : public ClientMemoryLayer {
     table_.glsGetObjectPtrLabel = [](GLsync sync, GLsizei buf_size, GLsizei* length, GLchar* label) {
       next->glGetObjectPtrLabel(sync, buf_size, length, label);
     };
-    table_.glsGetProgramInterface = [](GLuint program, GLsizei buf_size, GLsizei* written, void* data) {
-      answer_program_interface(*next, program, buf_size, written, data);
+    table_.glsGetProgramInterface = [](GLuint program, GLbitfield stages, GLsizei buf_size, GLsizei* written,
+                                       void* data) {
+      answer_program_interface(*next, program, stages, buf_size, written, data);
+    };
+    table_.glsGetFormatFacts = [](GLenum kind, GLenum target, GLuint texture, GLuint renderbuffer, GLint level,
+                                  GLsizei buf_size, GLsizei* written, void* data) {
+      answer_format_facts(*next, kind, target, texture, renderbuffer, level, buf_size, written, data);
     };
     // Array draws that reach the arrays as the application left them: checked against
     // the copies before GL reads them.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iterator>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -184,9 +185,29 @@ void resources(const GlsDispatch& gl, GLuint program, wire::ProgramInterface& p)
   }
 }
 
+// glGetProgramiv of the stages `stages` names that the GL has (GL_COMPUTE_WORK_GROUP_SIZE
+// is three values): GL refuses each for a program without its stage.
+void stage_parameters(const GlsDispatch& gl, GLuint program, GLbitfield stages, wire::ProgramInterface& p) {
+  p.linked_stages = stages & wire::kShaderStageBits;
+  auto add = [&](const auto& pnames, size_t count) {
+    for (uint32_t pname : pnames) {
+      std::vector<GLint> values(count, 0);
+      gl.glGetProgramiv(program, pname, values.data());
+      p.stage_parameters.emplace_back(pname, std::vector<int32_t>(values.begin(), values.end()));
+    }
+  };
+  if ((stages & GL_GEOMETRY_SHADER_BIT) && has_version(gl, 3, 2, 3, 2)) {
+    add(wire::kGeometryPnames, 1);
+    if (has_version(gl, 4, 0, 3, 2)) add(wire::kGeometryInvocationsPnames, 1);
+  }
+  if ((stages & GL_TESS_CONTROL_SHADER_BIT) && has_version(gl, 4, 0, 3, 2)) add(wire::kTessControlPnames, 1);
+  if ((stages & GL_TESS_EVALUATION_SHADER_BIT) && has_version(gl, 4, 0, 3, 2)) add(wire::kTessEvaluationPnames, 1);
+  if ((stages & GL_COMPUTE_SHADER_BIT) && has_version(gl, 4, 3, 3, 1)) add(wire::kComputePnames, 3);
+}
+
 }  // namespace
 
-wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint program) {
+wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint program, GLbitfield stages) {
   wire::ProgramInterface p;
   if (program == 0) return p;
   if (gl.glIsShader(program)) return read_shader_interface(gl, program);
@@ -205,7 +226,9 @@ wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint prog
   if (has_transform_feedback(gl))
     for (uint32_t pname : wire::kFeedbackPnames) program_int(gl, program, pname, p);
   if (has_binary_hint(gl))
-    for (uint32_t pname : wire::kBinaryHintPnames) program_int(gl, program, pname, p);
+    for (const auto& pnames : {std::span<const uint32_t>(wire::kBinaryHintPnames), std::span<const uint32_t>(wire::kBinaryLengthPnames)})
+      for (uint32_t pname : pnames) program_int(gl, program, pname, p);
+  stage_parameters(gl, program, stages, p);
   if (has_atomic_counters(gl))
     for (uint32_t pname : wire::kAtomicProgramPnames) program_int(gl, program, pname, p);
   p.attributes = variables(
@@ -228,13 +251,17 @@ wire::ProgramInterface read_program_interface(const GlsDispatch& gl, GLuint prog
     uniform_values(gl, program, p);
     block_values(gl, program, p);
   }
-  if (has_resource_queries(gl)) resources(gl, program, p);
+  if (has_resource_queries(gl)) {
+    resources(gl, program, p);
+    read_program_resources(gl, program, p);
+  }
   return p;
 }
 
-void answer_program_interface(const GlsDispatch& gl, GLuint program, GLsizei buf_size, GLsizei* written, void* data) {
+void answer_program_interface(const GlsDispatch& gl, GLuint program, GLbitfield stages, GLsizei buf_size,
+                              GLsizei* written, void* data) {
   if (!written) return;
-  const std::vector<uint8_t> bytes = wire::encode_program_interface(read_program_interface(gl, program));
+  const std::vector<uint8_t> bytes = wire::encode_program_interface(read_program_interface(gl, program, stages));
   // A serialization over the client's limit says so by its size: the client refuses it.
   *written = GLsizei(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
   if (data && buf_size >= 0 && bytes.size() <= size_t(buf_size)) std::memcpy(data, bytes.data(), bytes.size());

@@ -3,7 +3,7 @@
 // and cached by the send SPU until the program is linked again or deleted
 // (spu/send/program_cache.cpp; docs/wire-protocol.md §5c).
 //
-// Layout, little-endian, no padding: u32 version (3); u32 flags (bit 0: a program,
+// Layout, little-endian, no padding: u32 version (4); u32 flags (bit 0: a program,
 // bit 1: linked, bit 2: a shader, bit 3: resources below); u32 pname count, then (u32 pname, i32 value) pairs
 // (glGetProgramiv's answers, a shader's glGetShaderiv's); string info log; u32 attribute
 // count, then variables; u32 uniform count, then variables; u32 uniform block count, then
@@ -22,6 +22,16 @@
 // queries and glGetFragDataIndex: desktop 4.3): the program outputs as variables
 // (location: glGetFragDataLocation), one i32 glGetFragDataIndex each, then the transform
 // feedback varyings as variables (glGetTransformFeedbackVarying; location -1).
+//
+// Version 4 appends: u32 linked stages (GL_*_SHADER_BIT: what the client's glsGetProgramInterface
+// said the last link linked, 0 where it does not know; the server fetches the stages' pnames
+// only for those); u32 count of multi-valued parameters, each u32 pname, u32 value count,
+// then the i32 values (the geometry, tessellation and compute pnames of glGetProgramiv);
+// where flags bit 3: u32 interface count, then per interface (ARB_program_interface_query)
+// u32 interface, u32 pname count + (u32 pname, i32 value) pairs (glGetProgramInterfaceiv),
+// u32 property count + the properties, u32 resource count, then per resource a string name
+// (empty for the unnamed interfaces) and per property u32 value count + i32 values
+// (glGetProgramResourceiv).
 //
 // The decoder takes the reply as untrusted: every count and length is checked against
 // the bytes left (overflow-checked), and a bad reply is an error with its reason.
@@ -71,6 +81,26 @@ struct ProgramInterface {
   std::vector<ProgramVariable> outputs;      // location: glGetFragDataLocation of the name
   std::vector<int32_t> output_indices;       // glGetFragDataIndex, one per output
   std::vector<ProgramVariable> feedback_varyings;  // glGetTransformFeedbackVarying, by index
+  // Version 4.
+  uint32_t linked_stages = 0;  // GL_*_SHADER_BIT of the last link; 0: not known
+  // glGetProgramiv's pnames of several values or of one stage: (pname, values).
+  std::vector<std::pair<uint32_t, std::vector<int32_t>>> stage_parameters;
+  struct Resource {
+    std::string name;                         // glGetProgramResourceName (named interfaces)
+    std::vector<std::vector<int32_t>> values;  // per property, glGetProgramResourceiv's values
+  };
+  struct Interface {
+    uint32_t interface = 0;  // GL_UNIFORM, GL_PROGRAM_INPUT, ...
+    std::vector<std::pair<uint32_t, int32_t>> parameters;  // glGetProgramInterfaceiv
+    std::vector<uint32_t> properties;                      // the properties fetched, each valid here
+    std::vector<Resource> resources;                       // by index
+  };
+  std::vector<Interface> interfaces;  // with flags bit 3 (the server's GL: desktop 4.3)
+
+  // The multi-valued or stage parameter `pname`'s values, or nullptr.
+  const std::vector<int32_t>* stage_parameter(uint32_t pname) const;
+  // The fetched interface `interface`, or nullptr.
+  const Interface* resource_interface(uint32_t interface) const;
 
   // glGetProgramiv's cached answer for `pname`, or nullptr.
   const int32_t* parameter(uint32_t pname) const;
@@ -100,9 +130,9 @@ inline constexpr uint32_t kLinkedProgramPnames[] = {GL_ACTIVE_ATTRIBUTES, GL_ACT
 inline constexpr uint32_t kUniformBlockPnames[] = {GL_ACTIVE_UNIFORM_BLOCKS, GL_ACTIVE_UNIFORM_BLOCK_MAX_NAME_LENGTH};
 
 // Of a linked program where the server's GL has transform feedback (3.0, ES 3.0), a
-// program binary hint (4.1, ES 3.0) and atomic counters (4.2, ES 3.1). (The geometry and
-// compute pnames are not fetched: GL raises GL_INVALID_OPERATION for a program without
-// that stage, and no error-free query tells a program's linked stages.)
+// program binary hint (4.1, ES 3.0) and atomic counters (4.2, ES 3.1). (The stage pnames
+// are version 4's, below: GL raises GL_INVALID_OPERATION for a program without that
+// stage, and no error-free query tells a program's linked stages, so the client names them.)
 inline constexpr uint32_t kFeedbackPnames[] = {GL_TRANSFORM_FEEDBACK_BUFFER_MODE, GL_TRANSFORM_FEEDBACK_VARYINGS,
                                                GL_TRANSFORM_FEEDBACK_VARYING_MAX_LENGTH};
 inline constexpr uint32_t kBinaryHintPnames[] = {GL_PROGRAM_BINARY_RETRIEVABLE_HINT};
@@ -120,7 +150,24 @@ inline constexpr uint32_t kTessellationBlockPnames[] = {GL_UNIFORM_BLOCK_REFEREN
                                                         GL_UNIFORM_BLOCK_REFERENCED_BY_TESS_EVALUATION_SHADER};
 inline constexpr uint32_t kComputeBlockPnames[] = {GL_UNIFORM_BLOCK_REFERENCED_BY_COMPUTE_SHADER};
 
-constexpr uint32_t kProgramInterfaceVersion = 3;
+// Version 4: the pnames of each linked stage (the client names the stages), fetched
+// where the server's GL has them: geometry (3.2; invocations 4.0), tessellation (4.0),
+// compute (4.3). GL_PROGRAM_BINARY_LENGTH of a linked program with the binary hint.
+inline constexpr uint32_t kGeometryPnames[] = {GL_GEOMETRY_VERTICES_OUT, GL_GEOMETRY_INPUT_TYPE,
+                                               GL_GEOMETRY_OUTPUT_TYPE};
+inline constexpr uint32_t kGeometryInvocationsPnames[] = {GL_GEOMETRY_SHADER_INVOCATIONS};
+inline constexpr uint32_t kTessControlPnames[] = {GL_TESS_CONTROL_OUTPUT_VERTICES};
+inline constexpr uint32_t kTessEvaluationPnames[] = {GL_TESS_GEN_MODE, GL_TESS_GEN_SPACING, GL_TESS_GEN_VERTEX_ORDER,
+                                                     GL_TESS_GEN_POINT_MODE};
+inline constexpr uint32_t kComputePnames[] = {GL_COMPUTE_WORK_GROUP_SIZE};  // three values
+inline constexpr uint32_t kBinaryLengthPnames[] = {GL_PROGRAM_BINARY_LENGTH};
+inline constexpr uint32_t kShaderStageBits = GL_VERTEX_SHADER_BIT | GL_TESS_CONTROL_SHADER_BIT |
+                                             GL_TESS_EVALUATION_SHADER_BIT | GL_GEOMETRY_SHADER_BIT |
+                                             GL_FRAGMENT_SHADER_BIT | GL_COMPUTE_SHADER_BIT;
+// The stages a glGetProgramiv pname needs (GL raises GL_INVALID_OPERATION without), or 0.
+uint32_t stage_of_program_pname(uint32_t pname);
+
+constexpr uint32_t kProgramInterfaceVersion = 4;
 // The most a reply may hold (the client's second ask uses the size the server wrote).
 constexpr uint32_t kMaxProgramInterfaceBytes = 16u << 20;
 

@@ -48,6 +48,10 @@ class NameSpaces {
  public:
   ContextGroups& groups() { return groups_; }
   uint32_t to_server(uint32_t context, NameType type, uint32_t client) const;
+  // The client's name for a name the server's GL answered (a query's output). Identity
+  // where nothing was renamed; 0 for an object the server made itself whose number is a
+  // renamed client name of another object (the client has no name for it).
+  uint32_t to_client(uint32_t context, NameType type, uint32_t server) const;
   void bind(uint32_t context, NameType type, uint32_t client, uint32_t server);
   GLsync sync(uint64_t id) const;
   void bind_sync(uint64_t id, GLsync server);
@@ -59,6 +63,8 @@ class NameSpaces {
   // allocating like the client) costs one relaxed load per name.
   std::atomic<bool> any_renamed_{false};
   std::map<std::pair<uint64_t, NameType>, std::unordered_map<uint32_t, uint32_t>> renamed_;
+  // The same pairs the other way (server -> client), kept in step by bind().
+  std::map<std::pair<uint64_t, NameType>, std::unordered_map<uint32_t, uint32_t>> client_of_;
   std::unordered_map<uint64_t, GLsync> syncs_;
 };
 

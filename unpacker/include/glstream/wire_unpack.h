@@ -67,6 +67,10 @@ class RecordContext {
   uint8_t* probe_space(uint64_t payload, std::span<const ProbedOutput> outputs);
   uint8_t* probe_again(std::span<const ProbedOutput> outputs);
   void send_probed_reply(uint64_t payload, std::span<const ProbedOutput> outputs);
+  // send_probed_reply() in two steps, for a query whose outputs are changed after GL's
+  // call (names translated): the map written and the reply's size returned, then
+  // send_reply(size).
+  uint64_t finish_probe(uint64_t payload, std::span<const ProbedOutput> outputs);
   // How many probed queries needed their second run (tests; statistics).
   uint64_t second_runs = 0;
 
@@ -79,6 +83,15 @@ class RecordContext {
   // `count` client names translated (into `scratch` when any differs).
   const GLuint* names_array(NameType type, const GLuint* client, uint64_t count, std::vector<GLuint>& scratch) const;
   GLsync sync(uint64_t id) const;
+  // A query's output values that are names of `type`, turned from the server's names into
+  // the client's in place (wire.toml [names_out]; NameSpaces::to_client). Each value is
+  // read as GL converted the name (a float or double holds it exactly) and written back
+  // the same way; a value that is not a name (negative, fractional) is left alone.
+  void names_to_client(NameType type, GLuint* values, uint64_t count) const;
+  void names_to_client(NameType type, GLint* values, uint64_t count) const;
+  void names_to_client(NameType type, GLint64* values, uint64_t count) const;
+  void names_to_client(NameType type, GLfloat* values, uint64_t count) const;
+  void names_to_client(NameType type, GLdouble* values, uint64_t count) const;
   // A create record executed: GL's names for the client's.
   void created(NameType type, const GLuint* client, const GLuint* server, uint64_t count);
   void sync_created(uint64_t id, GLsync server);

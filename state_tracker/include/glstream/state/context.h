@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "glstream/state/texture_objects.h"
 #include "glstream/state/framebuffer_objects.h"
 #include "glstream/state/legacy_state.h"
+#include "glstream/state/raster_position.h"
 #include "glstream/state/vertex_arrays.h"
 #include "glstream/state/values.h"
 
@@ -206,6 +208,10 @@ class Context {
   bool get_tex_level_parameterfv(GLenum target, GLint level, GLenum pname, GLfloat* out) const;
   bool get_texture_level_parameteriv(GLuint texture, GLint level, GLenum pname, GLint* out) const;
   bool get_texture_level_parameterfv(GLuint texture, GLint level, GLenum pname, GLfloat* out) const;
+  // The known image that a query of `level` (of the texture bound to `target`, or of
+  // `texture` by name where `dsa`) reads for a pname Mesa accepts without raising an
+  // error; level null otherwise (the query's errors and unknown images: the calls above).
+  QueriedTexLevel queried_tex_level(GLenum target, GLuint texture, bool dsa, GLint level) const;
   // Texture calls whose effect and errors the tracker left to GL (level changes it does
   // not apply, calls on opaque objects): the oracles compare GL's error with the
   // tracker's only for the others.
@@ -257,6 +263,9 @@ class Context {
   // (renderbuffer_storage.cpp; an opaque renderbuffer's and the other pnames: false).
   bool get_renderbuffer_parameteriv(GLenum target, GLenum pname, GLint* out) const;
   bool get_named_renderbuffer_parameteriv(GLuint renderbuffer, GLenum pname, GLint* out) const;
+  // The followed (not opaque) renderbuffer glGet{,Named}RenderbufferParameteriv reads
+  // (the bound one where `renderbuffer` is 0) without raising an error; null otherwise.
+  const RenderbufferObject* queried_renderbuffer(GLenum target, GLuint renderbuffer) const;
   // GL_DRAW_BUFFER, GL_DRAW_BUFFERi, GL_READ_BUFFER of the bound framebuffers (false:
   // not this pname, or a value the tracker cannot know).
   bool framebuffer_buffer_query(GLenum pname, double* value) const;
@@ -337,7 +346,27 @@ class Context {
   bool get_pixel_mapusv(GLenum map, GLushort* out) const;
   // glPixelMap* calls through a pixel unpack buffer: their effect and errors are GL's.
   uint64_t pixel_map_calls_left_to_gl() const { return pixel_map_calls_left_to_gl_; }
+  // glBitmap calls under a program, pipeline or framebuffer object: their errors (a
+  // program's validity, completeness) are GL's, and the raster position is left to it.
+  uint64_t raster_calls_left_to_gl() const { return raster_calls_left_to_gl_; }
+  // glRasterPos/glBitmap with a framebuffer object bound for drawing: Mesa validates it
+  // there (lazily, as at a draw), and from then on reads clamped colors (GL_COLOR_CLEAR_VALUE
+  // under GL_FIXED_ONLY) by its color buffers' formats, which the tracker does not follow
+  // (state_tracker/README.md "Known limits"); the random differential compares no values
+  // of a sequence that made one.
+  uint64_t framebuffer_validations() const { return framebuffer_validations_; }
   const RenderModeState& render_mode_state() const { return render_mode_; }
+  // The current raster position (raster_position.cpp, Mesa 22.3's rastpos.c and
+  // drawpix.c): glWindowPos* (w: GL_MESA_window_pos's 4-component forms), glRasterPos*
+  // (computed where Mesa's fixed-function path is mirrored exactly, else unknown),
+  // glBitmap's move.
+  void window_pos(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+  void raster_pos(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+  void bitmap(GLsizei width, GLsizei height, GLfloat xmove, GLfloat ymove);
+  const RasterPosition& raster_position() const { return raster_; }
+  // kRasterPnames: true if answered (`*count` floats in `values`, 0: refused with the
+  // error recorded; `*normalized`: a color); false for other pnames and while unknown.
+  bool raster_query(GLenum pname, double* values, int* count, bool* normalized) const;
   static const GLfloat kIdentityMatrix[16];
   // The constant strings of the destination's GL (from its handshake). Until they are
   // set, glGetString/glGetStringi and GL_NUM_EXTENSIONS are not answered locally.
@@ -637,6 +666,18 @@ class Context {
   // Mesa's INT_TO_FLOAT and UBYTE_TO_FLOAT (what glFogiv / glColor4ub store).
   static GLfloat int_to_float_norm(GLint i) { return GLfloat((2.0f * GLfloat(i) + 1.0f) * (1.0f / 4294967294.0)); }
   static GLfloat ubyte_to_float(GLubyte u) { return GLfloat(u) / 255.0f; }
+  // Items GL stores every value of (Item.bitwise in state_items.py): -0 differs from +0.
+  template <typename T>
+  static bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+  // The integer forms of normalized attributes (glColor3b, glNormal3s, glVertexAttrib4Nuiv),
+  // as Mesa's BYTE_TO_FLOAT, SHORT_TO_FLOAT, USHORT_TO_FLOAT, UINT_TO_FLOAT: the spec's
+  // pre-4.2 (2c + 1) / (2^b - 1) for signed values, in Mesa's float/double order.
+  static GLfloat normalized_to_float(GLbyte b) { return (2.0f * GLfloat(b) + 1.0f) * (1.0f / 255.0f); }
+  static GLfloat normalized_to_float(GLubyte u) { return ubyte_to_float(u); }
+  static GLfloat normalized_to_float(GLshort s) { return (2.0f * GLfloat(s) + 1.0f) * (1.0f / 65535.0f); }
+  static GLfloat normalized_to_float(GLushort u) { return GLfloat(u) * (1.0f / 65535.0f); }
+  static GLfloat normalized_to_float(GLint i) { return int_to_float_norm(i); }
+  static GLfloat normalized_to_float(GLuint u) { return GLfloat(double(u) * (1.0f / 4294967295.0)); }
 
   Values v;
   Limits limits_;
@@ -670,6 +711,7 @@ class Context {
     // buffer one of its bindings names was deleted since (Mesa's copy keeps the object).
     std::shared_ptr<const VertexArrayObject> vertex_array;
     bool vertex_array_buffer_deleted = false;
+    RasterPosition raster;  // GL_CURRENT_BIT: Mesa's gl_current_attrib holds it
   };
   std::vector<AttribFrame> attrib_stack_, client_attrib_stack_;
   // Mesa's ctx->PopAttribState (the groups changed since the last push or pop), kept as
@@ -677,6 +719,7 @@ class Context {
   std::shared_ptr<const Values> attrib_event_values_;
   GLbitfield attrib_event_bits_ = 0;
   bool inexact_pop_ = false;
+  RasterPosition raster_;  // (raster_position.cpp)
   ListCompilation list_;  // display_lists.cpp
   bool lost_list_ = false;
   void new_list(GLuint name, GLenum mode);
@@ -709,6 +752,8 @@ class Context {
   RenderModeState render_mode_;
   std::array<PixelMap, kPixelMapCount> pixel_maps_;
   uint64_t pixel_map_calls_left_to_gl_ = 0;
+  uint64_t raster_calls_left_to_gl_ = 0;  // see raster_calls_left_to_gl()
+  uint64_t framebuffer_validations_ = 0;  // see framebuffer_validations()
   void render_mode(GLenum mode);
   void select_buffer(GLsizei size, const void* buffer);
   void feedback_buffer(GLsizei size, GLenum type, const void* buffer);

@@ -16,7 +16,22 @@ struct TextureLevel {
   bool known = true;  // false: changed by a call the tracker could not follow
   GLint width = 0, height = 0, depth = 0;
   GLenum internal_format = 0;
+  // glTexImage's format and type (0: glTexStorage's image): with the object's target and
+  // the internal format, what Mesa's choice of a format depends on (the send SPU's format
+  // cache keys its facts by them, spu/send/format_cache.h).
+  GLenum format = 0, type = 0;
+  // Mesa gives a level the format of the level below when that one has an image of the
+  // same internal format (_mesa_choose_texture_format): format and type are then that
+  // level's; false where that level was unknown (its format is GL's).
+  bool format_key_known = true;
   bool operator==(const TextureLevel&) const = default;
+};
+
+// The level image a query reads (Context::queried_tex_level): the object's target (a
+// cube map's for its faces) and the level; level null where the tracker does not know it.
+struct QueriedTexLevel {
+  GLenum target = 0;
+  const TextureLevel* level = nullptr;
 };
 
 // The level pnames answered locally (every other one, whose value depends on the format

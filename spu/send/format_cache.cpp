@@ -1,0 +1,231 @@
+#include "format_cache.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "glstream/state/context.h"
+
+namespace gls::send {
+
+const wire::FormatFacts* FormatCache::find(const Key& key, const Fetch& fetch) {
+  auto it = facts_.find(key);
+  if (it == facts_.end()) it = facts_.emplace(key, fetch()).first;
+  return it->second ? &*it->second : nullptr;
+}
+
+const wire::FormatFacts* FormatCache::default_framebuffer(const Fetch& fetch) {
+  if (!default_framebuffer_) default_framebuffer_ = fetch();
+  return *default_framebuffer_ ? &**default_framebuffer_ : nullptr;
+}
+
+int DrawableVisual::value(GLenum pname) const {
+  switch (pname) {
+    case GL_RED_BITS: return red;
+    case GL_GREEN_BITS: return green;
+    case GL_BLUE_BITS: return blue;
+    case GL_ALPHA_BITS: return alpha;
+    case GL_DEPTH_BITS: return depth;
+    case GL_STENCIL_BITS: return stencil;
+    case GL_DOUBLEBUFFER: return doublebuffer < 0 ? -1 : doublebuffer != 0;
+    case GL_SAMPLES: return samples;
+    case GL_SAMPLE_BUFFERS: return samples < 0 ? -1 : samples > 0;
+    default: return -1;
+  }
+}
+
+DrawableVisual drawable_visual(const GLint* attribs) {
+  DrawableVisual v;
+  for (int i = 0; attribs && attribs[i] != GLS_NONE && i < 256; i += 2) {
+    const GLint value = attribs[i + 1];
+    if (value < 0) continue;
+    switch (attribs[i]) {
+      case GLS_RED_SIZE: v.red = value; break;
+      case GLS_GREEN_SIZE: v.green = value; break;
+      case GLS_BLUE_SIZE: v.blue = value; break;
+      case GLS_ALPHA_SIZE: v.alpha = value; break;
+      case GLS_DEPTH_SIZE: v.depth = value; break;
+      case GLS_STENCIL_SIZE: v.stencil = value; break;
+      case GLS_DOUBLEBUFFER: v.doublebuffer = value; break;
+      case GLS_SAMPLES: v.samples = value; break;
+      default: break;
+    }
+  }
+  return v;
+}
+
+namespace {
+
+GlsDispatch previous{};  // the tracker's entries this layer wraps
+const GlsDispatch* server = nullptr;
+std::function<FormatCacheUse()> current;
+
+bool is_one_of(std::span<const uint32_t> pnames, GLenum pname) {
+  return std::find(pnames.begin(), pnames.end(), pname) != pnames.end();
+}
+
+// The facts from the server: one round trip. A reply the decoder refuses is a server
+// whose answer is wrong: named once, and the queries of that key go to it.
+std::optional<wire::FormatFacts> fetch(GLenum kind, GLenum target, GLuint texture, GLuint renderbuffer, GLint level) {
+  std::vector<uint8_t> reply(wire::kMaxFormatFactsBytes, 0);
+  GLsizei written = -1;
+  server->glsGetFormatFacts(kind, target, texture, renderbuffer, level, GLsizei(reply.size()), &written, reply.data());
+  Result<wire::FormatFacts> facts =
+      written >= 0 && size_t(written) <= reply.size()
+          ? wire::decode_format_facts(std::span<const uint8_t>(reply.data(), size_t(written)), kind)
+          : Result<wire::FormatFacts>(Error{"glsGetFormatFacts reply: " + std::to_string(written) +
+                                            " bytes did not fit the reply"});
+  if (!facts) {
+    static std::atomic<bool> said{false};
+    if (!said.exchange(true))
+      std::fprintf(stderr, "glstream send: warning: %s; format queries of that kind go to the server\n",
+                   facts.error().message.c_str());
+    return std::nullopt;
+  }
+  if (facts->values.empty()) return std::nullopt;  // the server's GL cannot answer them all
+  return std::move(*facts);
+}
+
+// A level pname of a texture image: true where answered here (from the cache, or the
+// tracker's error or no-image answer, whose value for these pnames is Mesa's 0 as for
+// GL_TEXTURE_BORDER); false: GL answers.
+template <class T, class TrackerQuery>
+bool texture_fact(GLenum target, GLuint texture, bool dsa, GLint level, GLenum pname, T* out,
+                  TrackerQuery tracker_query) {
+  if (!out || !is_one_of(wire::kTextureFormatPnames, pname)) return false;
+  const FormatCacheUse use = current();
+  if (!use.state || !use.cache) return false;
+  const state::QueriedTexLevel q = use.state->queried_tex_level(target, texture, dsa, level);
+  if (!q.level) return tracker_query(GL_TEXTURE_BORDER);
+  // (An empty image's format is left to GL: whether Mesa keeps one for it is not tested.)
+  if (!q.level->format_key_known || q.level->width == 0 || q.level->height == 0 || q.level->depth == 0) return false;
+  const FormatCache::Key key{GL_TEXTURE, q.target, q.level->internal_format, q.level->format, q.level->type};
+  const wire::FormatFacts* facts = use.cache->find(key, [&] {
+    return fetch(GL_TEXTURE, dsa ? 0 : target, dsa ? texture : 0, 0, level);
+  });
+  if (!facts) return false;
+  *out = static_cast<T>(*facts->value(pname));
+  return true;
+}
+
+void GLAPIENTRY GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* out) {
+  if (!texture_fact(target, 0, false, level, pname, out, [&](GLenum p) {
+        return current().state->get_tex_level_parameteriv(target, level, p, out);
+      }))
+    previous.glGetTexLevelParameteriv(target, level, pname, out);
+}
+void GLAPIENTRY GetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* out) {
+  if (!texture_fact(target, 0, false, level, pname, out, [&](GLenum p) {
+        return current().state->get_tex_level_parameterfv(target, level, p, out);
+      }))
+    previous.glGetTexLevelParameterfv(target, level, pname, out);
+}
+void GLAPIENTRY GetTextureLevelParameteriv(GLuint texture, GLint level, GLenum pname, GLint* out) {
+  if (!texture_fact(0, texture, true, level, pname, out, [&](GLenum p) {
+        return current().state->get_texture_level_parameteriv(texture, level, p, out);
+      }))
+    previous.glGetTextureLevelParameteriv(texture, level, pname, out);
+}
+void GLAPIENTRY GetTextureLevelParameterfv(GLuint texture, GLint level, GLenum pname, GLfloat* out) {
+  if (!texture_fact(0, texture, true, level, pname, out, [&](GLenum p) {
+        return current().state->get_texture_level_parameterfv(texture, level, p, out);
+      }))
+    previous.glGetTextureLevelParameterfv(texture, level, pname, out);
+}
+
+// A renderbuffer's component size: from the cache for a format Mesa chose, 0 for no
+// storage yet (MESA_FORMAT_NONE's); errors: the tracker's, as for GL_RENDERBUFFER_WIDTH.
+template <class TrackerQuery>
+bool renderbuffer_fact(GLenum target, GLuint renderbuffer, GLenum pname, GLint* out, TrackerQuery tracker_query) {
+  if (!out || !is_one_of(wire::kRenderbufferFormatPnames, pname)) return false;
+  const FormatCacheUse use = current();
+  if (!use.state || !use.cache) return false;
+  const state::RenderbufferObject* rb = use.state->queried_renderbuffer(target, renderbuffer);
+  if (!rb) {
+    GLint ignored = 0;  // (an error writes nothing)
+    return tracker_query(&ignored);
+  }
+  using Format = state::RenderbufferObject::Format;
+  if (rb->format == Format::none) {
+    *out = 0;
+    return true;
+  }
+  if (rb->format != Format::chosen) return false;
+  const FormatCache::Key key{GL_RENDERBUFFER, GL_RENDERBUFFER, rb->internal_format, 0, 0};
+  const wire::FormatFacts* facts =
+      use.cache->find(key, [&] { return fetch(GL_RENDERBUFFER, GL_RENDERBUFFER, 0, renderbuffer, 0); });
+  if (!facts) return false;
+  *out = *facts->value(pname);
+  return true;
+}
+
+void GLAPIENTRY GetRenderbufferParameteriv(GLenum target, GLenum pname, GLint* out) {
+  if (!renderbuffer_fact(target, 0, pname, out, [&](GLint* ignored) {
+        return current().state->get_renderbuffer_parameteriv(target, GL_RENDERBUFFER_WIDTH, ignored);
+      }))
+    previous.glGetRenderbufferParameteriv(target, pname, out);
+}
+void GLAPIENTRY GetNamedRenderbufferParameteriv(GLuint renderbuffer, GLenum pname, GLint* out) {
+  if (!renderbuffer_fact(0, renderbuffer, pname, out, [&](GLint* ignored) {
+        return current().state->get_named_renderbuffer_parameteriv(renderbuffer, GL_RENDERBUFFER_WIDTH, ignored);
+      }))
+    previous.glGetNamedRenderbufferParameteriv(renderbuffer, pname, out);
+}
+
+// A default framebuffer pname while the default framebuffer is bound for drawing (the
+// framebuffer Mesa reads them from): its drawable's value, as glGet*'s conversions of
+// an integer (or boolean) give it.
+template <class T>
+bool framebuffer_fact(GLenum pname, T* out) {
+  if (!out || !is_one_of(wire::kDefaultFramebufferPnames, pname)) return false;
+  const FormatCacheUse use = current();
+  GLint draw = -1;
+  if (!use.state || !use.cache || !use.state->get_integerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw) || draw != 0)
+    return false;
+  int32_t v = use.cache->visual().value(pname);
+  if (v < 0) {
+    const wire::FormatFacts* facts =
+        use.cache->default_framebuffer([] { return fetch(GL_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER, 0, 0, 0); });
+    if (!facts) return false;
+    v = *facts->value(pname);
+  }
+  if constexpr (std::is_same_v<T, GLboolean>) *out = v != 0 ? GL_TRUE : GL_FALSE;
+  else *out = static_cast<T>(v);
+  return true;
+}
+
+#define GLS_GET(Name, Type)                                  \
+  void GLAPIENTRY Name(GLenum pname, Type* out) {            \
+    if (!framebuffer_fact(pname, out)) previous.gl##Name(pname, out); \
+  }
+GLS_GET(GetBooleanv, GLboolean)
+GLS_GET(GetIntegerv, GLint)
+GLS_GET(GetInteger64v, GLint64)
+GLS_GET(GetFloatv, GLfloat)
+GLS_GET(GetDoublev, GLdouble)
+#undef GLS_GET
+
+}  // namespace
+
+void install_format_cache(GlsDispatch* local, const GlsDispatch* s, std::function<FormatCacheUse()> c) {
+  previous = *local;
+  server = s;
+  current = std::move(c);
+  local->glGetTexLevelParameteriv = GetTexLevelParameteriv;
+  local->glGetTexLevelParameterfv = GetTexLevelParameterfv;
+  local->glGetTextureLevelParameteriv = GetTextureLevelParameteriv;
+  local->glGetTextureLevelParameterfv = GetTextureLevelParameterfv;
+  local->glGetRenderbufferParameteriv = GetRenderbufferParameteriv;
+  local->glGetNamedRenderbufferParameteriv = GetNamedRenderbufferParameteriv;
+  local->glGetBooleanv = GetBooleanv;
+  local->glGetIntegerv = GetIntegerv;
+  local->glGetInteger64v = GetInteger64v;
+  local->glGetFloatv = GetFloatv;
+  local->glGetDoublev = GetDoublev;
+}
+
+}  // namespace gls::send
