@@ -14,11 +14,17 @@ namespace gls::send::program_cache_detail {
 namespace {
 
 // Mesa checks maxCount before the program; a NULL array is GL's (it would write there).
+// The record's list holds the server's names (which differ where the server made objects
+// of its own): the answer is the application's own list, in attach order, when it has as
+// many shaders as GL lists (program_stages.h follows every attach and detach).
 void GLAPIENTRY GetAttachedShaders(GLuint program, GLsizei max_count, GLsizei* count, GLuint* shaders) {
   const wire::ProgramInterface* p = max_count >= 0 && shaders ? interface_of(program) : nullptr;
-  if (!p) return server.glGetAttachedShaders(program, max_count, count, shaders);
-  const size_t n = std::min(size_t(max_count), p->attached_shaders.size());
-  std::copy_n(p->attached_shaders.begin(), n, shaders);
+  ProgramCache* c = p ? cache() : nullptr;
+  const std::vector<GLuint>* mine = c ? c->stages().attached_shaders(program) : nullptr;
+  if (!mine || mine->size() != p->attached_shaders.size())
+    return server.glGetAttachedShaders(program, max_count, count, shaders);
+  const size_t n = std::min(size_t(max_count), mine->size());
+  std::copy_n(mine->begin(), n, shaders);
   if (count) *count = GLsizei(n);
   local_answers++;
 }

@@ -1,5 +1,7 @@
 #include "program_stages.h"
 
+#include <algorithm>
+
 namespace gls::send {
 
 uint32_t ProgramStages::stage_bit(GLenum type) {
@@ -31,13 +33,17 @@ void ProgramStages::program_created(GLuint program) {
 void ProgramStages::attached(GLuint program, GLuint shader) {
   auto p = programs_.find(program);
   if (p == programs_.end()) return;
-  if (shader_types_.count(shader) && stage_bit(shader_types_[shader]))
-    p->second.shaders.insert(shader);
-  else
+  if (shader_types_.count(shader) && stage_bit(shader_types_[shader])) {
+    if (p->second.shaders.insert(shader).second) p->second.attach_order.push_back(shader);
+  } else {
     p->second.known = false;
+  }
 }
 void ProgramStages::detached(GLuint program, GLuint shader) {
-  if (auto p = programs_.find(program); p != programs_.end()) p->second.shaders.erase(shader);
+  auto p = programs_.find(program);
+  if (p == programs_.end() || !p->second.shaders.erase(shader)) return;
+  std::vector<GLuint>& order = p->second.attach_order;
+  order.erase(std::find(order.begin(), order.end(), shader));  // Mesa keeps the others' order
 }
 
 void ProgramStages::linking(GLuint program) {
@@ -53,6 +59,11 @@ void ProgramStages::linked_as(GLuint program, uint32_t stages) {
   programs_[program].linked = stages;
 }
 void ProgramStages::program_deleted(GLuint program) { programs_.erase(program); }
+
+const std::vector<GLuint>* ProgramStages::attached_shaders(GLuint program) const {
+  auto p = programs_.find(program);
+  return p == programs_.end() || !p->second.known ? nullptr : &p->second.attach_order;
+}
 
 uint32_t ProgramStages::linked(GLuint program) const {
   auto p = programs_.find(program);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <vector>
 
 #include "glstream/gl_api.h"
 
@@ -24,6 +25,9 @@ class ProgramStages {
   void linked_as(GLuint program, uint32_t stages);  // glCreateShaderProgramv, glProgramBinary (0)
   void program_deleted(GLuint program);
   uint32_t linked(GLuint program) const;  // GL_*_SHADER_BIT of the last link; 0: not known
+  // The shaders attached now, in the order GL lists them (attach order), by the
+  // application's names; nullptr when one was not this context's (then GL answers).
+  const std::vector<GLuint>* attached_shaders(GLuint program) const;
 
   // GL_*_SHADER_BIT of a shader type, 0 for a type GL has no stage of.
   static uint32_t stage_bit(GLenum type);
@@ -31,6 +35,7 @@ class ProgramStages {
  private:
   struct Program {
     std::set<GLuint> shaders;  // attached, every one's type known
+    std::vector<GLuint> attach_order;  // the same, as GL lists them
     bool known = true;         // false once a shader of unknown type was attached
     uint32_t linked = 0;
   };

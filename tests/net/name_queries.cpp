@@ -18,7 +18,6 @@
 // glGet{,Named}FramebufferAttachmentParameteriv(GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME) of
 // a texture and a renderbuffer attachment; glGetError last.
 #include <cstdio>
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -153,18 +152,7 @@ GLuint shader(GLenum type, const char* source) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // --no-attached-shaders: leaves glGetAttachedShaders out. With the send SPU's local
-  // answers on, its program cache answers it from the program interface record, whose
-  // server side still lists the server's shader names (a known gap, docs/decisions.md
-  // "Object names"); the decoder's translation of the forwarded query is checked
-  // without local answers.
-  bool attached_shaders = true;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--no-attached-shaders") == 0) attached_shaders = false;
-    else args.push_back(argv[i]);
-  }
-  apps::Options options = apps::parse_options(int(args.size()), args.data(), "name_queries");
+  apps::Options options = apps::parse_options(argc, argv, "name_queries");
   apps::Window window;
   std::string error;
   // A compatibility context: indirect draw commands may lie in client memory there.
@@ -179,7 +167,7 @@ int main(int argc, char** argv) {
   gl.glAttachShader(program, vs);
   gl.glAttachShader(program, fs);
   gl.glLinkProgram(program);
-  if (attached_shaders) {
+  {
     GLuint attached[4] = {0, 0, 0, 0};
     GLsizei count = -1;
     gl.glGetAttachedShaders(program, 4, &count, attached);
