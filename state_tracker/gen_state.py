@@ -624,8 +624,9 @@ def gen_arg(ctype, name, spec, lists, prev='0'):
         elem = {'fv': 'GLfloat', 'iv': 'GLint', 'sv': 'GLshort', 'ubv': 'GLubyte', 'dv': 'GLdouble',
                 'intptrv': 'GLintptr'}[kind]
         fill = 'rnd_.real(%s, %s)' % (lo, hi) if kind in ('fv', 'dv') else 'rnd_.integer(%s, %s)' % (lo, hi)
-        return ('%s %s_store[%s]; for (auto& e : %s_store) e = %s(%s); const %s* %s = %s_store;'
-                % (elem, name, n, name, elem, fill, elem, name, name))
+        # At least 4 elements (zeros past n): RandomArgs::show prints 4 of any array.
+        return ('%s %s_store[%d] = {}; for (int k_ = 0; k_ < %s; ++k_) %s_store[k_] = %s(%s); const %s* %s = %s_store;'
+                % (elem, name, max(int(n), 4), n, name, elem, fill, elem, name, name))
     raise SystemExit('gen_state.py: unknown gen spec %r for %s' % (spec, name))
 
 
