@@ -79,6 +79,17 @@ bool create_x_window(Display* display, XVisualInfo* visual, const Options& optio
 
 }  // namespace
 
+bool take_flag(int& argc, char** argv, const char* flag) {
+  bool given = false;
+  int kept = 0;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::strcmp(argv[i], flag) == 0) given = true;
+    else argv[kept++] = argv[i];
+  }
+  argc = kept;
+  return given;
+}
+
 Options parse_options(int argc, char** argv, const char* program) {
   Options options;
   for (int i = 1; i < argc; ++i) {

@@ -27,6 +27,10 @@ struct Options {
   bool polygon_line = false;  // --polygon-mode line
 };
 
+// Removes every `flag` (a program's own option, e.g. --local) from argv, shrinking argc,
+// before parse_options sees the rest; true if it was given.
+bool take_flag(int& argc, char** argv, const char* flag);
+
 // Parses --frames N, --size WxH, --out PATH.png, --polygon-mode fill|line.
 // On error prints usage to stderr and exits with status 2.
 Options parse_options(int argc, char** argv, const char* program);

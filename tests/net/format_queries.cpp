@@ -19,7 +19,6 @@
 //   each line: equal to native line for line.
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <set>
 #include <string>
 #include <tuple>
@@ -340,12 +339,8 @@ void beyond_the_cache() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--local") == 0) local_only = true;
-    else args.push_back(argv[i]);
-  }
-  apps::Options options = apps::parse_options(int(args.size()), args.data(), "format_queries");
+  local_only = apps::take_flag(argc, argv, "--local");
+  apps::Options options = apps::parse_options(argc, argv, "format_queries");
   apps::Window window;
   std::string error;
   if (!apps::create_legacy_window(options, "format_queries", window, error)) {

@@ -598,12 +598,8 @@ void print_errors(GLuint p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--local") == 0) local_only = true;
-    else args.push_back(argv[i]);
-  }
-  apps::Options options = apps::parse_options(int(args.size()), args.data(), "program_queries");
+  local_only = apps::take_flag(argc, argv, "--local");
+  apps::Options options = apps::parse_options(argc, argv, "program_queries");
   apps::Window window;
   std::string error;
   if (!apps::create_legacy_window(options, "program_queries", window, error)) {

@@ -413,12 +413,8 @@ void print_program(const char* what, GLuint p, uint32_t stages) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--local") == 0) local_only = true;
-    else args.push_back(argv[i]);
-  }
-  apps::Options options = apps::parse_options(int(args.size()), args.data(), "program_resources");
+  local_only = apps::take_flag(argc, argv, "--local");
+  apps::Options options = apps::parse_options(argc, argv, "program_resources");
   apps::Window window;
   std::string error;
   if (!apps::create_legacy_window(options, "program_resources", window, error)) {
