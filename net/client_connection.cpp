@@ -25,11 +25,14 @@ using Clock = std::chrono::steady_clock;
 
 std::span<const uint8_t> bytes_of(const zmq::message_t& m) { return {m.data<uint8_t>(), m.size()}; }
 
-// A blocking send interrupted by a signal has sent nothing: it is made again.
+// A blocking send interrupted by a signal has sent nothing: it is made again. With no
+// queue limit a send waits only while the socket has no pipe to the server, which
+// happens once ZeroMQ has ended the session (a failed security handshake, a protocol
+// error): it never comes back, so the socket's send timeout ends the wait (EAGAIN).
 void send_retrying(zmq::socket_t& s, zmq::message_t& m, zmq::send_flags flags) {
   for (;;) {
     try {
-      s.send(m, flags);
+      if (!s.send(m, flags)) throw zmq::error_t();  // zmq_errno() is EAGAIN
       return;
     } catch (const zmq::error_t& e) {
       if (e.num() != EINTR) throw;
@@ -91,6 +94,7 @@ Result<std::unique_ptr<ClientConnection>> ClientConnection::open(const ClientOpt
     apply_common_options(c->socket_, options.heartbeat);
     apply_client_curve(c->socket_, options.curve);
     c->socket_.set(zmq::sockopt::linger, 2000);  // lets a goodbye leave at close
+    c->socket_.set(zmq::sockopt::sndtimeo, static_cast<int>(options.connect_timeout.count()));
     c->monitor_ = std::make_unique<SocketMonitor>(options.context ? *options.context : process_context(), c->socket_,
                                                   ZMQ_EVENT_DISCONNECTED | ZMQ_EVENT_HANDSHAKE_FAILED_AUTH |
                                                       ZMQ_EVENT_HANDSHAKE_FAILED_PROTOCOL | ZMQ_EVENT_HANDSHAKE_FAILED_NO_DETAIL);
@@ -115,9 +119,14 @@ Hello ClientConnection::own_hello() const {
 }
 
 Result<void> ClientConnection::handshake() {
-  send_bytes(socket_, encode_hello(own_hello(), false), false);
+  try {
+    send_bytes(socket_, encode_hello(own_hello(), false), false);
+  } catch (const zmq::error_t& e) {
+    return send_failed(e, options_.connect_timeout);
+  }
   auto ok = wait_until(options_.connect_timeout, "the handshake (wire.HelloReply)", [&] { return hello_received_; });
   if (!ok) return ok;
+  socket_.set(zmq::sockopt::sndtimeo, static_cast<int>(options_.reply_timeout.count()));
   auto compatible = check_compatible(own_hello(), server_hello_, "client", "server");
   if (!compatible) {
     fail(compatible.error().message);
@@ -136,7 +145,8 @@ void ClientConnection::offer_shared_memory() {
   try {
     send_bytes(socket_, encode_shared_memory_offer(shared_->offer()), false);
   } catch (const zmq::error_t& e) {
-    return fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
+    (void)send_failed(e, options_.reply_timeout);
+    return;
   }
   (void)wait_until(options_.connect_timeout, "the answer to the shared-memory offer (wire.SharedMemoryAnswer)",
                    [&] { return shared_answered_; });
@@ -152,6 +162,20 @@ void ClientConnection::no_shared_memory(std::string why) {
 
 void ClientConnection::fail(std::string reason) {
   if (failure_.empty()) failure_ = std::move(reason);
+}
+
+// A send that timed out found no session: the monitor's event, if ZeroMQ gave one,
+// says why (a refused key, CURVE on one side only) better than EAGAIN does.
+Error ClientConnection::send_failed(const zmq::error_t& e, std::chrono::milliseconds waited) {
+  if (e.num() == EAGAIN) {
+    (void)drain();
+    fail(fmt::format("lost {}: no connection took a message within {} ms (ZeroMQ ended the session; the "
+                     "server's log may say why)",
+                     describe_server(), waited.count()));
+  } else {
+    fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
+  }
+  return Error{failure_};
 }
 
 bool ClientConnection::drain() {
@@ -315,8 +339,7 @@ Result<uint64_t> ClientConnection::send(OutgoingMessage&& message) {
       send_retrying(socket_, m, i + 1 < message.parts.size() ? zmq::send_flags::sndmore : zmq::send_flags::none);
     }
   } catch (const zmq::error_t& e) {
-    fail(fmt::format("sending to {}: {}", describe_server(), e.what()));
-    return Error{failure_};
+    return send_failed(e, options_.reply_timeout);
   }
   if (!references.empty()) shared_->ring().assign_to(sequence);
   in_flight_.push_back({sequence, bytes});
@@ -384,10 +407,10 @@ Result<void> ClientConnection::close() {
   closed_ = true;
   if (!failure_.empty()) return Error{failure_};
   auto ok = wait_until(options_.reply_timeout, "the execution of the last messages", [&] { return executed_ + 1 >= next_sequence_; });
-  try {
-    send_bytes(socket_, encode_error({kGoodbye, "goodbye"}), false);
-  } catch (const zmq::error_t&) {
-  }
+  // A courtesy: without a session to take it, it is not waited for.
+  const std::vector<uint8_t> bytes = encode_error({kGoodbye, "goodbye"});
+  zmq::message_t goodbye(bytes.data(), bytes.size());
+  (void)socket_.send(goodbye, zmq::send_flags::dontwait);
   return ok;
 }
 

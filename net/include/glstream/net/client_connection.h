@@ -106,6 +106,7 @@ class ClientConnection {
   bool drain();
   void handle(std::vector<zmq::message_t>& parts);
   void fail(std::string reason);
+  Error send_failed(const zmq::error_t& e, std::chrono::milliseconds waited);
   Result<void> wait_until(std::chrono::milliseconds timeout, const char* waiting_for, const auto& done);
   // As wait_until, but running out of time is no failure: the result says whether `done`.
   Result<bool> wait_for(std::chrono::milliseconds timeout, const auto& done);
