@@ -156,6 +156,26 @@ void table_coverage(const char* group, const Pname* table, size_t count, const c
   print_lists(c, nullptr);
 }
 
+// glGetMap{f,d,i}v / glGetnMap*v (evaluator_maps.cpp): the queries and targets a fresh
+// tracker answers without an error, against gl.xml's GetMapQuery and MapTarget groups.
+void evaluator_map_coverage() {
+  const state::Context fresh;
+  const auto answers = [&](GLenum target, GLenum query) {
+    GLdouble out[4 * state::kMaxEvalOrder * state::kMaxEvalOrder] = {};
+    const bool answered = fresh.get_mapdv(target, query, out);
+    return fresh.get_error() == GL_NO_ERROR && answered;
+  };
+  FamilyCoverage queries = group_coverage({"GetMapQuery"}, [&](uint64_t v) { return answers(GL_MAP1_VERTEX_3, GLenum(v)); });
+  FamilyCoverage targets = group_coverage({"MapTarget"}, [&](uint64_t v) { return answers(GLenum(v), GL_ORDER); });
+  std::printf("\nglGetMap{f,d,i}v/glGetnMap{f,d,i}v (evaluator maps, per target): %zu of %zu queries of gl.xml group "
+              "GetMapQuery, %zu of %zu targets of group MapTarget answered locally\n",
+              queries.covered.size(), queries.covered.size() + queries.missing.size(), targets.covered.size(),
+              targets.covered.size() + targets.missing.size());
+  print_lists(queries, nullptr);
+  std::printf("  targets:\n");
+  print_lists(targets, nullptr);
+}
+
 // glGetBufferParameter*/glGetNamedBufferParameter*: the pnames answered per buffer
 // object against gl.xml's BufferPNameARB group.
 void buffer_parameter_coverage() {
@@ -218,8 +238,11 @@ void framebuffer_attachment_coverage() {
   table_coverage("FramebufferAttachmentParameterName", state::kFramebufferAttachmentPnames,
                  state::kFramebufferAttachmentObjectPnameCount,
                  "framebuffer attachments (glGet{,Named}FramebufferAttachmentParameteriv of a framebuffer object; "
-                 "the default framebuffer's attachments and the format pnames of an attached image are forwarded, "
-                 "their errors for a GL_NONE attachment answered; glCheck{,Named}FramebufferStatus forwarded)");
+                 "the format pnames of an attached image the tracker follows from the send SPU's format cache, "
+                 "per image format key and attachment class; the default framebuffer's attachments, other images "
+                 "and objects bound to no target forwarded, the errors answered; glCheck{,Named}FramebufferStatus "
+                 "forwarded)",
+                 wire::kAttachmentFormatPnames);
 }
 
 // glGet{,Named}RenderbufferParameteriv: renderbuffer storage (a followed format, no
@@ -265,6 +288,23 @@ void program_parameter_coverage() {
               "through glUniformBlockBinding): %zu of %zu pnames of gl.xml group UniformBlockPName answered locally\n",
               blocks.covered.size(), blocks.covered.size() + blocks.missing.size());
   print_lists(blocks, nullptr);
+  // ARB_shader_subroutine (spu/send/subroutine_queries.cpp): every pname of both groups.
+  const FamilyCoverage stages = group_coverage({"ProgramStagePName"}, [](uint64_t) { return true; });
+  std::printf("\nsubroutines (glGetProgramStageiv, from the same cache, with glGetSubroutineIndex, "
+              "glGetSubroutineUniformLocation, glGetActiveSubroutine{,Uniform}Name and, followed from glUseProgram "
+              "and glUniformSubroutinesuiv, glGetUniformSubroutineuiv; explicit subroutine indices, gaps between "
+              "explicit locations and program pipelines are GL's): %zu of %zu pnames of gl.xml group "
+              "ProgramStagePName answered locally\n",
+              stages.covered.size(), stages.covered.size() + stages.missing.size());
+  print_lists(stages, nullptr);
+  const FamilyCoverage subroutine_uniforms = group_coverage({"SubroutineParameterName"}, [](uint64_t value) {
+    return value == GL_NUM_COMPATIBLE_SUBROUTINES || value == GL_COMPATIBLE_SUBROUTINES ||
+           value == GL_UNIFORM_SIZE || value == GL_UNIFORM_NAME_LENGTH;
+  });
+  std::printf("\nsubroutine uniforms (glGetActiveSubroutineUniformiv, from the same cache): %zu of %zu pnames of "
+              "gl.xml group SubroutineParameterName answered locally\n",
+              subroutine_uniforms.covered.size(), subroutine_uniforms.covered.size() + subroutine_uniforms.missing.size());
+  print_lists(subroutine_uniforms, nullptr);
 }
 
 }  // namespace
@@ -368,6 +408,7 @@ int state_coverage(bool summary_only) {
   renderbuffer_parameter_coverage();
   buffer_parameter_coverage();
   program_parameter_coverage();
+  evaluator_map_coverage();
   return kExitOk;
 }
 

@@ -26,6 +26,7 @@ std::span<const uint32_t> format_fact_pnames(uint32_t kind) {
     case GL_TEXTURE: return kTextureFormatPnames;
     case GL_RENDERBUFFER: return kRenderbufferFormatPnames;
     case GL_FRAMEBUFFER: return kDefaultFramebufferPnames;
+    case kAttachmentFactsKind: return kAttachmentFormatPnames;
     default: return {};
   }
 }

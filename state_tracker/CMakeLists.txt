@@ -37,11 +37,13 @@ add_library(glstream_state STATIC
   display_lists.cpp
   render_modes.cpp
   pixel_maps.cpp
+  evaluator_maps.cpp
   raster_position.cpp
   client_arrays.cpp
   legacy_arrays.cpp
   vertex_arrays.cpp
   vertex_array_multi_binds.cpp
+  multi_binds.cpp
   vertex_attribs.cpp
   matrix_stacks.cpp
   server_strings.cpp

@@ -75,7 +75,8 @@ Rule rule_of(unsigned item) {
     case kItem_coord_replace: return {GL_POINT_BIT};  // ctx->Point.CoordReplace
     case kItem_viewport: case kItem_depth_range: return {GL_VIEWPORT_BIT};
     case kItem_scissor_box: return {GL_SCISSOR_BIT};
-    case kItem_color_clear_value: case kItem_index_clear_value: case kItem_color_writemask: case kItem_blend_color:
+    case kItem_color_clear_value: case kItem_index_clear_value: case kItem_color_writemask: case kItem_index_writemask:
+    case kItem_blend_color:
     case kItem_alpha_func: case kItem_logic_op_mode: case kItem_clamp_fragment_color: case kItem_clamp_read_color:
       return {GL_COLOR_BUFFER_BIT};
     case kItem_blend_func: case kItem_blend_equation: return {};  // restore_blend()
@@ -220,6 +221,13 @@ void Context::restore_item(const Values& saved, unsigned item, unsigned unit) {
     std::memcpy(to + at, from + at, fi.count * type_size(fi.type));
   }
   mark(it.first_instance + unit, kGroups[it.group].first_instance + unit, it.group);
+}
+
+// Current values and materials go through Mesa's vbo module, which marks
+// GL_CURRENT_BIT when it flushes them, not at each call: left to comparing values.
+GLbitfield Context::attrib_bits_marked_by(unsigned item) {
+  if (rule(item).bits == GL_CURRENT_BIT) return 0;
+  return rule(item).changed_bits;
 }
 
 GLbitfield Context::attrib_bits_changed_since_event() const {

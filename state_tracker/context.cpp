@@ -233,6 +233,7 @@ bool Context::read_components(GLenum pname, T* out, Convert convert) const {
   const uint8_t* data;
   const FieldInfo* f = locate(pname, &data);
   if (!f) return false;
+  if (group_left_to_gl(kItems[f->item].group)) return false;  // multi_binds.cpp
   if (!data) return true;  // refused: error recorded
   for (int i = 0; i < f->count; ++i) out[i] = convert(*f, component(*f, data, i));
   return true;
@@ -308,6 +309,7 @@ bool Context::read_indexed_components(GLenum pname, GLuint index, T* out, Conver
   const FieldInfo& f = kFields[found];
   // An image unit's texture may be a name only GL knows (image_units.cpp).
   if (f.unit_kind == kUnits_image_unit && objects_left_to_gl_) return false;
+  if (group_left_to_gl(kItems[f.item].group)) return false;  // multi_binds.cpp
   if (f.indexed == 2) {  // glIsEnabledi only
     error(GL_INVALID_ENUM);
     return true;

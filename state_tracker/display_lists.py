@@ -49,6 +49,9 @@ EXECUTED_AT_ONCE = {
     'glBindImageTexture',
     # Program pipelines.
     'glBindProgramPipeline',
+    # The multi-binds, glBindTextureUnit and these deletes (no save_ function in dlist.c).
+    'glBindTextures', 'glBindTextureUnit', 'glBindSamplers', 'glDeleteSamplers', 'glBindImageTextures',
+    'glBindBuffersBase', 'glBindBuffersRange', 'glDeleteProgramPipelines', 'glDeleteTransformFeedbacks',
     # The legacy client arrays (client state; the patterns below too).
     'glInterleavedArrays',
 }
@@ -109,6 +112,14 @@ LOST_IF = {
     # neither compiled nor executed (tested against OSMesa; a pixel unpack buffer's offset 0
     # too, untested).
     'glBitmap': '{6} == nullptr',
+    # save_Map1*/save_Map2* copy the points with the call's strides before any check and
+    # record the copy with the target's packed strides: a stride below the components is no
+    # error when the list executes (the copy's overlapping points are set), an invalid target
+    # records no points (GL_INVALID_VALUE at execution, not GL_INVALID_ENUM).
+    'glMap1f': 'evaluator_components({0}) == 0 || {3} < evaluator_components({0})',
+    'glMap1d': 'evaluator_components({0}) == 0 || {3} < evaluator_components({0})',
+    'glMap2f': 'evaluator_components({0}) == 0 || {3} < evaluator_components({0}) || {7} < evaluator_components({0})',
+    'glMap2d': 'evaluator_components({0}) == 0 || {3} < evaluator_components({0}) || {7} < evaluator_components({0})',
 }
 
 # Compiled by Mesa and not executed in GL_COMPILE_AND_EXECUTE (dlist.c's save function has

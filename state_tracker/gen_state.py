@@ -390,8 +390,8 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
         if it.manual:  # changed in place by hand-written code, which then marks it
             u = 'unit' if it.units else '0'
             g.append('void Context::mark_%s(%s) {' % (it.name, 'unsigned unit' if it.units else ''))
-            g.append('  mark(%s + %s, %s + %s, kGroup_%s);\n}\n' % (inst_exprs[it.name], u, gexprs[it.group], u,
-                                                                    it.group))
+            g.append('  mark(%s + %s, %s + %s, kGroup_%s);' % (inst_exprs[it.name], u, gexprs[it.group], u, it.group))
+            g.append('  attrib_item_changed(kItem_%s);\n}\n' % it.name)
             continue
         comps = [(f, k) for f in it.fields for k in range(f.count)]
         args = (['unsigned unit'] if it.units else []) + \
@@ -403,7 +403,8 @@ bool emit_broadcast(unsigned item, unsigned unit, const Values& v, const GlsDisp
         for n, (f, k) in enumerate(comps):
             g.append('  %s = a%d;' % (ref(f, k), n))
         u = 'unit' if it.units else '0'
-        g.append('  mark(%s + %s, %s + %s, kGroup_%s);\n}\n' % (inst_exprs[it.name], u, gexprs[it.group], u, it.group))
+        g.append('  mark(%s + %s, %s + %s, kGroup_%s);' % (inst_exprs[it.name], u, gexprs[it.group], u, it.group))
+        g.append('  attrib_item_changed(kItem_%s);\n}\n' % it.name)
     # GL command setters.
     for cmd in commands:
         g.append('void Context::%s(%s) {%s\n}\n' % (cmd.name, setter_params(cmd), cmd.body))

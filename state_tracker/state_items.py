@@ -322,7 +322,10 @@ item('stencil_writemask', 'masks', [F('GL_STENCIL_WRITEMASK', 'uint', 1, 0xFF)],
      'glStencilMaskSeparate(GL_FRONT, *)')
 item('stencil_back_writemask', 'masks', [F('GL_STENCIL_BACK_WRITEMASK', 'uint', 1, 0xFF)],
      'glStencilMaskSeparate(GL_BACK, *)')
+# Mesa keeps a GLuint and returns it as GL_INT: all ones is -1.
+item('index_writemask', 'masks', [F('GL_INDEX_WRITEMASK', 'int', 1, -1)], 'glIndexMask(*)')
 cmd('glDepthMask', 'GLboolean flag', 'bool', 'set_depth_writemask(flag);')
+cmd('glIndexMask', 'GLuint mask', 'uint:0:4294967295', 'set_index_writemask(GLint(mask));')
 cmd('glStencilMask', 'GLuint mask', 'uint:0:4294967295',
     'set_stencil_writemask(mask); set_stencil_back_writemask(mask);')
 cmd('glStencilMaskSeparate', 'GLenum face, GLuint mask', 'enum:face uint:0:4294967295', '''
@@ -647,6 +650,21 @@ cmd('glPixelMapuiv', 'GLenum map, GLsizei mapsize, const GLuint * values', 'none
     'pixel_map(map, mapsize, PixelMapForm::ui, values);')
 cmd('glPixelMapusv', 'GLenum map, GLsizei mapsize, const GLushort * values', 'none',
     'pixel_map(map, mapsize, PixelMapForm::us, values);')
+
+# Evaluator maps (hand-written, evaluator_maps.cpp: Context::evaluator_maps_, answered by
+# glGetMap*v, glGetnMap*v left to GL, left to the stream by Diff/Switch). Random calls:
+# evaluator_map_oracle.cpp (every target, orders and strides around the limits).
+cmd('glMap1f', 'GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat * points', 'none',
+    'map1(target, u1, u2, stride, order, points, nullptr);')
+cmd('glMap1d', 'GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble * points', 'none',
+    'map1(target, GLfloat(u1), GLfloat(u2), stride, order, nullptr, points);')
+cmd('glMap2f', 'GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2, '
+    'GLint vstride, GLint vorder, const GLfloat * points', 'none',
+    'map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points, nullptr);')
+cmd('glMap2d', 'GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, '
+    'GLint vstride, GLint vorder, const GLdouble * points', 'none',
+    'map2(target, GLfloat(u1), GLfloat(u2), ustride, uorder, GLfloat(v1), GLfloat(v2), vstride, vorder, nullptr, '
+    'points);')
 
 # --- Evaluator grids (compatibility) ---------------------------------------------------
 item('map1_grid', 'evaluator', [F('GL_MAP1_GRID_DOMAIN', 'float', 2, [0, 1]), F('GL_MAP1_GRID_SEGMENTS', 'int', 1, 1)],
@@ -1496,6 +1514,26 @@ cmd('glActiveTexture', 'GLenum texture', 'texture_unit', '''
   if (texture < GL_TEXTURE0 || texture - GL_TEXTURE0 >= GLuint(limits_.max_combined_texture_image_units))
     return error(GL_INVALID_ENUM);
   set_active_texture(texture);''')
+# The multi-binds (ARB_multi_bind), unit-binds and the deletes of bound samplers,
+# pipelines and transform feedback objects (multi_binds.cpp, as Mesa 22.3). Not in the
+# random tests (their names depend on objects): StateMultiBinds.* against OSMesa.
+cmd('glBindTextures', 'GLuint first, GLsizei count, const GLuint * textures', 'none',
+    'bind_textures(first, count, textures);')
+cmd('glBindTextureUnit', 'GLuint unit, GLuint texture', 'none', 'bind_texture_unit(unit, texture);')
+cmd('glBindMultiTextureEXT', 'GLenum texunit, GLenum target, GLuint texture', 'none',
+    'bind_multi_texture(texunit, target, texture);')
+cmd('glBindSamplers', 'GLuint first, GLsizei count, const GLuint * samplers', 'none',
+    'bind_samplers(first, count, samplers);')
+cmd('glDeleteSamplers', 'GLsizei count, const GLuint * samplers', 'none', 'delete_samplers(count, samplers);')
+cmd('glBindImageTextures', 'GLuint first, GLsizei count, const GLuint * textures', 'none',
+    'bind_image_textures(first, count, textures);')
+cmd('glBindBuffersBase', 'GLenum target, GLuint first, GLsizei count, const GLuint * buffers', 'none',
+    'bind_buffers(target, first, count, buffers, nullptr, nullptr, false);')
+cmd('glBindBuffersRange', 'GLenum target, GLuint first, GLsizei count, const GLuint * buffers, '
+    'const GLintptr * offsets, const GLsizeiptr * sizes', 'none',
+    'bind_buffers(target, first, count, buffers, offsets, sizes, true);')
+cmd('glDeleteProgramPipelines', 'GLsizei n, const GLuint * pipelines', 'none', 'delete_program_pipelines(n, pipelines);')
+cmd('glDeleteTransformFeedbacks', 'GLsizei n, const GLuint * ids', 'none', 'delete_transform_feedbacks(n, ids);')
 
 item('vertex_array_binding', 'object_binding', [F('GL_VERTEX_ARRAY_BINDING', 'uint')], 'glBindVertexArray(*)')
 # One item: Mesa ignores glBindProgramPipeline while a program is in use (see below), so
@@ -1516,14 +1554,9 @@ ENUM_LISTS['renderbuffer_target'] = ['GL_RENDERBUFFER']
 cmd('glBindVertexArray', 'GLuint array', 'name:vertex_array', '''
   if (!bind_vertex_array_object(array)) return;
   set_vertex_array_binding(array);''')
-cmd('glUseProgram', 'GLuint program', 'name:program', 'set_program_binding(program, v.program_pipeline_binding[0]);')
-# Mesa 22 skips the bind when `pipeline` names the pipeline in effect, which is none
-# (0) while glUseProgram has a program installed: glBindProgramPipeline(0) then leaves
-# GL_PROGRAM_PIPELINE_BINDING as it was.
-cmd('glBindProgramPipeline', 'GLuint pipeline', 'name:pipeline', '''
-  const GLuint in_effect = v.current_program[0] ? 0 : v.program_pipeline_binding[0];
-  if (in_effect == pipeline) return;
-  set_program_binding(v.current_program[0], pipeline);''')
+cmd('glUseProgram', 'GLuint program', 'name:program', 'use_program(program);')
+# Mesa 22 skips the bind of the pipeline in effect (multi_binds.cpp).
+cmd('glBindProgramPipeline', 'GLuint pipeline', 'name:pipeline', 'bind_program_pipeline(pipeline);')
 cmd('glBindRenderbuffer', 'GLenum target, GLuint renderbuffer', 'enum:renderbuffer_target name:renderbuffer', '''
   if (target != GL_RENDERBUFFER) return error(GL_INVALID_ENUM);
   bind_renderbuffer_object(renderbuffer);  // framebuffer_objects.cpp: any name, made at its first binding

@@ -135,6 +135,11 @@ void install_local_queries(GlsDispatch* table) {
   answer_locally<&Context::get_pixel_mapfv, &GlsDispatch::glGetPixelMapfv>(table);
   answer_locally<&Context::get_pixel_mapuiv, &GlsDispatch::glGetPixelMapuiv>(table);
   answer_locally<&Context::get_pixel_mapusv, &GlsDispatch::glGetPixelMapusv>(table);
+  answer_locally<&Context::get_mapfv, &GlsDispatch::glGetMapfv>(table);
+  answer_locally<&Context::get_mapiv, &GlsDispatch::glGetMapiv>(table);
+  answer_locally<&Context::get_mapdv, &GlsDispatch::glGetMapdv>(table);
+  // (glGetnMap*v: forwarded. OSMesa's compatibility context raises GL_INVALID_OPERATION
+  // for them whatever the bufSize: whether a context has them is the server's.)
   table->glGetString = get_string;
   table->glGetStringi = get_stringi;
 }

@@ -176,6 +176,117 @@ void GLAPIENTRY GetNamedRenderbufferParameteriv(GLuint renderbuffer, GLenum pnam
     previous.glGetNamedRenderbufferParameteriv(renderbuffer, pname, out);
 }
 
+// The key of the image attached at `att` whose format the tracker knows (as the level
+// and renderbuffer queries above need it), for the attachment class `point`; nullopt
+// where GL must answer (an object deleted while attached, an unknown or empty image,
+// storage the tracker did not follow).
+std::optional<FormatCache::Key> attached_image_key(const state::Context& state, const state::FramebufferAttachment& att,
+                                                   GLenum point) {
+  if (att.deleted) return std::nullopt;
+  if (att.type == GL_TEXTURE) {
+    const state::TextureObject* o = state.texture_objects().find(att.name);
+    if (!o || o->opaque || o->levels_unknown) return std::nullopt;
+    const auto it = o->levels.find(state::texture_level_key(att.face, att.level));
+    if (it == o->levels.end()) return std::nullopt;
+    const state::TextureLevel& l = it->second;
+    if (!l.known || !l.format_key_known || l.width == 0 || l.height == 0 || l.depth == 0) return std::nullopt;
+    return FormatCache::Key{wire::kAttachmentFactsKind, o->target, l.internal_format, l.format, l.type, point};
+  }
+  if (att.type == GL_RENDERBUFFER) {
+    const state::RenderbufferObject* rb = state.queried_renderbuffer(0, att.name);
+    if (!rb || rb->identity != att.image || rb->format != state::RenderbufferObject::Format::chosen)
+      return std::nullopt;
+    return FormatCache::Key{wire::kAttachmentFactsKind, GL_RENDERBUFFER, rb->internal_format, 0, 0, point};
+  }
+  return std::nullopt;
+}
+
+// A format pname of a framebuffer object's attachment (`framebuffer` bound to `target`,
+// GL_DRAW_FRAMEBUFFER or GL_READ_FRAMEBUFFER, on the server too): from the cache of the
+// attached image's key. `tracker_query(pname, out)` is the tracker's query of the same
+// framebuffer and attachment: its errors (a GL_NONE attachment, a bad pname or attachment)
+// are answered first; where it leaves even GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE to GL
+// (the default framebuffer, attachments it could not follow) GL answers.
+template <class TrackerQuery>
+bool attachment_fact(GLenum target, GLuint framebuffer, GLenum attachment, GLenum pname, GLint* out,
+                     TrackerQuery tracker_query) {
+  if (!out || !is_one_of(wire::kAttachmentFormatPnames, pname)) return false;
+  const FormatCacheUse use = current();
+  if (!use.state || !use.cache) return false;
+  if (tracker_query(pname, out)) return true;
+  GLint type = GL_NONE;
+  if (!tracker_query(GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type) || framebuffer == 0) return false;
+  const state::FramebufferObject* fb = use.state->framebuffer_objects().framebuffer(framebuffer);
+  if (!fb) return false;
+  int index;
+  GLenum point, asked = attachment;
+  if (attachment >= GL_COLOR_ATTACHMENT0 && attachment < GL_COLOR_ATTACHMENT0 + state::kFramebufferColorAttachments) {
+    index = int(attachment - GL_COLOR_ATTACHMENT0);
+    point = GL_COLOR_ATTACHMENT0;
+  } else if (attachment == GL_DEPTH_ATTACHMENT || attachment == GL_DEPTH_STENCIL_ATTACHMENT) {
+    // (Of GL_DEPTH_STENCIL_ATTACHMENT, the tracker let through only the pnames whose
+    // values are the depth point's: one image at both points, no COMPONENT_TYPE.)
+    index = state::kDepthAttachmentPoint;
+    point = asked = GL_DEPTH_ATTACHMENT;
+  } else if (attachment == GL_STENCIL_ATTACHMENT) {
+    index = state::kStencilAttachmentPoint;
+    point = GL_STENCIL_ATTACHMENT;
+  } else {
+    return false;
+  }
+  const state::FramebufferAttachment& att = fb->attachments[index];
+  if (GLenum(type) != att.type) return false;  // (the tracker's two answers disagree: no guess)
+  const std::optional<FormatCache::Key> key = attached_image_key(*use.state, att, point);
+  if (!key) return false;
+  const wire::FormatFacts* facts = use.cache->find(
+      *key, [&] { return fetch(wire::kAttachmentFactsKind, target, 0, 0, GLint(asked)); });
+  if (!facts) return false;
+  *out = *facts->value(pname);
+  return true;
+}
+
+// The target a framebuffer object is bound to (GL_DRAW_FRAMEBUFFER first), where the
+// server's glGetFramebufferAttachmentParameteriv reads it; 0 where it is bound to none.
+GLenum bound_target(const state::Context& state, GLuint framebuffer) {
+  GLint draw = -1, read = -1;
+  if (!state.get_integerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw) || !state.get_integerv(GL_READ_FRAMEBUFFER_BINDING, &read))
+    return 0;
+  if (GLuint(draw) == framebuffer) return GL_DRAW_FRAMEBUFFER;
+  if (GLuint(read) == framebuffer) return GL_READ_FRAMEBUFFER;
+  return 0;
+}
+
+void GLAPIENTRY GetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint* out) {
+  const auto tracker_query = [&](GLenum p, GLint* o) {
+    return current().state->get_framebuffer_attachment_parameteriv(target, attachment, p, o);
+  };
+  GLuint framebuffer = 0;
+  const FormatCacheUse use = current();
+  const GLenum server_target = target == GL_READ_FRAMEBUFFER ? GL_READ_FRAMEBUFFER : GL_DRAW_FRAMEBUFFER;
+  if (use.state) {
+    GLint bound = 0;
+    if (use.state->get_integerv(server_target == GL_READ_FRAMEBUFFER ? GL_READ_FRAMEBUFFER_BINDING
+                                                                     : GL_DRAW_FRAMEBUFFER_BINDING,
+                                &bound))
+      framebuffer = GLuint(bound);
+  }
+  // (A bad target: the tracker's error, raised before the binding matters.)
+  if (!attachment_fact(server_target, framebuffer, attachment, pname, out, tracker_query))
+    previous.glGetFramebufferAttachmentParameteriv(target, attachment, pname, out);
+}
+void GLAPIENTRY GetNamedFramebufferAttachmentParameteriv(GLuint framebuffer, GLenum attachment, GLenum pname,
+                                                         GLint* out) {
+  const auto tracker_query = [&](GLenum p, GLint* o) {
+    return current().state->get_named_framebuffer_attachment_parameteriv(framebuffer, attachment, p, o);
+  };
+  const FormatCacheUse use = current();
+  const GLenum target = use.state && framebuffer ? bound_target(*use.state, framebuffer) : 0;
+  // An object bound to neither target: the server has no query of the same object that
+  // this record's layout can name: the tracker's entry (its errors, else GL).
+  if (!target || !attachment_fact(target, framebuffer, attachment, pname, out, tracker_query))
+    previous.glGetNamedFramebufferAttachmentParameteriv(framebuffer, attachment, pname, out);
+}
+
 // A default framebuffer pname while the default framebuffer is bound for drawing (the
 // framebuffer Mesa reads them from): its drawable's value, as glGet*'s conversions of
 // an integer (or boolean) give it.
@@ -221,6 +332,8 @@ void install_format_cache(GlsDispatch* local, const GlsDispatch* s, std::functio
   local->glGetTextureLevelParameterfv = GetTextureLevelParameterfv;
   local->glGetRenderbufferParameteriv = GetRenderbufferParameteriv;
   local->glGetNamedRenderbufferParameteriv = GetNamedRenderbufferParameteriv;
+  local->glGetFramebufferAttachmentParameteriv = GetFramebufferAttachmentParameteriv;
+  local->glGetNamedFramebufferAttachmentParameteriv = GetNamedFramebufferAttachmentParameteriv;
   local->glGetBooleanv = GetBooleanv;
   local->glGetIntegerv = GetIntegerv;
   local->glGetInteger64v = GetInteger64v;

@@ -2,7 +2,9 @@
 // per-context cache of format facts (README.md "Local answers"): glGetTexLevelParameter*
 // and glGetTextureLevelParameter* of the component sizes and types, glGet{,Named}
 // RenderbufferParameteriv of the component sizes, and glGet* of the default
-// framebuffer's visual (GL_*_BITS, GL_SAMPLES, GL_DOUBLEBUFFER...).
+// framebuffer's visual (GL_*_BITS, GL_SAMPLES, GL_DOUBLEBUFFER...), and
+// glGet{,Named}FramebufferAttachmentParameteriv of the sizes, component type and colour
+// encoding of a framebuffer object's attachment (keyed on the attached image's key).
 //
 // Mesa chooses a texture image's format from its key (the object's target, the internal
 // format, and glTexImage's format and type, or none for glTexStorage; a level of the
@@ -46,9 +48,12 @@ DrawableVisual drawable_visual(const GLint* attribs);
 // One application context's facts (used by the thread it is current on).
 class FormatCache {
  public:
-  // What Mesa's choice of a format depends on; kind GL_TEXTURE or GL_RENDERBUFFER.
+  // What Mesa's choice of a format depends on; kind GL_TEXTURE or GL_RENDERBUFFER, or
+  // wire::kAttachmentFactsKind for an attachment of an image of that format (target:
+  // the texture's or GL_RENDERBUFFER; attachment: GL_COLOR_ATTACHMENT0 for every color
+  // point, GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT).
   struct Key {
-    GLenum kind = 0, target = 0, internal_format = 0, format = 0, type = 0;
+    GLenum kind = 0, target = 0, internal_format = 0, format = 0, type = 0, attachment = 0;
     auto operator<=>(const Key&) const = default;
   };
   using Fetch = std::function<std::optional<wire::FormatFacts>()>;

@@ -123,6 +123,7 @@ state::Limits limits_from(const net::GlConstants& c, int stencil_bits, int doubl
   l.max_array_texture_layers = limit_int(c, GL_MAX_ARRAY_TEXTURE_LAYERS, l.max_array_texture_layers);
   l.max_name_stack_depth = limit_int(c, GL_MAX_NAME_STACK_DEPTH, l.max_name_stack_depth);
   l.max_pixel_map_table = std::min(limit_int(c, GL_MAX_PIXEL_MAP_TABLE, l.max_pixel_map_table), state::kMaxPixelMapTable);
+  l.max_eval_order = limit_int(c, GL_MAX_EVAL_ORDER, l.max_eval_order);
   if (stencil_bits >= 0) l.stencil_bits = stencil_bits;
   if (doublebuffer >= 0) l.doublebuffer = doublebuffer != 0;
   return l;
@@ -466,8 +467,8 @@ std::string family(const std::string& name) {
 // in use stays GL_CURRENT_PROGRAM; the program cache follows the deletion itself).
 const std::regex kSideEffects(
     "gl(ClientAttribDefaultEXT|PushClientAttribDefaultEXT|"
-    "Delete(?!(Shader|Program|ObjectARB|Sync|Queries|QueriesARB)$).*|Eval(Coord|Point|Mesh).*|ArrayElement|BindTextureUnit|BindMultiTexture.*|"
-    "BindImageTextures?|BindBuffers(Base|Range)|Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
+    "Delete(?!(Shader|Program|ObjectARB|Sync|Queries|QueriesARB)$).*|Eval(Coord|Point|Mesh).*|ArrayElement|"
+    "Framebuffer(Texture|Renderbuffer).*|NamedFramebuffer.*|"
     "Framebuffer(Draw|Read)Buffers?EXT|(Named)?RenderbufferStorage.*(EXT|AMD|NV)|"
     "Matrix(Load|Mult|Rotate|Scale|Translate|Ortho|Frustum|Push|Pop).*EXT|MultiTex.*EXT|VertexArray.*|"
     "BlendFuncSeparateINGR|BlendEquation.*EXT|ResetMinmax|"

@@ -364,10 +364,14 @@ std::optional<wire::ProgramInterface> fetch(GLuint program, GLbitfield stages, c
 }  // namespace
 
 void ProgramCache::created(GLuint program) {
-  if (program) programs_[program] = Entry{};
+  if (program) programs_[program] = Entry{.generation = ++generations_};
 }
 void ProgramCache::changed(GLuint program) {
-  if (auto it = programs_.find(program); it != programs_.end()) it->second = Entry{};
+  if (auto it = programs_.find(program); it != programs_.end()) it->second = Entry{.generation = ++generations_};
+}
+uint64_t ProgramCache::generation(GLuint program) const {
+  auto it = programs_.find(program);
+  return it == programs_.end() ? 0 : it->second.generation;
 }
 void ProgramCache::deleted(GLuint program) { programs_.erase(program); }
 wire::ProgramInterface* ProgramCache::fetched_interface(GLuint program) {
@@ -497,6 +501,7 @@ void install_program_cache(GlsDispatch* self, std::function<ProgramCache*()> cac
   self->glTransformFeedbackVaryingsNV = TransformFeedbackVaryingsNV;
   install_resource_queries(self);
   install_interface_queries(self);
+  install_subroutine_queries(self);
 }
 
 uint64_t program_cache_local_answers() { return local_answers.load(); }

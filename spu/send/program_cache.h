@@ -18,6 +18,7 @@
 #include "glstream/gl_api.h"
 #include "glstream/program_interface.h"
 #include "program_stages.h"
+#include "subroutine_state.h"
 
 namespace gls::send {
 
@@ -40,15 +41,22 @@ class ProgramCache {
   wire::ProgramInterface* fetched_interface(GLuint program);
   // The stages each program's last link linked (told to the server at the fetch).
   ProgramStages& stages() { return stages_; }
+  // Bumped whenever `program` is created or changed: 0 for a name not cached.
+  uint64_t generation(GLuint program) const;
+  // ARB_shader_subroutine's explicit indices and selections (subroutine_queries.cpp).
+  SubroutineState& subroutines() { return subroutines_; }
 
  private:
   struct Entry {
     bool fetched = false;
+    uint64_t generation = 0;
     std::optional<wire::ProgramInterface> interface;  // empty after a failed fetch
   };
   const wire::ProgramInterface* fetched(GLuint name, const GlsDispatch& server);
   std::map<GLuint, Entry> programs_;  // and shaders
   ProgramStages stages_;
+  SubroutineState subroutines_;
+  uint64_t generations_ = 0;
 };
 
 // The location glGetUniformLocation / glGetAttribLocation answers for `name`, derived

@@ -4,6 +4,7 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,8 +37,21 @@ bool absent_identifier(const std::vector<std::string_view>& names, std::string_v
 bool active_variable(const std::vector<wire::ProgramVariable>* variables, GLuint index, GLsizei buf_size,
                      GLsizei* length, GLint* size, GLenum* type, GLchar* name);
 
-// Installs program_resource_queries.cpp's wrappers, and program_interface_queries.cpp's.
+// program_interface_queries.cpp's answers that the subroutine queries share: a linked
+// program's fetched table of `interface` (nullptr: GL's), glGetProgramResourceName's copy
+// (false where GL must answer), glGetProgramResourceIndex's and
+// glGetProgramResourceLocation's answer of a name (nullopt: GL's).
+const wire::ProgramInterface::Interface* resource_table(GLuint program, GLenum interface);
+bool resource_name(const wire::ProgramInterface::Interface* t, GLuint index, GLsizei buf_size, GLsizei* length,
+                   GLchar* name);
+std::optional<GLuint> resource_index_of(const wire::ProgramInterface::Interface* t, const GLchar* name);
+std::optional<GLint> resource_location_of(const wire::ProgramInterface::Interface* t, const GLchar* name,
+                                          GLenum property);
+
+// Installs program_resource_queries.cpp's wrappers, program_interface_queries.cpp's and
+// subroutine_queries.cpp's (a layer above the others: it follows some of their setters).
 void install_resource_queries(GlsDispatch* self);
 void install_interface_queries(GlsDispatch* self);
+void install_subroutine_queries(GlsDispatch* self);
 
 }  // namespace gls::send::program_cache_detail

@@ -19,10 +19,7 @@ namespace {
 
 using Interface = wire::ProgramInterface::Interface;
 
-const Interface* table_of(GLuint program, GLenum interface) {
-  const wire::ProgramInterface* p = linked_interface_of(program);
-  return p && p->has_resources ? p->resource_interface(interface) : nullptr;
-}
+const Interface* table_of(GLuint program, GLenum interface) { return resource_table(program, interface); }
 // The interfaces whose resources have names (glGetProgramResourceName refuses the others).
 bool named(const Interface& t) {
   return t.interface != GL_ATOMIC_COUNTER_BUFFER && t.interface != GL_TRANSFORM_FEEDBACK_BUFFER;
@@ -51,11 +48,8 @@ void GLAPIENTRY GetProgramInterfaceiv(GLuint program, GLenum interface, GLenum p
 // _mesa_copy_string does (bufSize 0 is GL's: Mesa may write the NUL of "[0]" there).
 void GLAPIENTRY GetProgramResourceName(GLuint program, GLenum interface, GLuint index, GLsizei buf_size,
                                        GLsizei* length, GLchar* name) {
-  const Interface* t = name && buf_size > 0 ? table_of(program, interface) : nullptr;
-  if (!t || !named(*t) || index >= t->resources.size())
-    return server.glGetProgramResourceName(program, interface, index, buf_size, length, name);
-  copy_string(t->resources[index].name, buf_size, length, name);
-  local_answers++;
+  if (!resource_name(name && buf_size > 0 ? table_of(program, interface) : nullptr, index, buf_size, length, name))
+    server.glGetProgramResourceName(program, interface, index, buf_size, length, name);
 }
 
 // Mesa's _mesa_get_program_resourceiv writes property i's values from params[i] on (an
@@ -97,24 +91,15 @@ std::optional<GLuint> resource_index(const Interface& t, std::string_view name) 
 }
 
 GLuint GLAPIENTRY GetProgramResourceIndex(GLuint program, GLenum interface, const GLchar* name) {
-  const Interface* t = name ? table_of(program, interface) : nullptr;
-  const std::optional<GLuint> index = t && named(*t) ? resource_index(*t, name) : std::nullopt;
+  const std::optional<GLuint> index = resource_index_of(name ? table_of(program, interface) : nullptr, name);
   if (!index) return server.glGetProgramResourceIndex(program, interface, name);
   local_answers++;
   return *index;
 }
 
-// glGetProgramResourceLocation(Index): a listed name's GL_LOCATION (GL_LOCATION_INDEX), or
-// -1 where GL finds no resource; the interfaces GL refuses have no such property here.
+// glGetProgramResourceLocation(Index) (resource_location_of).
 std::optional<GLint> located(GLuint program, GLenum interface, const GLchar* name, GLenum property) {
-  const Interface* t = name ? table_of(program, interface) : nullptr;
-  const std::optional<GLuint> index = t && named(*t) ? resource_index(*t, name) : std::nullopt;
-  if (!index || std::find(t->properties.begin(), t->properties.end(), property) == t->properties.end())
-    return std::nullopt;
-  if (*index == GL_INVALID_INDEX) return -1;
-  const std::vector<int32_t>* v = values_of(*t, *index, property);
-  if (!v || v->size() != 1) return std::nullopt;
-  return (*v)[0];
+  return resource_location_of(name ? table_of(program, interface) : nullptr, name, property);
 }
 GLint GLAPIENTRY GetProgramResourceLocation(GLuint program, GLenum interface, const GLchar* name) {
   const std::optional<GLint> l = located(program, interface, name, GL_LOCATION);
@@ -130,6 +115,32 @@ GLint GLAPIENTRY GetProgramResourceLocationIndex(GLuint program, GLenum interfac
 }
 
 }  // namespace
+
+const Interface* resource_table(GLuint program, GLenum interface) {
+  const wire::ProgramInterface* p = linked_interface_of(program);
+  return p && p->has_resources ? p->resource_interface(interface) : nullptr;
+}
+// (bufSize 0 and a NULL name are GL's: the callers pass no table then.)
+bool resource_name(const Interface* t, GLuint index, GLsizei buf_size, GLsizei* length, GLchar* name) {
+  if (!t || !named(*t) || index >= t->resources.size()) return false;
+  copy_string(t->resources[index].name, buf_size, length, name);
+  local_answers++;
+  return true;
+}
+std::optional<GLuint> resource_index_of(const Interface* t, const GLchar* name) {
+  return t && name && named(*t) ? resource_index(*t, name) : std::nullopt;
+}
+// A listed name's GL_LOCATION (GL_LOCATION_INDEX), or -1 where GL finds no resource; the
+// interfaces GL refuses have no such property here.
+std::optional<GLint> resource_location_of(const Interface* t, const GLchar* name, GLenum property) {
+  const std::optional<GLuint> index = resource_index_of(t, name);
+  if (!index || std::find(t->properties.begin(), t->properties.end(), property) == t->properties.end())
+    return std::nullopt;
+  if (*index == GL_INVALID_INDEX) return -1;
+  const std::vector<int32_t>* v = values_of(*t, *index, property);
+  if (!v || v->size() != 1) return std::nullopt;
+  return (*v)[0];
+}
 
 void install_interface_queries(GlsDispatch* self) {
   self->glGetProgramInterfaceiv = GetProgramInterfaceiv;

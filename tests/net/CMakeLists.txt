@@ -7,7 +7,7 @@ if(TARGET gls_test_app_common)
   set_target_properties(parallel_parts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
   # The oracles' apps (net-scenario runs them natively and through send).
   foreach(app state_queries program_queries program_resources buffer_errors refused_queries list_queries sync_waits large_uploads setter_forms
-              format_queries name_queries)
+              format_queries name_queries subroutine_queries)
     add_executable(${app} ${app}.cpp)
     target_link_libraries(${app} PRIVATE gls_test_app_common)
     set_target_properties(${app} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bin)
@@ -40,6 +40,8 @@ if(TARGET glstream AND TARGET glstream_spu_send AND TARGET glstream_spu_render A
   add_test(NAME net.send_answers_program_queries_locally COMMAND ${harness}/with-xvfb ${scenario} program-queries)
   add_test(NAME net.send_answers_program_resource_queries_locally
            COMMAND ${harness}/with-xvfb ${scenario} program-resources)
+  add_test(NAME net.send_answers_subroutine_queries_locally
+           COMMAND ${harness}/with-xvfb ${scenario} subroutine-queries)
   add_test(NAME net.send_answers_list_queries_locally COMMAND ${harness}/with-xvfb ${scenario} list-queries)
   add_test(NAME net.send_answers_setter_forms_locally COMMAND ${harness}/with-xvfb ${scenario} setter-forms)
   add_test(NAME net.send_answers_format_queries_locally COMMAND ${harness}/with-xvfb ${scenario} format-queries)

@@ -8,14 +8,21 @@
 // glGet{,Named}RenderbufferParameteriv, and the default framebuffer's values through
 // glGet{Integer,Boolean,Float}v (the pnames a visual decides printed as "glx" where GL
 // agrees with glXGetConfig of the window's visual: the interposer's visuals are not
-// Mesa's), one line per object. The oracle of
+// Mesa's), one line per object; then framebuffer objects' attachments (renderbuffers of
+// every followed format at colour, depth, stencil and depth-stencil points, texture
+// images of many formats at levels 0 and 1, cube faces, 3D and array layers, layered, a
+// level given a new format while attached, an object bound for reading only) through
+// glGet{,Named}FramebufferAttachmentParameteriv of the sizes, component type and colour
+// encoding (one key per image key and attachment class). The oracle of
 // net.send_answers_format_queries_locally (tests/net/net-scenario format-queries):
 // - `--local` asks only what the send SPU's format cache answers: through
 //   configs/send.toml the lines equal native ones and the SPU made exactly one round
 //   trip per format key (the last line says how many: the app counts the keys it made);
 // - without it also formats and objects the tracker does not follow (depth, stencil,
 //   compressed, shared-exponent and multisample images, a bound framebuffer object),
-//   errors (bad levels, targets, names, no renderbuffer bound) and glGetError after
+//   errors (bad levels, targets, names, no renderbuffer bound; GL_NONE attachments, a bad
+//   point), multisample and depth-texture attachments, an object bound to no target, the
+//   colour-read format and type of read attachments, and glGetError after
 //   each line: equal to native line for line.
 #include <algorithm>
 #include <cstdio>
@@ -44,13 +51,22 @@ namespace {
   X(PFNGLGETNAMEDRENDERBUFFERPARAMETERIVPROC, glGetNamedRenderbufferParameteriv) \
   X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                              \
   X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                              \
-  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)              \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, glFramebufferTexture2D)                    \
+  X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, glFramebufferTextureLayer)              \
+  X(PFNGLFRAMEBUFFERTEXTUREPROC, glFramebufferTexture)                        \
+  X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)                      \
+  X(PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC, glGetFramebufferAttachmentParameteriv) \
+  X(PFNGLGETNAMEDFRAMEBUFFERATTACHMENTPARAMETERIVPROC, glGetNamedFramebufferAttachmentParameteriv)
 APPS_GL_TABLE(FUNCTIONS);
 #undef FUNCTIONS
 Gl gl;
 bool local_only = false;  // --local: only what the format cache answers
 // The format keys made (what Mesa's choice depends on): one round trip each with --local.
 std::set<std::tuple<GLenum, GLenum, GLenum, GLenum, GLenum>> keys;
+// The attachment keys made: the attached image's (target, internal format, format, type)
+// and the attachment class (color, depth, stencil): one round trip each with --local.
+std::set<std::tuple<GLenum, GLenum, GLenum, GLenum, GLenum>> attachment_keys;
 
 struct Pname {
   GLenum pname;
@@ -72,6 +88,12 @@ const Pname kFramebufferPnames[] = {
     P(GL_STENCIL_BITS),    P(GL_ACCUM_RED_BITS),   P(GL_ACCUM_GREEN_BITS), P(GL_ACCUM_BLUE_BITS),  P(GL_ACCUM_ALPHA_BITS),
     P(GL_INDEX_BITS),      P(GL_SAMPLES),          P(GL_SAMPLE_BUFFERS),   P(GL_DOUBLEBUFFER),     P(GL_STEREO),
     P(GL_AUX_BUFFERS),     P(GL_RGBA_MODE),        P(GL_INDEX_MODE),
+};
+const Pname kAttachmentPnames[] = {
+    P(GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE),       P(GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE),
+    P(GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE),      P(GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE),
+    P(GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE),     P(GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE),
+    P(GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE), P(GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING),
 };
 #undef P
 
@@ -274,6 +296,202 @@ void renderbuffers() {
   renderbuffer(GL_RGB565, 0, 0);  // (Mesa chooses the format at a size of 0 too)
 }
 
+// The attachment class of a key (Mesa's COMPONENT_TYPE of a depth-stencil format
+// depends on the point; GL_DEPTH_STENCIL_ATTACHMENT's sizes are the depth point's).
+GLenum key_point(GLenum attachment) {
+  if (attachment == GL_DEPTH_ATTACHMENT || attachment == GL_DEPTH_STENCIL_ATTACHMENT) return GL_DEPTH_ATTACHMENT;
+  if (attachment == GL_STENCIL_ATTACHMENT) return GL_STENCIL_ATTACHMENT;
+  return GL_COLOR_ATTACHMENT0;
+}
+
+// Every attachment format pname of `attachment` of `fbo` (bound for reading, and for
+// drawing where `draw_bound`) through glGetFramebufferAttachmentParameteriv of each bound
+// target and glGetNamedFramebufferAttachmentParameteriv, on one line.
+void print_attachment(const char* what, GLuint fbo, GLenum attachment, bool draw_bound = true) {
+  std::printf("attachment %s 0x%x:", what, attachment);
+  for (const Pname& p : kAttachmentPnames) {
+    GLint draw = -7, read = -7, named = -7;
+    if (draw_bound) gl.glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, p.pname, &draw);
+    gl.glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, attachment, p.pname, &read);
+    gl.glGetNamedFramebufferAttachmentParameteriv(fbo, attachment, p.pname, &named);
+    std::printf(" %s=%d/%d/%d", p.name + 26, draw, read, named);
+  }
+  std::printf("\n");
+  print_error();
+}
+
+// A texture of `target` with images at `levels` levels (every face of a cube map), not
+// queried (no level key fetched).
+GLuint attachable_texture(GLenum target, GLenum internal, GLenum format, GLenum type, GLsizei size, int levels) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(target, t);
+  for (int level = 0; level < levels; ++level) {
+    const GLsizei s = std::max(1, size >> level);
+    if (target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY)
+      gl.glTexImage3D(target, level, GLint(internal), s, s, target == GL_TEXTURE_3D ? s : 4, 0, format, type, nullptr);
+    else if (target == GL_TEXTURE_CUBE_MAP)
+      for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z; ++face)
+        glTexImage2D(face, level, GLint(internal), s, s, 0, format, type, nullptr);
+    else glTexImage2D(target, level, GLint(internal), s, s, 0, format, type, nullptr);
+  }
+  glBindTexture(target, 0);
+  return t;
+}
+
+// Attaches level `level` (layer or cube face `layer`) of `t` at `attachment` of the bound
+// framebuffer, prints it and counts its key.
+void texture_attachment(GLuint fbo, GLenum attachment, GLenum target, GLuint t, const Format& f, int level, int layer,
+                        const char* what) {
+  if (target == GL_TEXTURE_3D || target == GL_TEXTURE_2D_ARRAY)
+    gl.glFramebufferTextureLayer(GL_FRAMEBUFFER, attachment, t, level, layer);
+  else if (target == GL_TEXTURE_CUBE_MAP)
+    gl.glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_CUBE_MAP_POSITIVE_X + GLenum(layer), t, level);
+  else gl.glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, target, t, level);
+  attachment_keys.insert({target, f.internal, f.format, f.type, key_point(attachment)});
+  char line[160];
+  std::snprintf(line, sizeof line, "%s 0x%x 0x%x/0x%x/0x%x level %d layer %d", what, target, f.internal, f.format,
+                f.type, level, layer);
+  print_attachment(line, fbo, attachment);
+}
+
+// Renderbuffers of every followed format and texture images (sized, unsized, sRGB,
+// integer, float, luminance; glTexImage and glTexStorage; levels 0 and 1, cube faces,
+// 3D and array layers, a layered attachment) attached to a framebuffer object.
+void attachments() {
+  GLuint fbo = 0;
+  gl.glGenFramebuffers(1, &fbo);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  int k = 0;
+  for (GLenum f : kRenderbufferFormats) {
+    GLuint rb = 0;
+    gl.glGenRenderbuffers(1, &rb);
+    gl.glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    gl.glRenderbufferStorage(GL_RENDERBUFFER, f, 8, 8);
+    const bool depth = f == GL_DEPTH_COMPONENT || f == GL_DEPTH_COMPONENT16 || f == GL_DEPTH_COMPONENT24 ||
+                       f == GL_DEPTH_COMPONENT32 || f == GL_DEPTH_COMPONENT32F;
+    const bool depth_stencil = f == GL_DEPTH_STENCIL || f == GL_DEPTH24_STENCIL8 || f == GL_DEPTH32F_STENCIL8;
+    const GLenum point = depth           ? GL_DEPTH_ATTACHMENT
+                         : depth_stencil ? GL_DEPTH_STENCIL_ATTACHMENT
+                         : f == GL_STENCIL_INDEX8 ? GL_STENCIL_ATTACHMENT
+                                                  : GL_COLOR_ATTACHMENT0 + GLenum(k++ % 4);
+    gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, point, GL_RENDERBUFFER, rb);
+    char line[80];
+    std::snprintf(line, sizeof line, "renderbuffer 0x%x", f);
+    if (depth_stencil) {
+      for (GLenum a : {GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT}) {
+        attachment_keys.insert({GL_RENDERBUFFER, f, 0, 0, key_point(a)});
+        print_attachment(line, fbo, a);
+      }
+    } else {
+      attachment_keys.insert({GL_RENDERBUFFER, f, 0, 0, key_point(point)});
+      print_attachment(line, fbo, point);
+    }
+    gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, point, GL_RENDERBUFFER, 0);
+  }
+  for (const Format& f : kImageFormats) {
+    const GLuint t = attachable_texture(GL_TEXTURE_2D, f.internal, f.format, f.type, 8, 2);
+    texture_attachment(fbo, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t, f, 0, 0, "2D");
+    texture_attachment(fbo, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t, f, 1, 0, "2D");
+    texture_attachment(fbo, GL_COLOR_ATTACHMENT6, GL_TEXTURE_2D, t, f, 1, 0, "2D at another point");
+    gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT6, GL_TEXTURE_2D, 0, 0);
+  }
+  for (GLenum internal : kStorageFormats) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    gl.glTexStorage2D(GL_TEXTURE_2D, 2, internal, 8, 8);
+    texture_attachment(fbo, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, t, {internal, 0, 0}, 1, 0, "storage 2D");
+  }
+  const Format rgba8 = kImageFormats[0], rgba = kImageFormats[1], rgba8ui = kImageFormats[10], bgra = kImageFormats[11];
+  const GLuint cube = attachable_texture(GL_TEXTURE_CUBE_MAP, rgba8.internal, rgba8.format, rgba8.type, 8, 2);
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP, cube, rgba8, 1, 3, "cube");
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT0, GL_TEXTURE_CUBE_MAP, cube, rgba8, 0, 5, "cube");
+  const GLuint volume = attachable_texture(GL_TEXTURE_3D, rgba.internal, rgba.format, rgba.type, 4, 2);
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT0, GL_TEXTURE_3D, volume, rgba, 0, 2, "3D");
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT0, GL_TEXTURE_3D, volume, rgba, 1, 1, "3D");
+  const GLuint array = attachable_texture(GL_TEXTURE_2D_ARRAY, rgba8ui.internal, rgba8ui.format, rgba8ui.type, 4, 1);
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_ARRAY, array, rgba8ui, 0, 3, "2D array");
+  gl.glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT3, array, 0);  // layered
+  print_attachment("layered 2D array", fbo, GL_COLOR_ATTACHMENT3);
+  const GLuint rectangle = attachable_texture(GL_TEXTURE_RECTANGLE, bgra.internal, bgra.format, bgra.type, 8, 1);
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT4, GL_TEXTURE_RECTANGLE, rectangle, bgra, 0, 0, "rectangle");
+  // An attached level given another format: the attachment's facts follow the image.
+  const GLuint t = attachable_texture(GL_TEXTURE_2D, rgba8.internal, rgba8.format, rgba8.type, 8, 1);
+  texture_attachment(fbo, GL_COLOR_ATTACHMENT5, GL_TEXTURE_2D, t, rgba8, 0, 0, "2D before a new image");
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, 8, 8, 0, GL_RGBA, GL_HALF_FLOAT, nullptr);
+  attachment_keys.insert({GL_TEXTURE_2D, GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, GL_COLOR_ATTACHMENT0});
+  print_attachment("the same level as RGBA16F", fbo, GL_COLOR_ATTACHMENT5);
+  // Bound for reading only (the named query goes to the read target).
+  gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  print_attachment("read-bound", fbo, GL_COLOR_ATTACHMENT5, false);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// Attachments the tracker leaves to GL or answers as errors, and the colour-read format
+// and type (GL's) of framebuffer objects' read buffers.
+void beyond_the_attachment_cache() {
+  GLuint fbo = 0, other = 0;
+  gl.glGenFramebuffers(1, &fbo);
+  gl.glGenFramebuffers(1, &other);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, other);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  print_attachment("none", fbo, GL_COLOR_ATTACHMENT7);
+  print_attachment("bad point", fbo, GL_BACK);
+  GLuint ms = 0, rb = 0;
+  gl.glGenRenderbuffers(1, &ms);
+  gl.glBindRenderbuffer(GL_RENDERBUFFER, ms);
+  gl.glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, 8, 8);
+  gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms);
+  print_attachment("multisample RGBA8", fbo, GL_COLOR_ATTACHMENT0);
+  const GLuint depth = attachable_texture(GL_TEXTURE_2D, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 8, 1);
+  gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+  print_attachment("depth texture (not followed)", fbo, GL_DEPTH_ATTACHMENT);
+  print_attachment("depth texture, depth-stencil point", fbo, GL_DEPTH_STENCIL_ATTACHMENT);
+  gl.glGenRenderbuffers(1, &rb);
+  gl.glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGB565, 8, 8);
+  gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, rb);
+  print_attachment("RGB565 renderbuffer", fbo, GL_COLOR_ATTACHMENT1);
+  gl.glDeleteRenderbuffers(1, &rb);  // (detached from the bound framebuffer)
+  print_attachment("its renderbuffer deleted", fbo, GL_COLOR_ATTACHMENT1);
+  // An object bound to no target, queried by name.
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, other);
+  const GLuint t = attachable_texture(GL_TEXTURE_2D, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 8, 1);
+  gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  std::printf("unbound object by name:");
+  for (const Pname& p : kAttachmentPnames) {
+    GLint v = -7;
+    gl.glGetNamedFramebufferAttachmentParameteriv(other, GL_COLOR_ATTACHMENT0, p.pname, &v);
+    std::printf(" %d", v);
+  }
+  std::printf("\n");
+  print_error();
+  // GL_IMPLEMENTATION_COLOR_READ_FORMAT/TYPE of one read attachment per format (left to GL:
+  // they depend on the framebuffer's completeness too).
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, 0, 0);
+  for (const Format& f : kImageFormats) {
+    const GLuint c = attachable_texture(GL_TEXTURE_2D, f.internal, f.format, f.type, 8, 1);
+    gl.glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, c, 0);
+    gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, 0);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    GLint format = -7, type = -7;
+    glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT, &format);
+    glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_TYPE, &type);
+    std::printf("color read of 0x%x/0x%x/0x%x: 0x%x 0x%x\n", f.internal, f.format, f.type, format, type);
+    print_error();
+  }
+  glReadBuffer(GL_NONE);
+  GLint format = -7;
+  glGetIntegerv(GL_IMPLEMENTATION_COLOR_READ_FORMAT, &format);
+  std::printf("color read without a read buffer: 0x%x\n", format);
+  print_error();
+  gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 // Formats, objects and errors the tracker leaves to GL or answers as errors.
 void beyond_the_cache() {
   const Format others[] = {{GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT},
@@ -334,6 +552,7 @@ void beyond_the_cache() {
   gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   print_framebuffer("default for drawing, the object for reading", true);
   gl.glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  beyond_the_attachment_cache();
 }
 
 }  // namespace
@@ -353,8 +572,9 @@ int main(int argc, char** argv) {
   textures();
   renderbuffers();
   print_framebuffer("default again", true);
+  attachments();
   if (!local_only) beyond_the_cache();
-  std::printf("format keys made: %zu (and the default framebuffer)\n", keys.size());
+  std::printf("format keys made: %zu (and the default framebuffer)\n", keys.size() + attachment_keys.size());
   std::fflush(stdout);
   apps::destroy_window(window);
   return 0;

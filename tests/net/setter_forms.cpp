@@ -2,8 +2,10 @@
 // applications use (glColor3ub, glColor4s, glSecondaryColor3b, glNormal3s, glTexCoord2i,
 // glMultiTexCoord3dv, glIndexub, glFogCoordd, glEdgeFlagv, glVertexAttrib4Nub and friends,
 // glLightModeliv, glTexGend, glMapGrid1d/2d, glPointParameteriv, glLoadTransposeMatrixd,
-// glMultTransposeMatrixd), deletes shaders, a program in use, a sync and queries, and
-// prints after each step what those calls set. The oracle of
+// glMultTransposeMatrixd), deletes shaders, a program in use, a sync and queries, makes
+// the multi-binds and unit-binds (glBindTextures, glBindTextureUnit, glBindMultiTextureEXT,
+// glBindSamplers, glBindBuffersBase/Range) and deletes samplers, pipelines and transform
+// feedback objects, and prints after each step what those calls set. The oracle of
 // net.send_answers_setter_forms_locally: through configs/send.toml the lines equal the
 // native run's and the send SPU reports 0 round trips (each of these calls used to end
 // local answers). No glGetError, glFinish or readback: those ask the server by design.
@@ -38,6 +40,20 @@ struct Gl {
   PFNGLDELETESYNCPROC glDeleteSync = apps::proc<PFNGLDELETESYNCPROC>("glDeleteSync");
   PFNGLGENQUERIESPROC glGenQueries = apps::proc<PFNGLGENQUERIESPROC>("glGenQueries");
   PFNGLDELETEQUERIESPROC glDeleteQueries = apps::proc<PFNGLDELETEQUERIESPROC>("glDeleteQueries");
+  PFNGLBINDBUFFERPROC glBindBuffer = apps::proc<PFNGLBINDBUFFERPROC>("glBindBuffer");
+  PFNGLBUFFERDATAPROC glBufferData = apps::proc<PFNGLBUFFERDATAPROC>("glBufferData");
+  PFNGLGETINTEGERI_VPROC glGetIntegeri_v = apps::proc<PFNGLGETINTEGERI_VPROC>("glGetIntegeri_v");
+  PFNGLBINDTEXTURESPROC glBindTextures = apps::proc<PFNGLBINDTEXTURESPROC>("glBindTextures");
+  PFNGLBINDTEXTUREUNITPROC glBindTextureUnit = apps::proc<PFNGLBINDTEXTUREUNITPROC>("glBindTextureUnit");
+  PFNGLBINDMULTITEXTUREEXTPROC glBindMultiTextureEXT = apps::proc<PFNGLBINDMULTITEXTUREEXTPROC>("glBindMultiTextureEXT");
+  PFNGLBINDSAMPLERSPROC glBindSamplers = apps::proc<PFNGLBINDSAMPLERSPROC>("glBindSamplers");
+  PFNGLDELETESAMPLERSPROC glDeleteSamplers = apps::proc<PFNGLDELETESAMPLERSPROC>("glDeleteSamplers");
+  PFNGLBINDBUFFERSBASEPROC glBindBuffersBase = apps::proc<PFNGLBINDBUFFERSBASEPROC>("glBindBuffersBase");
+  PFNGLBINDBUFFERSRANGEPROC glBindBuffersRange = apps::proc<PFNGLBINDBUFFERSRANGEPROC>("glBindBuffersRange");
+  PFNGLDELETEPROGRAMPIPELINESPROC glDeleteProgramPipelines =
+      apps::proc<PFNGLDELETEPROGRAMPIPELINESPROC>("glDeleteProgramPipelines");
+  PFNGLDELETETRANSFORMFEEDBACKSPROC glDeleteTransformFeedbacks =
+      apps::proc<PFNGLDELETETRANSFORMFEEDBACKSPROC>("glDeleteTransformFeedbacks");
 };
 
 void print_floats(const char* what, const GLfloat* f, int count) {
@@ -162,6 +178,63 @@ void delete_objects(const Gl& gl) {
   gl.glDeleteQueries(2, queries);
 }
 
+// The multi-binds and unit-binds of modern engines (state_tracker/multi_binds.cpp), then
+// the texture and indexed buffer bindings they set.
+void multi_binds(const Gl& gl) {
+  const GLuint textures[3] = {501, 502, 503}, buffers[2] = {511, 512};
+  glBindTexture(GL_TEXTURE_2D, textures[0]);  // the compatibility profile makes any name
+  glBindTexture(GL_TEXTURE_CUBE_MAP, textures[1]);
+  glBindTexture(GL_TEXTURE_3D, textures[2]);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  glBindTexture(GL_TEXTURE_3D, 0);
+  gl.glBindTextures(1, 3, textures);
+  gl.glBindTextureUnit(5, textures[1]);
+  gl.glBindMultiTextureEXT(GL_TEXTURE6, GL_TEXTURE_3D, textures[2]);
+  gl.glBindTextureUnit(2, 0);
+  gl.glBindSamplers(0, 4, nullptr);
+  gl.glDeleteSamplers(1, &textures[0]);  // no samplers: nothing changes
+  for (GLuint b : buffers) {
+    gl.glBindBuffer(GL_ARRAY_BUFFER, b);
+    gl.glBufferData(GL_ARRAY_BUFFER, 1024, nullptr, GL_STATIC_DRAW);
+  }
+  gl.glBindBuffer(GL_ARRAY_BUFFER, 0);
+  gl.glBindBuffersBase(GL_UNIFORM_BUFFER, 1, 2, buffers);
+  const GLintptr offsets[2] = {0, 256};
+  const GLsizeiptr sizes[2] = {64, 128};
+  gl.glBindBuffersRange(GL_SHADER_STORAGE_BUFFER, 0, 2, buffers, offsets, sizes);
+  const GLuint unused = 777;
+  gl.glDeleteProgramPipelines(1, &unused);
+  gl.glDeleteTransformFeedbacks(1, &unused);
+  const struct { GLenum pname; const char* name; } bindings[] = {
+      {GL_TEXTURE_BINDING_2D, "GL_TEXTURE_BINDING_2D"}, {GL_TEXTURE_BINDING_CUBE_MAP, "GL_TEXTURE_BINDING_CUBE_MAP"},
+      {GL_TEXTURE_BINDING_3D, "GL_TEXTURE_BINDING_3D"}, {GL_SAMPLER_BINDING, "GL_SAMPLER_BINDING"}};
+  for (int unit = 0; unit < 7; ++unit) {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    std::printf("  unit %d", unit);
+    for (const auto& b : bindings) {
+      GLint value = -1;
+      glGetIntegerv(b.pname, &value);
+      std::printf(" %s %d", b.name, value);
+    }
+    std::printf("\n");
+  }
+  glActiveTexture(GL_TEXTURE0);
+  GLint value = -1;
+  glGetIntegerv(GL_ACTIVE_TEXTURE, &value);
+  std::printf("  GL_ACTIVE_TEXTURE 0x%x\n", value);
+  glGetIntegerv(GL_UNIFORM_BUFFER_BINDING, &value);
+  std::printf("  GL_UNIFORM_BUFFER_BINDING (generic, unchanged) %d\n", value);
+  const GLenum indexed[] = {GL_UNIFORM_BUFFER_BINDING, GL_UNIFORM_BUFFER_START, GL_UNIFORM_BUFFER_SIZE,
+                            GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_START,
+                            GL_SHADER_STORAGE_BUFFER_SIZE};
+  for (GLenum pname : indexed)
+    for (GLuint index = 0; index < 3; ++index) {
+      gl.glGetIntegeri_v(pname, index, &value);
+      std::printf("  glGetIntegeri_v(0x%x, %u) %d\n", pname, index, value);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -180,6 +253,8 @@ int main(int argc, char** argv) {
   print_state(gl, "glLightModeliv, glTexGend, glMapGrid*d, glPointParameteriv, transposed double matrices");
   delete_objects(gl);
   print_state(gl, "deleting shaders, a program in use, a sync and queries");
+  std::printf("after the multi-binds and unit-binds\n");
+  multi_binds(gl);
   std::fflush(stdout);
   apps::destroy_window(window);
   return 0;

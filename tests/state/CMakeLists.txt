@@ -11,6 +11,8 @@ add_executable(glstream_state_tests
   display_list_oracle.cpp
   display_lists_test.cpp
   legacy_oracle.cpp
+  evaluator_map_oracle.cpp
+  evaluator_maps_test.cpp
   legacy_array_oracle.cpp
   legacy_arrays_test.cpp
   values_by_pname_test.cpp
@@ -32,6 +34,7 @@ add_executable(glstream_state_tests
   material_test.cpp
   server_strings_test.cpp
   image_units_test.cpp
+  multi_binds_test.cpp
   texture_objects_test.cpp
   texture_levels_test.cpp
   current_attrib_variants_test.cpp)

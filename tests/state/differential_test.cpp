@@ -61,6 +61,7 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     reset_default_vertex_array(&gl);  // object state Switch leaves alone
     reset_window_buffers(gl);
     reset_legacy_state(gl);  // render mode, name stack, pixel maps: object-like, left alone too
+    reset_evaluator_maps(gl);  // (the same)
     gl.glWindowPos3f(0, 0, 0);  // the raster position's defaults, from the current values Switch restored
     while (gl.glGetError() != GL_NO_ERROR) {
     }
@@ -122,19 +123,23 @@ TEST(StateDifferential, RandomSequencesMatchMesa) {
     if (diff.empty() && !lost_list && pop_error != mine_pop_error)
       diff = "glGetError after the pops: mesa " + std::to_string(pop_error) + ", tracker " + std::to_string(mine_pop_error) + "\n";
     inexact = t.take_inexact_pop() || inexact;
-    // A framebuffer object Mesa validated (see Context::framebuffer_validations()).
-    inexact = t.framebuffer_validations() != validations || inexact;
+    // A framebuffer object Mesa validated (see Context::framebuffer_validations()): the
+    // clamping of colours under it, in glGet* and in texture border colours, is Mesa's
+    // stale _AllColorBuffersFixedPoint (README, Known limits), so neither is compared.
+    const bool framebuffer_validated = t.framebuffer_validations() != validations;
+    inexact = framebuffer_validated || inexact;
     // An inexact pop: the tracker's values are not Mesa's (the send SPU forwards every
     // query from there on), so only the depths and errors above are compared.
     previous_inexact = inexact;
     inexact_sequences += inexact;
     if (diff.empty() && !inexact) diff = compare_state(gl, t);
     if (diff.empty() && !inexact) diff = compare_raster_position(gl, t);
-    if (diff.empty() && !lost_list) diff = compare_texture_objects(gl, t, real.pools);
+    if (diff.empty() && !lost_list && !framebuffer_validated) diff = compare_texture_objects(gl, t, real.pools);
     if (diff.empty() && !lost_list) diff = compare_buffer_objects(gl, t, real.pools, &buffers);
     if (diff.empty() && !lost_list) diff = compare_vertex_arrays(gl, t, real.pools);
     if (diff.empty() && !lost_list) diff = compare_framebuffer_objects(gl, t, real.pools);
     if (diff.empty() && !lost_list) diff = compare_legacy_state(gl, t, &maps_forwarded);
+    if (diff.empty() && !lost_list) diff = compare_evaluator_maps(gl, t);
     if (diff.empty() && !lost_list) diff = compare_lists(gl, t);
     selecting_sequences += t.render_mode_state().mode == GL_SELECT && t.render_mode_state().name_stack_depth > 0;
     raster_unknown += !t.raster_position().known;  // (raster_position.cpp: its queries GL's)

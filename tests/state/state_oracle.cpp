@@ -654,6 +654,8 @@ void random_call(RandomArgs& r, const GlsDispatch* table) {
   if (r.below(10) == 0) return random_list_call(r, table);
   // One in 10 of the others: render mode, name stack, pixel maps (legacy_oracle.cpp).
   if (r.below(10) == 0) return random_legacy_call(r, table);
+  // One in 40 of the others: an evaluator map (evaluator_map_oracle.cpp).
+  if (r.below(40) == 0) return random_evaluator_map_call(r, table);
   kRandomCalls[r.below(kinds)](r, table);
 }
 

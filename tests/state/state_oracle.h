@@ -153,6 +153,12 @@ void pop_attrib_stacks(const GlsDispatch& gl, Context& t, RandomArgs& r);
 void random_legacy_call(RandomArgs& r, const GlsDispatch* table);
 std::string compare_legacy_state(const GlsDispatch& gl, const Context& t, long* maps_forwarded);
 void reset_legacy_state(const GlsDispatch& gl);
+// Evaluator maps (evaluator_map_oracle.cpp): a random glMap1{f,d}/glMap2{f,d}; every
+// target's GL_COEFF/GL_ORDER/GL_DOMAIN through glGetMap{f,i,d}v, values
+// and errors, "" if all agree; Mesa's maps back to their initial values.
+void random_evaluator_map_call(RandomArgs& r, const GlsDispatch* table);
+std::string compare_evaluator_maps(const GlsDispatch& gl, const Context& t);
+void reset_evaluator_maps(const GlsDispatch& gl);
 // The legacy client arrays (legacy_array_oracle.cpp): glGetPointerv of every
 // kLegacyPointerPnames pname from both sides (the formats and buffers are kLegacyPnames).
 std::string compare_legacy_pointers(const GlsDispatch& gl, const Context& t);

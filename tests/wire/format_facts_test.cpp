@@ -30,7 +30,8 @@ void expect_refused(const std::vector<uint8_t>& bytes, uint32_t kind, const char
 }
 
 TEST(FormatFacts, EveryKindRoundTrips) {
-  for (uint32_t kind : {uint32_t(GL_TEXTURE), uint32_t(GL_RENDERBUFFER), uint32_t(GL_FRAMEBUFFER)}) {
+  for (uint32_t kind : {uint32_t(GL_TEXTURE), uint32_t(GL_RENDERBUFFER), uint32_t(GL_FRAMEBUFFER),
+                        gls::wire::kAttachmentFactsKind}) {
     const FormatFacts f = sample(kind);
     ASSERT_FALSE(f.values.empty());
     auto r = gls::wire::decode_format_facts(gls::wire::encode_format_facts(f), kind);
@@ -76,6 +77,34 @@ TEST(FormatFacts, MalformedRepliesAreRefused) {
   put(b, 8, uint32_t(gls::wire::format_fact_pnames(GL_TEXTURE).size() - 1));
   expect_refused(b, GL_TEXTURE, "a pname missing");
   expect_refused(std::vector<uint8_t>(gls::wire::kMaxFormatFactsBytes + 4, 0), GL_TEXTURE, "over the limit");
+}
+
+// An attachment's facts: the same checks, against the attachment pnames.
+TEST(FormatFacts, MalformedAttachmentRepliesAreRefused) {
+  const uint32_t kind = gls::wire::kAttachmentFactsKind;
+  const std::vector<uint8_t> good = gls::wire::encode_format_facts(sample(kind));
+  ASSERT_TRUE(gls::wire::decode_format_facts(good, kind));
+  for (size_t n = 0; n < good.size(); ++n)
+    expect_refused(std::vector<uint8_t>(good.begin(), good.begin() + long(n)), kind, "truncated");
+  expect_refused(good, GL_RENDERBUFFER, "an attachment's facts for a renderbuffer's query");
+  expect_refused(gls::wire::encode_format_facts(sample(GL_RENDERBUFFER)), kind,
+                 "a renderbuffer's facts for an attachment's query");
+  std::vector<uint8_t> b = good;
+  put(b, 12, GL_TEXTURE_RED_SIZE);
+  expect_refused(b, kind, "a texture pname in an attachment's facts");
+  b = good;
+  put(b, 12 + 8, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE);  // (the first pair's pname)
+  expect_refused(b, kind, "a pname twice");
+  b.assign(good.begin(), good.end() - 8);
+  put(b, 8, uint32_t(gls::wire::format_fact_pnames(kind).size() - 1));
+  expect_refused(b, kind, "a pname missing");
+  b = good;
+  put(b, 8, 0x20000001u);
+  expect_refused(b, kind, "a count whose byte size wraps");
+  // A server older than the kind answers it as an unknown kind: count 0, GL answers.
+  auto none = gls::wire::decode_format_facts(gls::wire::encode_format_facts({kind, {}}), kind);
+  ASSERT_TRUE(none) << none.error().message;
+  EXPECT_TRUE(none->values.empty());
 }
 
 }  // namespace

@@ -29,12 +29,15 @@ wire::FormatFacts read_format_facts(const GlsDispatch& gl, GLenum kind, GLenum t
   wire::FormatFacts facts;
   facts.kind = kind;
   if (!has_every_pname(gl)) return facts;
+  // (An attachment of another target is no query the client's tracker validated.)
+  if (kind == wire::kAttachmentFactsKind && target != GL_DRAW_FRAMEBUFFER && target != GL_READ_FRAMEBUFFER) return facts;
   for (uint32_t pname : wire::format_fact_pnames(kind)) {
     GLint v = 0;
     if (kind == GL_TEXTURE && texture) gl.glGetTextureLevelParameteriv(texture, level, pname, &v);
     else if (kind == GL_TEXTURE) gl.glGetTexLevelParameteriv(target, level, pname, &v);
     else if (kind == GL_RENDERBUFFER && renderbuffer) gl.glGetNamedRenderbufferParameteriv(renderbuffer, pname, &v);
     else if (kind == GL_RENDERBUFFER) gl.glGetRenderbufferParameteriv(GL_RENDERBUFFER, pname, &v);
+    else if (kind == wire::kAttachmentFactsKind) gl.glGetFramebufferAttachmentParameteriv(target, GLenum(level), pname, &v);
     else gl.glGetIntegerv(pname, &v);
     facts.values.emplace_back(pname, v);
   }

@@ -1,6 +1,7 @@
 // glsGetFormatFacts on the server (glapi/glstream.xml): the answers of the format pnames
 // (glstream/format_facts.h) of one texture level image, renderbuffer or the default
-// framebuffer, read from the server's GL for the send SPU's format cache.
+// framebuffer, or one attachment of the framebuffer object bound to a target, read from
+// the server's GL for the send SPU's format cache.
 #pragma once
 #include "glstream/format_facts.h"
 #include "glstream/gl_api.h"

@@ -5,7 +5,7 @@
 // key (spu/send/format_cache.cpp; docs/wire-protocol.md §5d).
 //
 // Layout, little-endian, no padding: u32 version (1); u32 kind (GL_TEXTURE,
-// GL_RENDERBUFFER, GL_FRAMEBUFFER: as asked); u32 count, then count (u32 pname, i32
+// GL_RENDERBUFFER, GL_FRAMEBUFFER, kAttachmentFactsKind: as asked); u32 count, then count (u32 pname, i32
 // value) pairs: exactly the kind's pnames below, each once, in any order. Count 0: the
 // server's GL cannot answer them all without an error (too old a version): the client
 // leaves the queries to it.
@@ -51,7 +51,22 @@ inline constexpr uint32_t kDefaultFramebufferPnames[] = {
     GL_AUX_BUFFERS,    GL_RGBA_MODE,        GL_INDEX_MODE,
 };
 
-// The pnames of a kind (GL_TEXTURE, GL_RENDERBUFFER, GL_FRAMEBUFFER; empty for others).
+// glGet{,Named}FramebufferAttachmentParameteriv of a framebuffer object's attachment that
+// is not GL_NONE (kind kAttachmentFactsKind: the attachment point `level` of the
+// framebuffer bound to `target`, GL_DRAW_FRAMEBUFFER or GL_READ_FRAMEBUFFER). Mesa derives
+// each from the attached image's format (and the attachment point, for COMPONENT_TYPE of
+// a depth-stencil format). A server older than this kind answers it with count 0 (an
+// unknown kind): the client leaves the queries to it.
+inline constexpr uint32_t kAttachmentFactsKind = GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE;
+inline constexpr uint32_t kAttachmentFormatPnames[] = {
+    GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,       GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE,      GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,     GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING,
+};
+
+// The pnames of a kind (GL_TEXTURE, GL_RENDERBUFFER, GL_FRAMEBUFFER, kAttachmentFactsKind;
+// empty for others).
 std::span<const uint32_t> format_fact_pnames(uint32_t kind);
 
 struct FormatFacts {

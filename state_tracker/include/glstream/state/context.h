@@ -17,6 +17,7 @@
 #include "glstream/state/texture_objects.h"
 #include "glstream/state/framebuffer_objects.h"
 #include "glstream/state/legacy_state.h"
+#include "glstream/state/evaluator_maps.h"
 #include "glstream/state/raster_position.h"
 #include "glstream/state/vertex_arrays.h"
 #include "glstream/state/values.h"
@@ -76,6 +77,7 @@ struct Limits {
   bool fixed_point_color = true;
   int max_name_stack_depth = 64;  // GL_MAX_NAME_STACK_DEPTH (glPushName overflows past it)
   int max_pixel_map_table = 256;  // GL_MAX_PIXEL_MAP_TABLE (at most kMaxPixelMapTable)
+  int max_eval_order = kMaxEvalOrder;  // GL_MAX_EVAL_ORDER (glMap* refuses orders above it)
 };
 
 // What Diff/Switch emitted: calls, and bytes as a packer would encode them (4-byte
@@ -344,6 +346,12 @@ class Context {
   bool get_pixel_mapfv(GLenum map, GLfloat* out) const;
   bool get_pixel_mapuiv(GLenum map, GLuint* out) const;
   bool get_pixel_mapusv(GLenum map, GLushort* out) const;
+  // glGetMap{f,d,i}v (evaluator_maps.cpp): every target and query answered as Mesa
+  // converts its floats. glGetnMap{f,d,i}v are left to GL (Mesa 22.3's compatibility
+  // context raises GL_INVALID_OPERATION for them whatever bufSize: tested).
+  bool get_mapfv(GLenum target, GLenum query, GLfloat* out) const;
+  bool get_mapiv(GLenum target, GLenum query, GLint* out) const;
+  bool get_mapdv(GLenum target, GLenum query, GLdouble* out) const;
   // glPixelMap* calls through a pixel unpack buffer: their effect and errors are GL's.
   uint64_t pixel_map_calls_left_to_gl() const { return pixel_map_calls_left_to_gl_; }
   // glBitmap calls under a program, pipeline or framebuffer object: their errors (a
@@ -649,6 +657,25 @@ class Context {
   // glBindTransformFeedback: keeps the indexed bindings of the object unbound and loads
   // those of `id` (zero for an object not seen before).
   void switch_transform_feedback_object(GLuint id);
+  // The multi-binds, unit-binds and deletes of bound objects (multi_binds.cpp).
+  void unbind_texture_unit(unsigned unit);
+  const TextureObject* texture_to_bind(GLuint texture);
+  void bind_textures(GLuint first, GLsizei count, const GLuint* textures);
+  void bind_texture_unit(GLuint unit, GLuint texture);
+  void bind_multi_texture(GLenum texunit, GLenum target, GLuint texture);
+  void bind_samplers(GLuint first, GLsizei count, const GLuint* samplers);
+  void delete_samplers(GLsizei count, const GLuint* samplers);
+  void bind_image_textures(GLuint first, GLsizei count, const GLuint* textures);
+  void bind_buffers(GLenum target, GLuint first, GLsizei count, const GLuint* buffers, const GLintptr* offsets,
+                    const GLsizeiptr* sizes, bool range);
+  void bind_program_pipeline(GLuint pipeline);
+  void use_program(GLuint program);
+  void delete_program_pipelines(GLsizei n, const GLuint* pipelines);
+  void delete_transform_feedbacks(GLsizei n, const GLuint* ids);
+  // A binding group (GroupId) whose values the tracker could not follow: its queries go
+  // to GL from then on (multi_binds.cpp).
+  bool group_left_to_gl(unsigned group) const;
+  void leave_group_to_gl(unsigned group);
 
   template <typename T>
   static T clamp01(T x) { return std::clamp<T>(x, T(0), T(1)); }
@@ -700,6 +727,8 @@ class Context {
   uint64_t attachment_calls_left_to_gl_ = 0;
   FramebufferObjects framebuffer_objects_;  // Mesa shares them: left to GL in share groups
   bool objects_left_to_gl_ = false;
+  std::vector<unsigned> groups_left_to_gl_;  // GroupIds (group_left_to_gl)
+  GLuint deleted_pipeline_bound_ = 0;  // a pipeline deleted while bound under a program (multi_binds.cpp)
   // Attribute stacks (attrib_stacks.cpp): each frame the values at its push (shared by
   // copies of the context: they never change).
   struct AttribFrame {
@@ -737,9 +766,15 @@ class Context {
   void note_buffer_deleted_under_client_attribs(GLuint buffer);
   GLbitfield attrib_bits_changed_since_event() const;
   // A setter Mesa 22.3 lets mark its group changed for the next pop even when it stores
-  // the same value (glClearDepth, glListBase...: the others mark only a change, which
-  // attrib_bits_changed_since_event finds by comparing values).
+  // the same value (glClearDepth, glListBase...: the others mark only a change).
   void attrib_group_set(GLbitfield bits) { attrib_event_bits_ |= bits; }
+  // Every item setter that stores a new value (generated): Mesa marks the group at each
+  // change, so a value changed and set back under a push still counts (comparing values
+  // with the push's, as attrib_bits_changed_since_event also does, misses that).
+  void attrib_item_changed(unsigned item) {
+    if (!attrib_stack_.empty()) attrib_event_bits_ |= attrib_bits_marked_by(item);
+  }
+  static GLbitfield attrib_bits_marked_by(unsigned item);
   unsigned restore_units(unsigned item, bool fixed_function_units) const;
   void restore_item(const Values& saved, unsigned item, unsigned unit);
   void restore_blend(const Values& saved);
@@ -752,6 +787,15 @@ class Context {
   RenderModeState render_mode_;
   std::array<PixelMap, kPixelMapCount> pixel_maps_;
   uint64_t pixel_map_calls_left_to_gl_ = 0;
+  // Evaluator maps (evaluator_maps.cpp): the MAP1 targets, then the MAP2 ones.
+  std::array<EvaluatorMap, 2 * kEvaluatorTargets> evaluator_maps_ = initial_evaluator_maps();
+  // glMap1{f,d} / glMap2{f,d}: the points of one form (the other null), as Mesa checks them.
+  void map1(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat* fpoints,
+            const GLdouble* dpoints);
+  void map2(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1, GLfloat v2,
+            GLint vstride, GLint vorder, const GLfloat* fpoints, const GLdouble* dpoints);
+  template <class T>
+  bool get_map(GLenum target, GLenum query, T* out) const;
   uint64_t raster_calls_left_to_gl_ = 0;  // see raster_calls_left_to_gl()
   uint64_t framebuffer_validations_ = 0;  // see framebuffer_validations()
   void render_mode(GLenum mode);
