@@ -6,6 +6,11 @@
 #     until exit, and their frames have no frame pointers, so LeakSanitizer can neither
 #     tell them from ours nor (with the slow unwinder, too slow for llvmpipe) suppress
 #     them. Address and undefined-behaviour checks stay on; tests/unit keeps leak checks.
+#     Also allocator_may_return_null=1: Mesa asks malloc for absurd sizes on some invalid
+#     arguments and relies on NULL (GL_OUT_OF_MEMORY): dlist.c copies a glMap's points
+#     with a negative order before any check. ASan would abort there; glibc returns NULL.
+set(GLS_MESA_ASAN_OPTIONS "detect_leaks=0:allocator_may_return_null=1")
+
 function(glstream_sanitizer_test_environment)
   cmake_parse_arguments(ARG "LOADS_MESA" "" "" ${ARGN})
   if(NOT GLS_SANITIZE)
@@ -17,7 +22,7 @@ function(glstream_sanitizer_test_environment)
   endif()
   set(env "GLS_SANITIZER_PRELOAD=${GLS_SANITIZER_PRELOAD}")
   if(ARG_LOADS_MESA)
-    list(APPEND env "ASAN_OPTIONS=detect_leaks=0")
+    list(APPEND env "ASAN_OPTIONS=${GLS_MESA_ASAN_OPTIONS}")
   endif()
   set_property(TEST ${tests} APPEND PROPERTY ENVIRONMENT ${env})
 endfunction()
@@ -26,5 +31,5 @@ endfunction()
 # that load Mesa themselves (their tests are only known at build time).
 set(GLS_MESA_GTEST_PROPERTIES "")
 if(GLS_SANITIZE)
-  set(GLS_MESA_GTEST_PROPERTIES ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+  set(GLS_MESA_GTEST_PROPERTIES ENVIRONMENT ASAN_OPTIONS=${GLS_MESA_ASAN_OPTIONS})
 endif()
