@@ -10,9 +10,6 @@
 #include "glstream/state/context.h"
 
 namespace gls::state {
-namespace {
-
-}  // namespace
 
 // Color formats only: depth formats are refused for 3D textures.
 const TexImageFormat kTexImageFormats[] = {
